@@ -1,0 +1,2 @@
+//! The `cosine-astar` command-line interface.
+fn main() {}
