@@ -1,2 +1,27 @@
 //! cosine-astar: step-wise grid path planners for teaching UAV path planning.
+//!
+//! It implements the planners of "An Improved A\* Algorithm for UAV Path Planning
+//! Problems" (BFS, A\*, CP-A\*, the cosine-filtered improved A\*) and Dijkstra, each as a
+//! step-wise search whose state can be read between any two events.
+//!
+//! ```
+//! use cosine_astar::grid::{Grid, Point};
+//! use cosine_astar::planner::{solve, Algorithm, PlannerOptions};
+//! let (start, goal) = (Point::new(0, 0), Point::new(19, 19));
+//! let grid = Grid::random(20, 20, 0.2, 42, &[start, goal]).unwrap();
+//! let bfs = solve(&grid, start, goal, &PlannerOptions::new(Algorithm::Bfs)).unwrap();
+//! let improved = solve(&grid, start, goal, &PlannerOptions::new(Algorithm::Improved)).unwrap();
+//! if let (Some(a), Some(b)) = (bfs.length, improved.length) {
+//!     assert!(b >= a);
+//! }
+//! ```
 #![warn(missing_docs)]
+
+pub mod error;
+pub mod grid;
+pub mod heuristic;
+pub mod movingai;
+pub mod planner;
+pub mod search;
+
+pub use error::{Error, Result};

@@ -1,0 +1,240 @@
+//! Moving AI benchmark files: `.map` grids (read and write) and `.map.scen` scenarios.
+//!
+//! A `.map` file is a header (`type octile`, `height H`, `width W`, `map`) followed by H
+//! rows of W characters. `.`, `G` and `S` are free; `@`, `O`, `T` and `W` are blocked.
+//! A scenario file starts with `version 1` and lists one problem a line, tab-separated:
+//! bucket, map name, map width, map height, start x, start y, goal x, goal y, optimal
+//! length (8-connected, diagonals √2, no corner cutting).
+
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Point};
+
+/// Parses the text of a Moving AI `.map` file.
+///
+/// ```
+/// use cosine_astar::movingai::{parse_map, write_map};
+/// let text = "type octile\nheight 2\nwidth 3\nmap\n.@.\nT..\n";
+/// let grid = parse_map(text).unwrap();
+/// assert_eq!((grid.width(), grid.height(), grid.blocked_count()), (3, 2, 2));
+/// assert_eq!(write_map(&grid), "type octile\nheight 2\nwidth 3\nmap\n.@.\n@..\n");
+/// ```
+pub fn parse_map(text: &str) -> Result<Grid> {
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
+    let (mut height, mut width) = (None, None);
+    let mut typed = false;
+    loop {
+        let Some((n, line)) = lines.next() else {
+            return Err(Error::Parse {
+                line: text.lines().count() + 1,
+                message: "the file ended before the `map` line".into(),
+            });
+        };
+        let mut words = line.split_whitespace();
+        match (words.next(), words.next(), words.next()) {
+            (None, ..) => {}
+            (Some("map"), None, _) => break,
+            (Some("type"), Some(_), None) => typed = true,
+            (Some(key @ ("height" | "width")), Some(value), None) => {
+                let v: u32 = value.parse().map_err(|_| Error::Parse {
+                    line: n,
+                    message: format!("expected a whole number after `{key}`, got `{value}`"),
+                })?;
+                if key == "height" {
+                    height = Some(v)
+                } else {
+                    width = Some(v)
+                }
+            }
+            _ => {
+                return Err(Error::Parse {
+                    line: n,
+                    message: format!(
+                        "expected `type octile`, `height N`, `width N` or `map`, got `{line}`"
+                    ),
+                })
+            }
+        }
+    }
+    let missing = |what: &str| Error::Parse {
+        line: 1,
+        message: format!("the header has no `{what}` line"),
+    };
+    if !typed {
+        return Err(missing("type"));
+    }
+    let height = height.ok_or_else(|| missing("height"))?;
+    let width = width.ok_or_else(|| missing("width"))?;
+    let mut grid = Grid::new(width, height)?;
+    let mut blocked = Vec::with_capacity(grid.len());
+    let mut rows = 0;
+    for (n, line) in lines.by_ref() {
+        if rows == height {
+            if line.is_empty() {
+                continue;
+            }
+            return Err(Error::Parse {
+                line: n,
+                message: format!("the map has more than the {height} rows its header gives"),
+            });
+        }
+        let count = line.chars().count();
+        if count != width as usize {
+            return Err(Error::Parse {
+                line: n,
+                message: format!("expected a row of {width} cells, got {count}"),
+            });
+        }
+        for (col, ch) in line.chars().enumerate() {
+            blocked.push(match ch {
+                '.' | 'G' | 'S' => false,
+                '@' | 'O' | 'T' | 'W' => true,
+                other => {
+                    return Err(Error::Parse {
+                        line: n,
+                        message: format!(
+                            "unknown terrain `{other}` in column {}: expected one of . G S @ O T W",
+                            col + 1
+                        ),
+                    })
+                }
+            });
+        }
+        rows += 1;
+    }
+    if rows < height {
+        return Err(Error::Parse {
+            line: text.lines().count() + 1,
+            message: format!("the map has {rows} rows, its header says {height}"),
+        });
+    }
+    grid = Grid::from_cells(width, height, blocked)?;
+    Ok(grid)
+}
+
+/// The Moving AI `.map` text of `grid` (`.` free, `@` blocked).
+pub fn write_map(grid: &Grid) -> String {
+    let (w, h) = (grid.width() as usize, grid.height() as usize);
+    let mut out = String::with_capacity(40 + (w + 1) * h);
+    out += &format!("type octile\nheight {h}\nwidth {w}\nmap\n");
+    for row in grid.cells().chunks(w) {
+        out.extend(row.iter().map(|&b| if b { '@' } else { '.' }));
+        out.push('\n');
+    }
+    out
+}
+
+/// One problem of a scenario file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Problem {
+    /// The bucket (difficulty group) of the problem.
+    pub bucket: u32,
+    /// The map file the problem is on, as named in the scenario.
+    pub map: String,
+    /// The map's width as given in the scenario.
+    pub width: u32,
+    /// The map's height as given in the scenario.
+    pub height: u32,
+    /// Start cell.
+    pub start: Point,
+    /// Goal cell.
+    pub goal: Point,
+    /// The reference optimal length (8-connected octile).
+    pub optimal: f64,
+}
+
+impl Problem {
+    /// Checks that the problem fits `grid`: same size, endpoints inside.
+    pub fn check_map(&self, grid: &Grid) -> Result<()> {
+        if (grid.width(), grid.height()) != (self.width, self.height) {
+            return Err(Error::Size(format!(
+                "the scenario gives {} as {}×{}, but the map is {}×{}",
+                self.map,
+                self.width,
+                self.height,
+                grid.width(),
+                grid.height()
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Parses the text of a Moving AI `.scen` file.
+///
+/// ```
+/// use cosine_astar::movingai::parse_scen;
+/// let problems = parse_scen("version 1\n0\tm.map\t4\t4\t0\t0\t3\t1\t3.41421356\n").unwrap();
+/// assert_eq!(problems[0].goal.x, 3);
+/// ```
+pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
+    match lines.next() {
+        Some((_, l))
+            if l.split_whitespace().collect::<Vec<_>>() == ["version", "1"]
+                || l.split_whitespace().collect::<Vec<_>>() == ["version", "1.0"] => {}
+        other => {
+            return Err(Error::Parse {
+                line: 1,
+                message: format!(
+                    "expected `version 1`, got `{}`",
+                    other.map(|(_, l)| l).unwrap_or("")
+                ),
+            })
+        }
+    }
+    let mut problems = Vec::new();
+    for (n, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split('\t').collect();
+        if fields.len() != 9 {
+            return Err(Error::Parse {
+                line: n,
+                message: format!(
+                    "expected 9 tab-separated fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal length), got {}",
+                    fields.len()
+                ),
+            });
+        }
+        let int = |i: usize, what: &str| -> Result<u32> {
+            fields[i].trim().parse().map_err(|_| Error::Parse {
+                line: n,
+                message: format!("expected a whole number for {what}, got `{}`", fields[i]),
+            })
+        };
+        let problem = Problem {
+            bucket: int(0, "the bucket")?,
+            map: fields[1].trim().to_string(),
+            width: int(2, "the width")?,
+            height: int(3, "the height")?,
+            start: Point::new(int(4, "start x")?, int(5, "start y")?),
+            goal: Point::new(int(6, "goal x")?, int(7, "goal y")?),
+            optimal: match fields[8].trim().parse::<f64>() {
+                Ok(v) if v.is_finite() && v >= 0.0 => v,
+                _ => {
+                    return Err(Error::Parse {
+                        line: n,
+                        message: format!(
+                            "expected a length ≥ 0 for the optimal length, got `{}`",
+                            fields[8]
+                        ),
+                    })
+                }
+            },
+        };
+        for (p, role) in [(problem.start, "start"), (problem.goal, "goal")] {
+            if p.x >= problem.width || p.y >= problem.height {
+                return Err(Error::Parse {
+                    line: n,
+                    message: format!(
+                        "{role} {p} lies outside the {}×{} map",
+                        problem.width, problem.height
+                    ),
+                });
+            }
+        }
+        problems.push(problem);
+    }
+    Ok(problems)
+}

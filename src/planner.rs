@@ -1,0 +1,208 @@
+//! Planner selection: one options record for every algorithm, and a factory that turns
+//! it into a step-wise search.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Neighborhood, Point};
+use crate::heuristic::Heuristic;
+use crate::search::{BestFirst, BestFirstConfig, Bfs, FilterMode, Outcome, StepSearch, TieBreak};
+
+/// The planners of the crate, named as on the command line (`--algo`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// Breadth-first search: the paper's ground truth (4-connected).
+    Bfs,
+    /// Dijkstra's algorithm: the ground truth for 8-connected grids.
+    Dijkstra,
+    /// A\* with F = G + H.
+    #[default]
+    Astar,
+    /// A\* with the cross-product tie-breaker added to H.
+    CpAstar,
+    /// The paper's improved A\*: H₁ = H − ω·cos θ and the cosine filter.
+    Improved,
+}
+
+impl Algorithm {
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Bfs => "bfs",
+            Algorithm::Dijkstra => "dijkstra",
+            Algorithm::Astar => "astar",
+            Algorithm::CpAstar => "cp-astar",
+            Algorithm::Improved => "improved",
+        }
+    }
+}
+
+/// The default ω. With ω = 1 the cosine term moves H by at most one step. On a
+/// 4-connected grid every A\* value F = G + H of one search has the same parity, so two
+/// different F are at least 2 apart, while ω·cos θ varies by at most 0.5 inside the
+/// 60° cone: the term then only reorders ties (towards the line SE) and the path stays
+/// optimal. Larger ω trades optimality for fewer expansions (see the ω sweep).
+pub const DEFAULT_OMEGA: f64 = 1.0;
+
+/// The default c_min: cos 60° = 0.5, the paper's filter.
+pub const DEFAULT_MIN_COS: f64 = 0.5;
+
+/// Every option of every planner; each planner reads the ones it uses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, rename_all = "camelCase", deny_unknown_fields)]
+pub struct PlannerOptions {
+    /// Which planner.
+    pub algorithm: Algorithm,
+    /// 4- or 8-connected moves (4 by default, the paper's).
+    pub neighborhood: Neighborhood,
+    /// The base H; `None` picks Manhattan for 4 and octile for 8.
+    pub heuristic: Option<Heuristic>,
+    /// Order among equal F (insertion order by default).
+    pub tie: TieBreak,
+    /// ω of H₁ = H − ω·cos θ (improved A\* only).
+    pub omega: f64,
+    /// c_min of the filter (improved A\* only).
+    pub min_cos: f64,
+    /// Whether the −ω·cos θ term is on (improved A\* only).
+    pub cosine: bool,
+    /// What the filter does (improved A\* only; strict is the paper's).
+    pub filter: FilterMode,
+}
+
+impl Default for PlannerOptions {
+    fn default() -> Self {
+        PlannerOptions {
+            algorithm: Algorithm::Astar,
+            neighborhood: Neighborhood::Four,
+            heuristic: None,
+            tie: TieBreak::Fifo,
+            omega: DEFAULT_OMEGA,
+            min_cos: DEFAULT_MIN_COS,
+            cosine: true,
+            filter: FilterMode::Strict,
+        }
+    }
+}
+
+impl PlannerOptions {
+    /// Default options for `algorithm`.
+    pub fn new(algorithm: Algorithm) -> Self {
+        PlannerOptions {
+            algorithm,
+            ..PlannerOptions::default()
+        }
+    }
+
+    /// The heuristic in effect (the default for the neighbourhood when unset).
+    pub fn heuristic(&self) -> Heuristic {
+        self.heuristic
+            .unwrap_or_else(|| Heuristic::default_for(self.neighborhood))
+    }
+
+    /// The best-first configuration for the A\* family, or `None` for other planners.
+    pub fn best_first(&self) -> Option<BestFirstConfig> {
+        let base = BestFirstConfig {
+            neighborhood: self.neighborhood,
+            heuristic: self.heuristic(),
+            cross: false,
+            omega: 0.0,
+            min_cos: self.min_cos,
+            filter: FilterMode::Off,
+            tie: self.tie,
+        };
+        match self.algorithm {
+            Algorithm::Bfs => None,
+            Algorithm::Dijkstra => Some(BestFirstConfig {
+                heuristic: Heuristic::Zero,
+                ..base
+            }),
+            Algorithm::Astar => Some(base),
+            Algorithm::CpAstar => Some(BestFirstConfig {
+                cross: true,
+                ..base
+            }),
+            Algorithm::Improved => Some(BestFirstConfig {
+                omega: if self.cosine { self.omega } else { 0.0 },
+                filter: self.filter,
+                ..base
+            }),
+        }
+    }
+
+    /// Checks every parameter, whichever planner reads it.
+    pub fn validate(&self) -> Result<()> {
+        if !self.omega.is_finite() || self.omega < 0.0 {
+            return Err(Error::Parameter(format!(
+                "ω (omega) must be a finite number ≥ 0, got {}",
+                self.omega
+            )));
+        }
+        if !self.min_cos.is_finite() || !(-1.0..=1.0).contains(&self.min_cos) {
+            return Err(Error::Parameter(format!(
+                "c_min (min-cos) must be a finite number in [-1, 1], got {}",
+                self.min_cos
+            )));
+        }
+        Ok(())
+    }
+
+    /// A one-line description naming the planner, its options and the tie-break.
+    pub fn describe(&self) -> String {
+        let mut s = format!(
+            "{} on a {}-connected grid, tie-break {}",
+            self.algorithm.name(),
+            u8::from(self.neighborhood),
+            self.tie.name()
+        );
+        if matches!(
+            self.algorithm,
+            Algorithm::Astar | Algorithm::CpAstar | Algorithm::Improved
+        ) {
+            s += &format!(", H {}", self.heuristic().name());
+        }
+        if self.algorithm == Algorithm::Improved {
+            let filter = match self.filter {
+                FilterMode::Off => "off",
+                FilterMode::Strict => "strict",
+                FilterMode::Deferred => "deferred",
+            };
+            if self.cosine {
+                s += &format!(", ω {}", self.omega);
+            } else {
+                s += ", cosine term off";
+            }
+            s += &format!(", c_min {}, filter {filter}", self.min_cos);
+        }
+        s
+    }
+}
+
+/// A step-wise search for `options.algorithm` from `start` to `goal` on `grid`.
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Point};
+/// use cosine_astar::planner::{plan, Algorithm, PlannerOptions};
+/// let grid = Grid::new(8, 8).unwrap();
+/// let mut search = plan(&grid, Point::new(0, 0), Point::new(7, 7), &PlannerOptions::new(Algorithm::Improved)).unwrap();
+/// let events = search.by_ref().count();
+/// assert!(events > 0 && search.is_finished());
+/// assert_eq!(search.length(), Some(14.0));
+/// ```
+pub fn plan(
+    grid: &Grid,
+    start: Point,
+    goal: Point,
+    options: &PlannerOptions,
+) -> Result<Box<dyn StepSearch>> {
+    options.validate()?;
+    match options.best_first() {
+        Some(cfg) => Ok(Box::new(BestFirst::new(grid, start, goal, cfg)?)),
+        None => Ok(Box::new(Bfs::new(grid, start, goal, options.neighborhood)?)),
+    }
+}
+
+/// Plans and runs to the end in one call.
+pub fn solve(grid: &Grid, start: Point, goal: Point, options: &PlannerOptions) -> Result<Outcome> {
+    Ok(plan(grid, start, goal, options)?.run_to_end())
+}

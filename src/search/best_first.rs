@@ -1,0 +1,522 @@
+//! Best-first search on F = G + H: Dijkstra, A\*, CP-A\* and the paper's improved A\*.
+//!
+//! One engine serves them all; a [`BestFirstConfig`] says which heuristic terms are on.
+//! OPEN is a binary heap with lazy deletion (an improved cell is pushed again and the
+//! stale entry skipped when popped), and every per-cell quantity is a flat array, so the
+//! loop allocates nothing once the buffers have grown to the grid.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use serde::{Deserialize, Serialize};
+
+use super::{trace_path, CellInfo, CellState, Counters, Event, StepSearch, NO_PARENT};
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Neighborhood, Neighbors, Point};
+use crate::heuristic::{cos_theta, cross_term, Heuristic};
+
+/// What the cosine filter does with a neighbour whose cos θ is below c_min.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FilterMode {
+    /// No filter.
+    Off,
+    /// The paper: the neighbour is dropped for good, so the search may report "no path"
+    /// where one exists (it is incomplete).
+    #[default]
+    Strict,
+    /// The neighbour waits in a second queue that is used only when OPEN runs empty:
+    /// the search stays complete.
+    Deferred,
+}
+
+/// How OPEN orders cells of equal F. This changes which cells are expanded and, for
+/// inconsistent heuristics such as H₁, which path is returned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TieBreak {
+    /// The cell that entered OPEN first (a stable sort of the paper's OPEN list).
+    #[default]
+    Fifo,
+    /// The cell that entered OPEN last.
+    Lifo,
+    /// The larger G first (deeper cells), then first in.
+    HighG,
+    /// The smaller G first, then first in.
+    LowG,
+}
+
+impl TieBreak {
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            TieBreak::Fifo => "fifo",
+            TieBreak::Lifo => "lifo",
+            TieBreak::HighG => "high-g",
+            TieBreak::LowG => "low-g",
+        }
+    }
+}
+
+/// Which terms make up F in a [`BestFirst`] search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BestFirstConfig {
+    /// 4- or 8-connected moves.
+    pub neighborhood: Neighborhood,
+    /// The base estimate H.
+    pub heuristic: Heuristic,
+    /// Add the CP-A\* cross-product term to H.
+    pub cross: bool,
+    /// ω of H₁ = H − ω·cos θ; 0 turns the cosine term off.
+    pub omega: f64,
+    /// c_min: neighbours with cos θ below it are filtered (unless `filter` is off).
+    pub min_cos: f64,
+    /// What the filter does.
+    pub filter: FilterMode,
+    /// Order among equal F.
+    pub tie: TieBreak,
+}
+
+impl BestFirstConfig {
+    /// Plain A\* with the given neighbourhood and its default heuristic.
+    pub fn astar(neighborhood: Neighborhood) -> Self {
+        BestFirstConfig {
+            neighborhood,
+            heuristic: Heuristic::default_for(neighborhood),
+            cross: false,
+            omega: 0.0,
+            min_cos: 0.5,
+            filter: FilterMode::Off,
+            tie: TieBreak::Fifo,
+        }
+    }
+
+    /// Checks ω and c_min.
+    pub fn validate(&self) -> Result<()> {
+        if !self.omega.is_finite() || self.omega < 0.0 {
+            return Err(Error::Parameter(format!(
+                "ω (omega) must be a finite number ≥ 0, got {}",
+                self.omega
+            )));
+        }
+        if !self.min_cos.is_finite() || !(-1.0..=1.0).contains(&self.min_cos) {
+            return Err(Error::Parameter(format!(
+                "c_min (min-cos) must be a finite number in [-1, 1], got {}",
+                self.min_cos
+            )));
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    f: f64,
+    tie: f64,
+    seq: u32,
+    cell: u32,
+    g: f64,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Entry {
+    // Reversed, so that std's max-heap pops the smallest (f, tie, seq).
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then_with(|| other.tie.total_cmp(&self.tie))
+            .then_with(|| other.seq.cmp(&self.seq))
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Phase {
+    Start,
+    Pop,
+    Neighbors(u32, Neighbors),
+    Found,
+    Done,
+}
+
+/// A step-wise best-first search (Dijkstra, A\*, CP-A\*, improved A\*).
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Neighborhood, Point};
+/// use cosine_astar::search::{BestFirst, BestFirstConfig, StepSearch};
+/// let grid = Grid::new(5, 5).unwrap();
+/// let cfg = BestFirstConfig::astar(Neighborhood::Four);
+/// let mut search = BestFirst::new(&grid, Point::new(0, 0), Point::new(4, 4), cfg).unwrap();
+/// let first = search.next().unwrap();
+/// assert_eq!(first.kind(), "open"); // the start enters OPEN
+/// let outcome = search.run_to_end();
+/// assert_eq!(outcome.length, Some(8.0));
+/// ```
+#[derive(Debug, Clone)]
+pub struct BestFirst {
+    grid: Grid,
+    cfg: BestFirstConfig,
+    start: Point,
+    goal: Point,
+    state: Vec<u8>,
+    g: Vec<f64>,
+    h: Vec<f64>,
+    parent: Vec<u32>,
+    open: BinaryHeap<Entry>,
+    deferred: BinaryHeap<Entry>,
+    seq: u32,
+    phase: Phase,
+    counters: Counters,
+    path: Vec<u32>,
+}
+
+impl BestFirst {
+    /// A search from `start` to `goal`; both must be free cells of `grid`.
+    pub fn new(grid: &Grid, start: Point, goal: Point, cfg: BestFirstConfig) -> Result<Self> {
+        let mut search = BestFirst {
+            grid: grid.clone(),
+            cfg,
+            start,
+            goal,
+            state: Vec::new(),
+            g: Vec::new(),
+            h: Vec::new(),
+            parent: Vec::new(),
+            open: BinaryHeap::new(),
+            deferred: BinaryHeap::new(),
+            seq: 0,
+            phase: Phase::Start,
+            counters: Counters::default(),
+            path: Vec::new(),
+        };
+        search.restart(grid, start, goal)?;
+        Ok(search)
+    }
+
+    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
+    pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+        self.cfg.validate()?;
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        if &self.grid != grid {
+            self.grid.clone_from(grid);
+        }
+        self.start = start;
+        self.goal = goal;
+        let n = grid.len();
+        self.state.clear();
+        self.state.extend(grid.cells().iter().map(|&b| {
+            if b {
+                CellState::Blocked as u8
+            } else {
+                CellState::Free as u8
+            }
+        }));
+        reset(&mut self.g, n, f64::INFINITY);
+        reset(&mut self.h, n, f64::NAN);
+        reset(&mut self.parent, n, NO_PARENT);
+        self.open.clear();
+        self.deferred.clear();
+        self.seq = 0;
+        self.phase = Phase::Start;
+        self.counters = Counters::default();
+        self.path.clear();
+        Ok(())
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &BestFirstConfig {
+        &self.cfg
+    }
+
+    fn heuristic(&self, p: Point) -> f64 {
+        let mut h = self.cfg.heuristic.estimate(p, self.goal);
+        if self.cfg.cross {
+            h += cross_term(p, self.start, self.goal);
+        }
+        if self.cfg.omega != 0.0 {
+            h -= self.cfg.omega * cos_theta(p, self.start, self.goal);
+        }
+        h
+    }
+
+    fn entry(&mut self, cell: u32) -> Entry {
+        let g = self.g[cell as usize];
+        let tie = match self.cfg.tie {
+            TieBreak::HighG => -g,
+            TieBreak::LowG => g,
+            TieBreak::Fifo | TieBreak::Lifo => 0.0,
+        };
+        self.seq += 1;
+        let seq = if self.cfg.tie == TieBreak::Lifo {
+            u32::MAX - self.seq
+        } else {
+            self.seq
+        };
+        Entry {
+            f: g + self.h[cell as usize],
+            tie,
+            seq,
+            cell,
+            g,
+        }
+    }
+
+    fn set_state(&mut self, cell: u32, s: CellState) {
+        self.state[cell as usize] = s as u8;
+    }
+
+    fn state_of(&self, cell: u32) -> CellState {
+        CellState::from_byte(self.state[cell as usize]).unwrap_or(CellState::Free)
+    }
+
+    fn pop_open(&mut self) -> Option<Entry> {
+        while let Some(e) = self.open.pop() {
+            if self.state[e.cell as usize] == CellState::Open as u8
+                && e.g == self.g[e.cell as usize]
+            {
+                return Some(e);
+            }
+        }
+        None
+    }
+
+    fn pop_deferred(&mut self) -> Option<Entry> {
+        while let Some(e) = self.deferred.pop() {
+            if self.state[e.cell as usize] == CellState::Filtered as u8
+                && e.g == self.g[e.cell as usize]
+            {
+                return Some(e);
+            }
+        }
+        None
+    }
+
+    fn push_open(&mut self, cell: u32) {
+        let e = self.entry(cell);
+        self.open.push(e);
+    }
+
+    fn enter_open(&mut self, cell: u32) {
+        self.set_state(cell, CellState::Open);
+        self.counters.open_size += 1;
+        self.counters.max_open = self.counters.max_open.max(self.counters.open_size);
+        self.push_open(cell);
+    }
+
+    /// Looks at one neighbour of `q`; returns the event it causes, if any.
+    fn relax(&mut self, q: u32, n: u32, cost: f64) -> Option<Event> {
+        let state = self.state_of(n);
+        let ng = self.g[q as usize] + cost;
+        match state {
+            CellState::Closed | CellState::Blocked | CellState::Path => None,
+            CellState::Free => {
+                self.g[n as usize] = ng;
+                self.parent[n as usize] = q;
+                let p = self.grid.point(n);
+                self.h[n as usize] = self.heuristic(p);
+                if self.cfg.filter != FilterMode::Off && p != self.goal {
+                    let cos = cos_theta(p, self.start, self.goal);
+                    if cos < self.cfg.min_cos {
+                        self.set_state(n, CellState::Filtered);
+                        self.counters.filtered += 1;
+                        if self.cfg.filter == FilterMode::Deferred {
+                            let e = self.entry(n);
+                            self.deferred.push(e);
+                        }
+                        return Some(Event::Filter { cell: n, cos });
+                    }
+                }
+                self.enter_open(n);
+                self.counters.opened += 1;
+                let h = self.h[n as usize];
+                Some(Event::Open {
+                    cell: n,
+                    parent: Some(q),
+                    g: ng,
+                    h,
+                    f: ng + h,
+                })
+            }
+            CellState::Open | CellState::Filtered => {
+                // A strictly filtered cell is gone for good; it is never improved.
+                if ng >= self.g[n as usize]
+                    || (state == CellState::Filtered && self.cfg.filter == FilterMode::Strict)
+                {
+                    return None;
+                }
+                self.g[n as usize] = ng;
+                self.parent[n as usize] = q;
+                let e = self.entry(n);
+                if state == CellState::Open {
+                    self.open.push(e);
+                } else {
+                    self.deferred.push(e);
+                }
+                self.counters.updated += 1;
+                let h = self.h[n as usize];
+                Some(Event::Update {
+                    cell: n,
+                    parent: q,
+                    g: ng,
+                    h,
+                    f: ng + h,
+                })
+            }
+        }
+    }
+
+    fn step(&mut self) -> Option<Event> {
+        loop {
+            match std::mem::replace(&mut self.phase, Phase::Done) {
+                Phase::Done => return None,
+                Phase::Start => {
+                    let s = self.grid.id(self.start);
+                    self.g[s as usize] = 0.0;
+                    self.h[s as usize] = self.heuristic(self.start);
+                    self.enter_open(s);
+                    self.phase = Phase::Pop;
+                    let h = self.h[s as usize];
+                    return Some(Event::Open {
+                        cell: s,
+                        parent: None,
+                        g: 0.0,
+                        h,
+                        f: h,
+                    });
+                }
+                Phase::Pop => {
+                    let Some(e) = self.pop_open() else {
+                        if let Some(d) = self.pop_deferred() {
+                            self.enter_open(d.cell);
+                            self.counters.released += 1;
+                            self.phase = Phase::Pop;
+                            return Some(Event::Release {
+                                cell: d.cell,
+                                g: d.g,
+                                f: d.f,
+                            });
+                        }
+                        return Some(Event::Exhausted);
+                    };
+                    let q = e.cell;
+                    self.set_state(q, CellState::Closed);
+                    self.counters.open_size -= 1;
+                    self.counters.expanded += 1;
+                    self.phase = if self.grid.point(q) == self.goal {
+                        Phase::Found
+                    } else {
+                        Phase::Neighbors(q, self.grid.neighbors(q, self.cfg.neighborhood))
+                    };
+                    return Some(Event::Expand {
+                        cell: q,
+                        g: e.g,
+                        h: self.h[q as usize],
+                        f: e.f,
+                    });
+                }
+                Phase::Neighbors(q, mut around) => {
+                    while let Some((n, cost)) = around.next() {
+                        if let Some(ev) = self.relax(q, n, cost) {
+                            self.phase = Phase::Neighbors(q, around);
+                            return Some(ev);
+                        }
+                    }
+                    self.phase = Phase::Pop;
+                }
+                Phase::Found => {
+                    let goal = self.grid.id(self.goal);
+                    let mut path = std::mem::take(&mut self.path);
+                    trace_path(&self.parent, goal, &mut path);
+                    for &c in &path {
+                        self.set_state(c, CellState::Path);
+                    }
+                    self.path = path;
+                    return Some(Event::Found {
+                        length: self.g[goal as usize],
+                        cells: self.path.len() as u32,
+                    });
+                }
+            }
+        }
+    }
+}
+
+fn reset<T: Copy>(v: &mut Vec<T>, n: usize, value: T) {
+    v.clear();
+    v.resize(n, value);
+}
+
+impl Iterator for BestFirst {
+    type Item = Event;
+    fn next(&mut self) -> Option<Event> {
+        let ev = self.step();
+        if ev.is_some() {
+            self.counters.events += 1;
+        }
+        ev
+    }
+}
+
+impl StepSearch for BestFirst {
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn start(&self) -> Point {
+        self.start
+    }
+    fn goal(&self) -> Point {
+        self.goal
+    }
+    fn states(&self) -> &[u8] {
+        &self.state
+    }
+    fn inspect(&self, id: u32) -> CellInfo {
+        let i = id as usize;
+        let p = self.grid.point(id);
+        let cos = cos_theta(p, self.start, self.goal);
+        let reached = self.g[i].is_finite();
+        let parent = self.parent[i];
+        CellInfo {
+            point: p,
+            state: self.state_of(id),
+            g: reached.then_some(self.g[i]),
+            h: self.cfg.heuristic.estimate(p, self.goal)
+                + if self.cfg.cross {
+                    cross_term(p, self.start, self.goal)
+                } else {
+                    0.0
+                },
+            cos,
+            cos_term: self.cfg.omega * cos,
+            f: reached.then(|| self.g[i] + self.heuristic(p)),
+            parent: (parent != NO_PARENT).then(|| self.grid.point(parent)),
+        }
+    }
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+    fn is_finished(&self) -> bool {
+        matches!(self.phase, Phase::Done)
+    }
+    fn path(&self) -> &[u32] {
+        &self.path
+    }
+    fn length(&self) -> Option<f64> {
+        if self.path.is_empty() {
+            None
+        } else {
+            Some(self.g[self.grid.id(self.goal) as usize])
+        }
+    }
+}

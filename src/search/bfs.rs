@@ -1,0 +1,234 @@
+//! Breadth-first search: the paper's ground truth on 4-connected grids.
+//!
+//! BFS expands cells in the order they were reached, so on a grid where every step
+//! costs 1 it returns a shortest path. On 8-connected grids it minimises the number of
+//! moves, not their cost; use Dijkstra there.
+
+use super::{trace_path, CellInfo, CellState, Counters, Event, StepSearch, NO_PARENT};
+use crate::error::Result;
+use crate::grid::{Grid, Neighborhood, Neighbors, Point};
+use crate::heuristic::{cos_theta, Heuristic};
+
+#[derive(Debug, Clone)]
+enum Phase {
+    Start,
+    Pop,
+    Neighbors(u32, Neighbors),
+    Found,
+    Done,
+}
+
+/// A step-wise breadth-first search.
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Neighborhood, Point};
+/// use cosine_astar::search::{Bfs, StepSearch};
+/// let grid = Grid::new(4, 3).unwrap();
+/// let mut bfs = Bfs::new(&grid, Point::new(0, 0), Point::new(3, 2), Neighborhood::Four).unwrap();
+/// assert_eq!(bfs.run_to_end().length, Some(5.0));
+/// ```
+#[derive(Debug, Clone)]
+pub struct Bfs {
+    grid: Grid,
+    neighborhood: Neighborhood,
+    start: Point,
+    goal: Point,
+    state: Vec<u8>,
+    g: Vec<f64>,
+    parent: Vec<u32>,
+    queue: Vec<u32>,
+    head: usize,
+    phase: Phase,
+    counters: Counters,
+    path: Vec<u32>,
+}
+
+impl Bfs {
+    /// A search from `start` to `goal`; both must be free cells of `grid`.
+    pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
+        let mut bfs = Bfs {
+            grid: grid.clone(),
+            neighborhood,
+            start,
+            goal,
+            state: Vec::new(),
+            g: Vec::new(),
+            parent: Vec::new(),
+            queue: Vec::new(),
+            head: 0,
+            phase: Phase::Start,
+            counters: Counters::default(),
+            path: Vec::new(),
+        };
+        bfs.restart(grid, start, goal)?;
+        Ok(bfs)
+    }
+
+    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
+    pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        if &self.grid != grid {
+            self.grid.clone_from(grid);
+        }
+        self.start = start;
+        self.goal = goal;
+        self.state.clear();
+        self.state.extend(grid.cells().iter().map(|&b| {
+            if b {
+                CellState::Blocked as u8
+            } else {
+                CellState::Free as u8
+            }
+        }));
+        self.g.clear();
+        self.g.resize(grid.len(), f64::INFINITY);
+        self.parent.clear();
+        self.parent.resize(grid.len(), NO_PARENT);
+        self.queue.clear();
+        self.head = 0;
+        self.phase = Phase::Start;
+        self.counters = Counters::default();
+        self.path.clear();
+        Ok(())
+    }
+
+    fn enqueue(&mut self, cell: u32, parent: u32, g: f64) {
+        self.state[cell as usize] = CellState::Open as u8;
+        self.g[cell as usize] = g;
+        self.parent[cell as usize] = parent;
+        self.queue.push(cell);
+        self.counters.open_size += 1;
+        self.counters.max_open = self.counters.max_open.max(self.counters.open_size);
+    }
+
+    fn step(&mut self) -> Option<Event> {
+        loop {
+            match std::mem::replace(&mut self.phase, Phase::Done) {
+                Phase::Done => return None,
+                Phase::Start => {
+                    let s = self.grid.id(self.start);
+                    self.enqueue(s, NO_PARENT, 0.0);
+                    self.phase = Phase::Pop;
+                    return Some(Event::Open {
+                        cell: s,
+                        parent: None,
+                        g: 0.0,
+                        h: 0.0,
+                        f: 0.0,
+                    });
+                }
+                Phase::Pop => {
+                    let Some(&q) = self.queue.get(self.head) else {
+                        return Some(Event::Exhausted);
+                    };
+                    self.head += 1;
+                    self.state[q as usize] = CellState::Closed as u8;
+                    self.counters.open_size -= 1;
+                    self.counters.expanded += 1;
+                    self.phase = if self.grid.point(q) == self.goal {
+                        Phase::Found
+                    } else {
+                        Phase::Neighbors(q, self.grid.neighbors(q, self.neighborhood))
+                    };
+                    let g = self.g[q as usize];
+                    return Some(Event::Expand {
+                        cell: q,
+                        g,
+                        h: 0.0,
+                        f: g,
+                    });
+                }
+                Phase::Neighbors(q, mut around) => {
+                    for (n, cost) in around.by_ref() {
+                        if self.state[n as usize] == CellState::Free as u8 {
+                            let g = self.g[q as usize] + cost;
+                            self.enqueue(n, q, g);
+                            self.counters.opened += 1;
+                            self.phase = Phase::Neighbors(q, around);
+                            return Some(Event::Open {
+                                cell: n,
+                                parent: Some(q),
+                                g,
+                                h: 0.0,
+                                f: g,
+                            });
+                        }
+                    }
+                    self.phase = Phase::Pop;
+                }
+                Phase::Found => {
+                    let goal = self.grid.id(self.goal);
+                    let mut path = std::mem::take(&mut self.path);
+                    trace_path(&self.parent, goal, &mut path);
+                    for &c in &path {
+                        self.state[c as usize] = CellState::Path as u8;
+                    }
+                    self.path = path;
+                    return Some(Event::Found {
+                        length: self.g[goal as usize],
+                        cells: self.path.len() as u32,
+                    });
+                }
+            }
+        }
+    }
+}
+
+impl Iterator for Bfs {
+    type Item = Event;
+    fn next(&mut self) -> Option<Event> {
+        let ev = self.step();
+        if ev.is_some() {
+            self.counters.events += 1;
+        }
+        ev
+    }
+}
+
+impl StepSearch for Bfs {
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn start(&self) -> Point {
+        self.start
+    }
+    fn goal(&self) -> Point {
+        self.goal
+    }
+    fn states(&self) -> &[u8] {
+        &self.state
+    }
+    fn inspect(&self, id: u32) -> CellInfo {
+        let i = id as usize;
+        let p = self.grid.point(id);
+        let reached = self.g[i].is_finite();
+        let parent = self.parent[i];
+        CellInfo {
+            point: p,
+            state: CellState::from_byte(self.state[i]).unwrap_or(CellState::Free),
+            g: reached.then_some(self.g[i]),
+            h: Heuristic::Zero.estimate(p, self.goal),
+            cos: cos_theta(p, self.start, self.goal),
+            cos_term: 0.0,
+            f: reached.then_some(self.g[i]),
+            parent: (parent != NO_PARENT).then(|| self.grid.point(parent)),
+        }
+    }
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+    fn is_finished(&self) -> bool {
+        matches!(self.phase, Phase::Done)
+    }
+    fn path(&self) -> &[u32] {
+        &self.path
+    }
+    fn length(&self) -> Option<f64> {
+        if self.path.is_empty() {
+            None
+        } else {
+            Some(self.g[self.grid.id(self.goal) as usize])
+        }
+    }
+}
