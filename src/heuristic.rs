@@ -19,6 +19,14 @@ pub enum Heuristic {
 }
 
 impl Heuristic {
+    /// Every heuristic.
+    pub const ALL: &'static [Heuristic] = &[
+        Heuristic::Manhattan,
+        Heuristic::Octile,
+        Heuristic::Euclidean,
+        Heuristic::Zero,
+    ];
+
     /// The tightest admissible choice for a neighbourhood: Manhattan for 4, octile for 8.
     pub fn default_for(neighborhood: Neighborhood) -> Heuristic {
         match neighborhood {
@@ -55,6 +63,13 @@ impl Heuristic {
             Heuristic::Euclidean => "euclidean",
             Heuristic::Zero => "zero",
         }
+    }
+}
+
+impl std::str::FromStr for Heuristic {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<Self> {
+        crate::planner::parse_name(s, "heuristic", Heuristic::ALL, |h| h.name())
     }
 }
 

@@ -26,6 +26,15 @@ pub enum Algorithm {
 }
 
 impl Algorithm {
+    /// Every planner, in the order the CLI lists them.
+    pub const ALL: &'static [Algorithm] = &[
+        Algorithm::Bfs,
+        Algorithm::Dijkstra,
+        Algorithm::Astar,
+        Algorithm::CpAstar,
+        Algorithm::Improved,
+    ];
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -36,6 +45,29 @@ impl Algorithm {
             Algorithm::Improved => "improved",
         }
     }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        parse_name(s, "algorithm", Algorithm::ALL, |a| a.name())
+    }
+}
+
+/// Finds the item of `all` called `s`, or an error listing the names.
+pub(crate) fn parse_name<T: Copy>(
+    s: &str,
+    what: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T> {
+    all.iter().copied().find(|&t| name(t) == s).ok_or_else(|| {
+        let names: Vec<&str> = all.iter().map(|&t| name(t)).collect();
+        Error::Parameter(format!(
+            "unknown {what} `{s}`: expected one of {}",
+            names.join(", ")
+        ))
+    })
 }
 
 /// The default ω. With ω = 1 the cosine term moves H by at most one step. On a
@@ -162,11 +194,7 @@ impl PlannerOptions {
             s += &format!(", H {}", self.heuristic().name());
         }
         if self.algorithm == Algorithm::Improved {
-            let filter = match self.filter {
-                FilterMode::Off => "off",
-                FilterMode::Strict => "strict",
-                FilterMode::Deferred => "deferred",
-            };
+            let filter = self.filter.name();
             if self.cosine {
                 s += &format!(", ω {}", self.omega);
             } else {

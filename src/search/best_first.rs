@@ -30,6 +30,35 @@ pub enum FilterMode {
     Deferred,
 }
 
+impl FilterMode {
+    /// Every filter mode.
+    pub const ALL: &'static [FilterMode] =
+        &[FilterMode::Off, FilterMode::Strict, FilterMode::Deferred];
+
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            FilterMode::Off => "off",
+            FilterMode::Strict => "strict",
+            FilterMode::Deferred => "deferred",
+        }
+    }
+}
+
+impl std::str::FromStr for FilterMode {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        crate::planner::parse_name(s, "filter mode", FilterMode::ALL, |f| f.name())
+    }
+}
+
+impl std::str::FromStr for TieBreak {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        crate::planner::parse_name(s, "tie-break", TieBreak::ALL, |t| t.name())
+    }
+}
+
 /// How OPEN orders cells of equal F. This changes which cells are expanded and, for
 /// inconsistent heuristics such as H₁, which path is returned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -47,6 +76,14 @@ pub enum TieBreak {
 }
 
 impl TieBreak {
+    /// Every tie-break.
+    pub const ALL: &'static [TieBreak] = &[
+        TieBreak::Fifo,
+        TieBreak::Lifo,
+        TieBreak::HighG,
+        TieBreak::LowG,
+    ];
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {

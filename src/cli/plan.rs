@@ -1,0 +1,170 @@
+//! `cosine-astar plan`: one search on one map.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::{Args, ValueEnum};
+use cosine_astar::grid::{Grid, Point};
+use cosine_astar::movingai::write_map;
+use cosine_astar::planner::plan;
+use cosine_astar::search::{CellState, Outcome, StepSearch};
+use cosine_astar::Result;
+use serde_json::json;
+
+use super::{load_map, parse_point, parse_size, write_file, PlannerArgs};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Text,
+    Json,
+}
+
+/// Arguments of `plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// A Moving AI .map file to plan on.
+    #[arg(long, value_name = "FILE.map", required_unless_present = "random", conflicts_with_all = ["random", "rate", "seed"])]
+    map: Option<PathBuf>,
+    /// A seeded random map of this size instead, e.g. 80x80.
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    random: Option<(u32, u32)>,
+    /// Obstacle rate of the random map, in [0, 1): exactly round(rate × cells) blocked.
+    #[arg(long, value_name = "R", default_value_t = 0.2, requires = "random")]
+    rate: f64,
+    /// Seed of the random map (same seed, same map, natively and in the browser).
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "random")]
+    seed: u64,
+    /// Start cell [default: 0,0].
+    #[arg(long, value_name = "X,Y", value_parser = parse_point)]
+    start: Option<Point>,
+    /// Goal cell [default: W−1,H−1].
+    #[arg(long, value_name = "X,Y", value_parser = parse_point)]
+    goal: Option<Point>,
+    #[command(flatten)]
+    planner: PlannerArgs,
+    /// Also write the map searched to this Moving AI .map file.
+    #[arg(long, value_name = "FILE.map")]
+    save: Option<PathBuf>,
+    /// Output: text (with a picture of small maps) or json.
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+}
+
+/// Runs `plan`.
+pub fn run(args: PlanArgs) -> Result<()> {
+    let options = args.planner.options()?;
+    let (grid, start, goal) = match (&args.map, args.random) {
+        (Some(path), _) => {
+            let grid = load_map(path)?;
+            let (start, goal) = endpoints(&args, &grid);
+            (grid, start, goal)
+        }
+        (None, Some((w, h))) => {
+            let start = args.start.unwrap_or(Point::new(0, 0));
+            let goal = args
+                .goal
+                .unwrap_or(Point::new(w.saturating_sub(1), h.saturating_sub(1)));
+            // Check sizes and endpoints first so the message names the start or goal.
+            let empty = Grid::new(w, h)?;
+            empty.check_endpoint(start, "start")?;
+            empty.check_endpoint(goal, "goal")?;
+            let grid = Grid::random(w, h, args.rate, args.seed, &[start, goal])?;
+            (grid, start, goal)
+        }
+        (None, None) => unreachable!("clap requires --map or --random"),
+    };
+    if let Some(path) = &args.save {
+        write_file(path, &write_map(&grid))?;
+    }
+    let clock = Instant::now();
+    let mut search = plan(&grid, start, goal, &options)?;
+    let outcome = search.run_to_end();
+    let micros = clock.elapsed().as_secs_f64() * 1e6;
+    match args.format {
+        Format::Json => println!("{}", plan_json(&outcome, micros, &options.describe())),
+        Format::Text => print_text(&*search, &outcome, micros, &options.describe()),
+    }
+    Ok(())
+}
+
+fn endpoints(args: &PlanArgs, grid: &Grid) -> (Point, Point) {
+    (
+        args.start.unwrap_or(Point::new(0, 0)),
+        args.goal
+            .unwrap_or(Point::new(grid.width() - 1, grid.height() - 1)),
+    )
+}
+
+/// The project's machine interface for one plan: keep these names.
+fn plan_json(outcome: &Outcome, micros: f64, planner: &str) -> serde_json::Value {
+    json!({
+        "found": outcome.found,
+        "length": outcome.length,
+        "expanded": outcome.counters.expanded,
+        "filtered": outcome.counters.filtered,
+        "micros": micros,
+        "path": outcome.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+        "planner": planner,
+    })
+}
+
+fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: &str) {
+    let c = outcome.counters;
+    println!("planner:  {planner}");
+    println!(
+        "map:      {}×{}, start {}, goal {}",
+        search.grid().width(),
+        search.grid().height(),
+        search.start(),
+        search.goal()
+    );
+    match outcome.length {
+        Some(len) => println!(
+            "found:    yes, length {len:.4} over {} cells",
+            outcome.path.len()
+        ),
+        None if c.filtered > 0 => println!(
+            "found:    NO PATH reported ({} cells were filtered; a path may still exist: try --filter deferred)",
+            c.filtered
+        ),
+        None => println!("found:    no path exists"),
+    }
+    println!(
+        "searched: {} expanded, {} opened, {} updated, {} filtered, max OPEN {}",
+        c.expanded, c.opened, c.updated, c.filtered, c.max_open
+    );
+    println!("time:     {micros:.1} µs");
+    if search.grid().width() <= 120 {
+        println!();
+        print!("{}", picture(search));
+        println!("legend: S start, G goal, * path, o open, : closed, x filtered, # blocked");
+    }
+}
+
+/// A character picture of the search state.
+fn picture(search: &dyn StepSearch) -> String {
+    let grid = search.grid();
+    let (s, g) = (grid.id(search.start()), grid.id(search.goal()));
+    let mut out = String::new();
+    for (id, &b) in search.states().iter().enumerate() {
+        let id = id as u32;
+        out.push(if id == s {
+            'S'
+        } else if id == g {
+            'G'
+        } else {
+            match CellState::from_byte(b) {
+                Some(CellState::Blocked) => '#',
+                Some(CellState::Open) => 'o',
+                Some(CellState::Closed) => ':',
+                Some(CellState::Filtered) => 'x',
+                Some(CellState::Path) => '*',
+                _ => '.',
+            }
+        });
+        if (id + 1) % grid.width() == 0 {
+            out.push('\n');
+        }
+    }
+    out
+}
