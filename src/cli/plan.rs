@@ -162,7 +162,7 @@ fn picture(search: &dyn StepSearch) -> String {
                 _ => '.',
             }
         });
-        if (id + 1) % grid.width() == 0 {
+        if (id + 1).is_multiple_of(grid.width()) {
             out.push('\n');
         }
     }
