@@ -518,7 +518,7 @@ impl StepSearch for BestFirst {
     fn states(&self) -> &[u8] {
         &self.state
     }
-    fn inspect(&self, id: u32) -> CellInfo {
+    fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
         let p = self.grid.point(id);
         let cos = cos_theta(p, self.start, self.goal);

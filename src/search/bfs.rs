@@ -199,7 +199,7 @@ impl StepSearch for Bfs {
     fn states(&self) -> &[u8] {
         &self.state
     }
-    fn inspect(&self, id: u32) -> CellInfo {
+    fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
         let p = self.grid.point(id);
         let reached = self.g[i].is_finite();

@@ -213,7 +213,7 @@ pub trait StepSearch: Iterator<Item = Event> {
     /// One [`CellState`] byte per cell, row by row.
     fn states(&self) -> &[u8];
     /// Everything known about cell `id` now.
-    fn inspect(&self, id: u32) -> CellInfo;
+    fn cell_info(&self, id: u32) -> CellInfo;
     /// The counters now.
     fn counters(&self) -> Counters;
     /// Whether the search has ended (found or exhausted).
