@@ -23,5 +23,6 @@ pub mod heuristic;
 pub mod movingai;
 pub mod planner;
 pub mod search;
+pub mod wasm;
 
 pub use error::{Error, Result};

@@ -1,0 +1,54 @@
+//! Cell states to RGBA pixels, one pixel per cell, for a canvas `ImageData`.
+//!
+//! The colours are the Okabe–Ito palette, which stays distinguishable with the common
+//! forms of colour blindness.
+
+use crate::search::CellState;
+
+/// RGBA of each [`CellState`] byte (index = the byte).
+pub const PALETTE: [[u8; 4]; 6] = [
+    [0xff, 0xff, 0xff, 0xff], // free: white
+    [0x33, 0x33, 0x33, 0xff], // blocked: dark grey
+    [0x56, 0xb4, 0xe9, 0xff], // open: sky blue
+    [0xf0, 0xe4, 0x42, 0xff], // closed: yellow
+    [0xcc, 0x79, 0xa7, 0xff], // filtered: reddish purple
+    [0xd5, 0x5e, 0x00, 0xff], // path: vermillion
+];
+
+/// The start cell: blue.
+pub const START: [u8; 4] = [0x00, 0x72, 0xb2, 0xff];
+/// The goal cell: bluish green.
+pub const GOAL: [u8; 4] = [0x00, 0x9e, 0x73, 0xff];
+
+/// The colour of one state byte (bytes that are no state paint as free).
+pub fn color(state: u8) -> [u8; 4] {
+    PALETTE
+        .get(state as usize)
+        .copied()
+        .unwrap_or(PALETTE[CellState::Free as usize])
+}
+
+/// Fills `out` with 4 bytes per cell of `states`, start and goal painted on top.
+///
+/// ```
+/// use cosine_astar::wasm::paint::{paint, PALETTE, START, GOAL};
+/// let mut rgba = Vec::new();
+/// paint(&[0, 1, 3, 0], 0, 3, &mut rgba);
+/// assert_eq!(rgba.len(), 16);
+/// assert_eq!(&rgba[0..4], &START);
+/// assert_eq!(&rgba[4..8], &PALETTE[1]);
+/// assert_eq!(&rgba[12..16], &GOAL);
+/// ```
+pub fn paint(states: &[u8], start: u32, goal: u32, out: &mut Vec<u8>) {
+    out.clear();
+    out.reserve(states.len() * 4);
+    for &s in states {
+        out.extend_from_slice(&color(s));
+    }
+    for (cell, rgba) in [(start, START), (goal, GOAL)] {
+        let i = cell as usize * 4;
+        if let Some(px) = out.get_mut(i..i + 4) {
+            px.copy_from_slice(&rgba);
+        }
+    }
+}

@@ -1,0 +1,295 @@
+//! A step-wise search as the JavaScript side drives it: step by `n` events, remember
+//! what changed, step back by replaying, run to the end.
+//!
+//! This layer is plain Rust (no JavaScript types), so `cargo test` covers it natively;
+//! the bindings in [`crate::wasm`] only convert its values.
+
+use crate::error::Result;
+use crate::grid::{Grid, Point};
+use crate::planner::{plan, PlannerOptions};
+use crate::search::{CellInfo, Event, Outcome, StepSearch};
+
+/// What the last [`Session::step`] changed. Its buffers are reused from call to call,
+/// so stepping allocates nothing once they have grown.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StepRecord {
+    /// Events done by the last call.
+    pub events: u32,
+    /// The cell expanded most recently in the whole search (not only this call), so the
+    /// page can mark the node whose neighbours are being looked at.
+    pub current: Option<u32>,
+    /// Cells that entered OPEN (an `open` event).
+    pub opened: Vec<u32>,
+    /// Cells that entered CLOSED (an `expand` event).
+    pub closed: Vec<u32>,
+    /// Cells rejected by the cosine filter.
+    pub filtered: Vec<u32>,
+    /// Cells that got a cheaper g.
+    pub updated: Vec<u32>,
+    /// Cells the deferred queue handed back to OPEN.
+    pub released: Vec<u32>,
+    /// The last event of the search so far.
+    pub last: Option<Event>,
+    /// Whether the search has ended.
+    pub finished: bool,
+    /// `None` while running, then whether a path was found.
+    pub found: Option<bool>,
+}
+
+impl StepRecord {
+    fn clear_changes(&mut self) {
+        self.events = 0;
+        self.opened.clear();
+        self.closed.clear();
+        self.filtered.clear();
+        self.updated.clear();
+        self.released.clear();
+    }
+
+    fn note(&mut self, event: &Event) {
+        self.events += 1;
+        match *event {
+            Event::Open { cell, .. } => self.opened.push(cell),
+            Event::Expand { cell, .. } => {
+                self.closed.push(cell);
+                self.current = Some(cell);
+            }
+            Event::Update { cell, .. } => self.updated.push(cell),
+            Event::Filter { cell, .. } => self.filtered.push(cell),
+            Event::Release { cell, .. } => self.released.push(cell),
+            Event::Found { .. } | Event::Exhausted => {}
+        }
+        self.last = Some(*event);
+    }
+}
+
+/// One planner run over one grid, which can be stepped, rewound and replayed.
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Point};
+/// use cosine_astar::planner::PlannerOptions;
+/// use cosine_astar::wasm::session::{Session, StepRecord};
+/// let grid = Grid::new(5, 5).unwrap();
+/// let mut s = Session::new(&grid, Point::new(0, 0), Point::new(4, 4), PlannerOptions::default()).unwrap();
+/// let mut rec = StepRecord::default();
+/// s.step(1, &mut rec);
+/// assert_eq!(rec.opened, vec![0]); // the start entered OPEN
+/// let outcome = s.run(&mut rec);
+/// assert_eq!(outcome.length, Some(8.0));
+/// s.seek(1, &mut rec).unwrap();
+/// assert_eq!(s.event_index(), 1);
+/// ```
+pub struct Session {
+    grid: Grid,
+    start: Point,
+    goal: Point,
+    options: PlannerOptions,
+    search: Box<dyn StepSearch>,
+}
+
+impl Session {
+    /// Plans a search; every bad input (endpoints, options) is an error here.
+    pub fn new(grid: &Grid, start: Point, goal: Point, options: PlannerOptions) -> Result<Self> {
+        let search = plan(grid, start, goal, &options)?;
+        Ok(Session {
+            grid: grid.clone(),
+            start,
+            goal,
+            options,
+            search,
+        })
+    }
+
+    /// The search as it stands.
+    pub fn search(&self) -> &dyn StepSearch {
+        &*self.search
+    }
+
+    /// The grid searched.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The start cell.
+    pub fn start(&self) -> Point {
+        self.start
+    }
+
+    /// The goal cell.
+    pub fn goal(&self) -> Point {
+        self.goal
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &PlannerOptions {
+        &self.options
+    }
+
+    /// Events done since the start of the search.
+    pub fn event_index(&self) -> u64 {
+        self.search.counters().events
+    }
+
+    /// Does up to `n` events (fewer when the search ends) and records what changed.
+    pub fn step(&mut self, n: u32, rec: &mut StepRecord) {
+        rec.clear_changes();
+        for _ in 0..n {
+            match self.search.next() {
+                Some(event) => rec.note(&event),
+                None => break,
+            }
+        }
+        self.finish_record(rec);
+    }
+
+    /// Runs to the end and returns the result. `rec` keeps only the last event and the
+    /// current node; its change lists are left empty (the whole state is in `states`).
+    pub fn run(&mut self, rec: &mut StepRecord) -> Outcome {
+        rec.clear_changes();
+        let mut last = None;
+        let mut current = rec.current;
+        for event in self.search.by_ref() {
+            if let Event::Expand { cell, .. } = event {
+                current = Some(cell);
+            }
+            last = Some(event);
+        }
+        if last.is_some() {
+            rec.last = last;
+        }
+        rec.current = current;
+        self.finish_record(rec);
+        self.search.outcome()
+    }
+
+    /// Back to before the first event, same grid and options.
+    pub fn reset(&mut self, rec: &mut StepRecord) -> Result<()> {
+        self.search = plan(&self.grid, self.start, self.goal, &self.options)?;
+        rec.clear_changes();
+        rec.current = None;
+        rec.last = None;
+        self.finish_record(rec);
+        Ok(())
+    }
+
+    /// The state after exactly `k` events (or the end, if the search has fewer); returns
+    /// the event index reached. Going back replays from the start: searches are
+    /// deterministic, so the replay passes through the very same states.
+    pub fn seek(&mut self, k: u64, rec: &mut StepRecord) -> Result<u64> {
+        if k < self.event_index() {
+            self.reset(rec)?;
+        }
+        let mut current = rec.current;
+        let mut last = None;
+        while self.event_index() < k {
+            match self.search.next() {
+                Some(event) => {
+                    if let Event::Expand { cell, .. } = event {
+                        current = Some(cell);
+                    }
+                    last = Some(event);
+                }
+                None => break,
+            }
+        }
+        rec.clear_changes();
+        if last.is_some() {
+            rec.last = last;
+        }
+        rec.current = current;
+        self.finish_record(rec);
+        Ok(self.event_index())
+    }
+
+    /// Everything known about the cell at `(x, y)`, or an error if it lies outside.
+    pub fn inspect(&self, x: u32, y: u32) -> Result<CellInfo> {
+        let id = self.grid.checked_id(Point::new(x, y))?;
+        Ok(StepSearch::inspect(&*self.search, id))
+    }
+
+    fn finish_record(&self, rec: &mut StepRecord) {
+        rec.finished = self.search.is_finished();
+        rec.found = rec.finished.then(|| self.search.length().is_some());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::Algorithm;
+    use crate::search::FilterMode;
+
+    fn session(alg: Algorithm) -> Session {
+        let (s, g) = (Point::new(0, 0), Point::new(19, 19));
+        let grid = Grid::random(20, 20, 0.25, 3, &[s, g]).unwrap();
+        let opts = PlannerOptions {
+            filter: FilterMode::Deferred,
+            ..PlannerOptions::new(alg)
+        };
+        Session::new(&grid, s, g, opts).unwrap()
+    }
+
+    #[test]
+    fn stepping_one_at_a_time_matches_run() {
+        for alg in [
+            Algorithm::Bfs,
+            Algorithm::Dijkstra,
+            Algorithm::Astar,
+            Algorithm::CpAstar,
+            Algorithm::Improved,
+        ] {
+            let mut a = session(alg);
+            let mut rec = StepRecord::default();
+            let mut steps = 0u64;
+            let mut opened = 0;
+            while !rec.finished {
+                a.step(1, &mut rec);
+                steps += rec.events as u64;
+                opened += rec.opened.len();
+                assert!(rec.events <= 1);
+            }
+            let mut b = session(alg);
+            let whole = b.run(&mut StepRecord::default());
+            assert_eq!(a.search().outcome(), whole, "{alg:?}");
+            assert_eq!(steps, whole.counters.events);
+            // The start is opened without being counted in `opened` by the core.
+            assert_eq!(opened as u64, whole.counters.opened + 1);
+            assert_eq!(rec.found, Some(whole.found));
+            assert_eq!(a.search().states(), b.search().states());
+        }
+    }
+
+    #[test]
+    fn seek_back_and_forth_passes_through_the_same_states() {
+        let mut s = session(Algorithm::Improved);
+        let mut rec = StepRecord::default();
+        s.step(40, &mut rec);
+        let at40 = s.search().states().to_vec();
+        let current40 = rec.current;
+        let last40 = rec.last;
+        s.step(25, &mut rec);
+        assert_eq!(s.seek(40, &mut rec).unwrap(), 40);
+        assert_eq!(s.search().states(), &at40[..]);
+        assert_eq!((rec.current, rec.last), (current40, last40));
+        assert!(rec.opened.is_empty() && rec.events == 0);
+        let end = s.seek(u64::MAX, &mut rec).unwrap();
+        assert!(rec.finished && end == s.event_index());
+        s.reset(&mut rec).unwrap();
+        assert_eq!((s.event_index(), rec.last, rec.current), (0, None, None));
+        assert!(!rec.finished && rec.found.is_none());
+    }
+
+    #[test]
+    fn step_past_the_end_is_harmless() {
+        let mut s = session(Algorithm::Astar);
+        let mut rec = StepRecord::default();
+        s.step(u32::MAX, &mut rec);
+        assert!(rec.finished);
+        let total = s.event_index();
+        s.step(5, &mut rec);
+        assert_eq!((rec.events, s.event_index()), (0, total));
+        assert!(rec.last.is_some());
+        assert!(s.inspect(20, 0).is_err());
+        assert!(s.inspect(19, 19).unwrap().g.is_some());
+    }
+}
