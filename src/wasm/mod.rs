@@ -215,8 +215,39 @@ fn options_arg(options: &JsValue) -> Result<PlannerOptions, Error> {
             "options must be an object such as { algorithm: 'astar', neighborhood: 4 }".into(),
         ));
     }
-    serde_wasm_bindgen::from_value(options.clone())
-        .map_err(|e| Error::Parameter(format!("bad search options: {e}")))
+    check_option_names(options)?;
+    serde_wasm_bindgen::from_value(options.clone()).map_err(|e| {
+        let msg = e.to_string();
+        Error::Parameter(format!(
+            "bad search options: {}",
+            msg.strip_prefix("Error: ").unwrap_or(&msg)
+        ))
+    })
+}
+
+/// serde-wasm-bindgen reads only the fields it knows, so `deny_unknown_fields` never
+/// fires for JS objects: compare the keys with the fields of the options record.
+fn check_option_names(options: &JsValue) -> Result<(), Error> {
+    let known: Vec<String> = to_js(&PlannerOptions::default())
+        .ok()
+        .map(|v| Object::keys(v.unchecked_ref::<Object>()))
+        .map(|keys| keys.iter().filter_map(|k| k.as_string()).collect())
+        .unwrap_or_default();
+    for key in Object::keys(options.unchecked_ref::<Object>()).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !known.contains(&key) {
+            return Err(Error::Parameter(format!(
+                "unknown search option `{key}`; the options are {}",
+                known.join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Serializes with `None` as `null` (not `undefined`).
+fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, serde_wasm_bindgen::Error> {
+    value.serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
 }
 
 fn point_arg(x: f64, y: f64, role: &str) -> Result<Point, Error> {
@@ -413,17 +444,18 @@ impl StepChanges {
         or_null(self.record.borrow().found)
     }
 
-    /// A plain-object snapshot of every field (also what `JSON.stringify` uses).
+    /// A plain-object snapshot of every field, cell lists as plain arrays (also what
+    /// `JSON.stringify` uses).
     #[wasm_bindgen(js_name = toJSON)]
     pub fn to_json(&self) -> JsValue {
         Obj::new()
             .set("events", self.events())
             .set("current", self.current())
-            .set("opened", self.opened())
-            .set("closed", self.closed())
-            .set("filtered", self.filtered())
-            .set("updated", self.updated())
-            .set("released", self.released())
+            .set("opened", Array::from(&self.opened()))
+            .set("closed", Array::from(&self.closed()))
+            .set("filtered", Array::from(&self.filtered()))
+            .set("updated", Array::from(&self.updated()))
+            .set("released", Array::from(&self.released()))
             .set("last", self.last())
             .set("finished", self.finished())
             .set("found", self.found())
@@ -601,7 +633,8 @@ impl Search {
             |e| {
                 JsError::new(&format!(
                     "cannot make an ImageData here (browser only; use paint(imageData) elsewhere): {}",
-                    e.as_string().unwrap_or_else(|| format!("{e:?}"))
+                    e.dyn_ref::<js_sys::Error>()
+                        .map_or_else(|| format!("{e:?}"), |e| String::from(e.message()))
                 ))
             },
         )
@@ -615,8 +648,7 @@ impl Search {
     /// The options in effect, defaults filled in.
     #[wasm_bindgen(unchecked_return_type = "SearchOptions")]
     pub fn options(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(self.session.options())
-            .map_err(|e| JsError::new(&e.to_string()))
+        to_js(self.session.options()).map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Number of columns of the grid searched.
