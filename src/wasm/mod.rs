@@ -162,7 +162,10 @@ fn counters_js(c: &Counters, search: &dyn StepSearch) -> JsValue {
         .set("openSize", c.open_size as f64)
         .set("maxOpen", c.max_open as f64)
         .set("pathLength", or_null(search.length()))
-        .set("found", or_null(finished.then(|| search.length().is_some())))
+        .set(
+            "found",
+            or_null(finished.then(|| search.length().is_some())),
+        )
         .set("finished", finished)
         .done()
 }
@@ -429,7 +432,11 @@ impl StepChanges {
     /// The last event of the search so far (null before the first).
     #[wasm_bindgen(getter, unchecked_return_type = "SearchEvent | null")]
     pub fn last(&self) -> JsValue {
-        self.record.borrow().last.as_ref().map_or(JsValue::NULL, event_js)
+        self.record
+            .borrow()
+            .last
+            .as_ref()
+            .map_or(JsValue::NULL, event_js)
     }
 
     /// Whether the search has ended.

@@ -204,7 +204,7 @@ impl Session {
     /// Everything known about the cell at `(x, y)`, or an error if it lies outside.
     pub fn inspect(&self, x: u32, y: u32) -> Result<CellInfo> {
         let id = self.grid.checked_id(Point::new(x, y))?;
-        Ok(StepSearch::inspect(&*self.search, id))
+        Ok(self.search.cell_info(id))
     }
 
     fn finish_record(&self, rec: &mut StepRecord) {
