@@ -17,7 +17,9 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod aco;
 pub mod error;
+pub mod experiment;
 pub mod grid;
 pub mod heuristic;
 pub mod movingai;

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::aco::{Aco, AcoOptions};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::Heuristic;
@@ -23,6 +24,8 @@ pub enum Algorithm {
     CpAstar,
     /// The paper's improved A\*: H₁ = H − ω·cos θ and the cosine filter.
     Improved,
+    /// Ant colony optimisation, the paper's other control (see [`crate::aco`]).
+    Aco,
 }
 
 impl Algorithm {
@@ -43,6 +46,7 @@ impl Algorithm {
             Algorithm::Astar => "astar",
             Algorithm::CpAstar => "cp-astar",
             Algorithm::Improved => "improved",
+            Algorithm::Aco => "aco",
         }
     }
 }
@@ -100,6 +104,8 @@ pub struct PlannerOptions {
     pub cosine: bool,
     /// What the filter does (improved A\* only; strict is the paper's).
     pub filter: FilterMode,
+    /// The colony's parameters (ACO only).
+    pub aco: AcoOptions,
 }
 
 impl Default for PlannerOptions {
@@ -113,6 +119,7 @@ impl Default for PlannerOptions {
             min_cos: DEFAULT_MIN_COS,
             cosine: true,
             filter: FilterMode::Strict,
+            aco: AcoOptions::default(),
         }
     }
 }
@@ -144,7 +151,7 @@ impl PlannerOptions {
             tie: self.tie,
         };
         match self.algorithm {
-            Algorithm::Bfs => None,
+            Algorithm::Bfs | Algorithm::Aco => None,
             Algorithm::Dijkstra => Some(BestFirstConfig {
                 heuristic: Heuristic::Zero,
                 ..base
@@ -176,7 +183,7 @@ impl PlannerOptions {
                 self.min_cos
             )));
         }
-        Ok(())
+        self.aco.validate()
     }
 
     /// A one-line description naming the planner, its options and the tie-break.
@@ -202,6 +209,13 @@ impl PlannerOptions {
             }
             s += &format!(", c_min {}, filter {filter}", self.min_cos);
         }
+        if self.algorithm == Algorithm::Aco {
+            let a = &self.aco;
+            s += &format!(
+                ", {} ants × {} iterations, α {}, β {}, ρ {}, Q {}, τ₀ {}, seed {}",
+                a.ants, a.iterations, a.alpha, a.beta, a.rho, a.q, a.tau0, a.seed
+            );
+        }
         s
     }
 }
@@ -224,6 +238,10 @@ pub fn plan(
     options: &PlannerOptions,
 ) -> Result<Box<dyn StepSearch>> {
     options.validate()?;
+    if options.algorithm == Algorithm::Aco {
+        let aco = Aco::new(grid, start, goal, options.neighborhood, options.aco)?;
+        return Ok(Box::new(aco));
+    }
     match options.best_first() {
         Some(cfg) => Ok(Box::new(BestFirst::new(grid, start, goal, cfg)?)),
         None => Ok(Box::new(Bfs::new(grid, start, goal, options.neighborhood)?)),

@@ -118,6 +118,28 @@ pub enum Event {
     },
     /// OPEN ran empty without reaching the goal: the search reports "no path".
     Exhausted,
+    /// ACO: ant `ant` (0-based within its iteration) stepped to `cell`, forwards, or
+    /// back out of a dead end; its first event places it on the start.
+    AntMove {
+        /// The ant, 0-based within the iteration.
+        ant: u32,
+        /// The cell it stands on now.
+        cell: u32,
+    },
+    /// ACO: ant `ant` reached the goal (`length` is its path cost) or got stuck (`None`).
+    AntDone {
+        /// The ant, 0-based within the iteration.
+        ant: u32,
+        /// Its path cost, if it reached the goal.
+        length: Option<f64>,
+    },
+    /// ACO: every ant of iteration `index` (0-based) is done and the pheromone updated.
+    Iteration {
+        /// The iteration, 0-based.
+        index: u32,
+        /// The best path cost found so far, over all iterations.
+        best: Option<f64>,
+    },
 }
 
 impl Event {
@@ -131,6 +153,9 @@ impl Event {
             Event::Release { .. } => "release",
             Event::Found { .. } => "found",
             Event::Exhausted => "exhausted",
+            Event::AntMove { .. } => "ant-move",
+            Event::AntDone { .. } => "ant-done",
+            Event::Iteration { .. } => "iteration",
         }
     }
 
@@ -141,8 +166,12 @@ impl Event {
             | Event::Open { cell, .. }
             | Event::Update { cell, .. }
             | Event::Filter { cell, .. }
-            | Event::Release { cell, .. } => Some(cell),
-            Event::Found { .. } | Event::Exhausted => None,
+            | Event::Release { cell, .. }
+            | Event::AntMove { cell, .. } => Some(cell),
+            Event::Found { .. }
+            | Event::Exhausted
+            | Event::AntDone { .. }
+            | Event::Iteration { .. } => None,
         }
     }
 }
@@ -222,6 +251,12 @@ pub trait StepSearch: Iterator<Item = Event> {
     fn path(&self) -> &[u32];
     /// The path cost, once found.
     fn length(&self) -> Option<f64>;
+
+    /// The pheromone on each cell, row by row, for searches that lay it (ACO); `None`
+    /// for the others.
+    fn pheromone(&self) -> Option<&[f64]> {
+        None
+    }
 
     /// Runs to the end and returns the result.
     fn run_to_end(&mut self) -> Outcome {

@@ -1,0 +1,578 @@
+//! Ant colony optimisation (ACO): the paper's other control, as a step-wise search.
+//!
+//! The colony works in iterations. In each, `ants` ants walk one after the other from the
+//! start; an ant at cell `i` picks a free neighbour `j` it has not visited yet (its
+//! tabu list) with probability proportional to `τ(j)^α · η(j)^β`, where `τ` is the
+//! pheromone on `j` and `η(j) = 1 / (1 + H(j))` favours cells close to the goal (`H` is
+//! Manhattan on 4-connected grids, octile on 8-connected ones).
+//!
+//! * **Dead ends**: an ant with no unvisited free neighbour steps back to the previous
+//!   cell of its path (the dead end stays tabu) and chooses again. An ant that backs up
+//!   to the start with nothing left has failed. Each ant therefore ends after at most
+//!   twice as many moves as there are free cells, and its path never has a loop.
+//! * **Pheromone update**, once every ant of an iteration is done: every cell
+//!   evaporates, `τ ← (1 − ρ)·τ`, then each ant that reached the goal adds `Q / L` to
+//!   every cell of its path, `L` being the path cost (Ant System, pheromone on cells).
+//! * **Result**: the cheapest path any ant found in any iteration (the first one found
+//!   among equals). Work is counted in ant moves ([`Counters::expanded`]).
+//!
+//! Everything random comes from one ChaCha8 stream seeded by [`AcoOptions::seed`], drawn
+//! as `u32`s, and the powers use the pure-Rust `libm`, so a run gives the same path
+//! natively and in wasm.
+//!
+//! ```
+//! use cosine_astar::aco::{Aco, AcoOptions};
+//! use cosine_astar::grid::{Grid, Neighborhood, Point};
+//! use cosine_astar::search::StepSearch;
+//! let grid = Grid::random(20, 20, 0.2, 3, &[Point::new(0, 0), Point::new(19, 19)]).unwrap();
+//! let opts = AcoOptions { ants: 5, iterations: 5, ..AcoOptions::default() };
+//! let mut aco = Aco::new(&grid, Point::new(0, 0), Point::new(19, 19), Neighborhood::Four, opts).unwrap();
+//! let outcome = aco.run_to_end();
+//! if let Some(length) = outcome.length {
+//!     assert!(length >= 38.0); // never shorter than the Manhattan distance
+//! }
+//! ```
+
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Neighborhood, Point};
+use crate::heuristic::{cos_theta, Heuristic};
+use crate::search::{CellInfo, CellState, Counters, Event, StepSearch};
+
+/// The parameters of the colony. The paper gives none; these defaults find a path on
+/// most 80×80 maps in a few milliseconds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, rename_all = "camelCase", deny_unknown_fields)]
+pub struct AcoOptions {
+    /// Ants per iteration (1..=10 000).
+    pub ants: u32,
+    /// Iterations (1..=100 000).
+    pub iterations: u32,
+    /// α, the weight of pheromone (≥ 0).
+    pub alpha: f64,
+    /// β, the weight of the heuristic η = 1 / (1 + H) (≥ 0).
+    pub beta: f64,
+    /// ρ, the share of pheromone that evaporates each iteration (0..=1).
+    pub rho: f64,
+    /// Q: an ant whose path costs L adds Q / L to each of its cells (> 0).
+    pub q: f64,
+    /// The pheromone every cell starts with (> 0).
+    pub tau0: f64,
+    /// Seed of the random stream.
+    pub seed: u64,
+}
+
+impl Default for AcoOptions {
+    fn default() -> Self {
+        AcoOptions {
+            ants: 10,
+            iterations: 20,
+            alpha: 1.0,
+            beta: 3.0,
+            rho: 0.1,
+            q: 100.0,
+            tau0: 1.0,
+            seed: 1,
+        }
+    }
+}
+
+impl AcoOptions {
+    /// Checks every parameter against the ranges documented on its field.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |what: &str, v: String| Err(Error::Parameter(format!("ACO {what}, got {v}")));
+        if !(1..=10_000).contains(&self.ants) {
+            return bad("ants must be in 1..=10000", self.ants.to_string());
+        }
+        if !(1..=100_000).contains(&self.iterations) {
+            return bad(
+                "iterations must be in 1..=100000",
+                self.iterations.to_string(),
+            );
+        }
+        for (name, v) in [("α (alpha)", self.alpha), ("β (beta)", self.beta)] {
+            if !v.is_finite() || v < 0.0 {
+                return bad(
+                    &format!("{name} must be a finite number ≥ 0"),
+                    v.to_string(),
+                );
+            }
+        }
+        if !(0.0..=1.0).contains(&self.rho) {
+            return bad("ρ (rho) must be in [0, 1]", self.rho.to_string());
+        }
+        for (name, v) in [("Q (q)", self.q), ("τ₀ (tau0)", self.tau0)] {
+            if !v.is_finite() || v <= 0.0 {
+                return bad(
+                    &format!("{name} must be a finite number > 0"),
+                    v.to_string(),
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `x^e`, exact for e = 1 and through the pure-Rust `libm` otherwise, so that wasm and
+/// native builds agree bit for bit.
+#[inline]
+fn power(x: f64, e: f64) -> f64 {
+    if e == 1.0 {
+        x
+    } else {
+        libm::pow(x, e)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Put the next ant on the start.
+    Place,
+    /// The current ant makes one move (or finds itself at the goal).
+    Walk,
+    /// Evaporate and deposit, then announce the iteration.
+    Update,
+    /// Announce the result.
+    Finish,
+    Done,
+}
+
+/// A step-wise ant colony search. Cell states: cells any ant has walked are
+/// [`CellState::Closed`], the current ant's path is [`CellState::Open`], and at the end
+/// the best path is [`CellState::Path`].
+#[derive(Debug, Clone)]
+pub struct Aco {
+    grid: Grid,
+    neighborhood: Neighborhood,
+    heuristic: Heuristic,
+    opts: AcoOptions,
+    start: Point,
+    goal: Point,
+    rng: ChaCha8Rng,
+    tau: Vec<f64>,
+    /// η^β per cell, computed once.
+    eta_beta: Vec<f64>,
+    /// The serial of the last ant that visited each cell (its tabu list).
+    visited_by: Vec<u32>,
+    serial: u32,
+    /// The current ant's path and the cost to each of its cells.
+    walk: Vec<u32>,
+    walk_g: Vec<f64>,
+    /// Paths of this iteration's successful ants, end to end, with (end, cost) marks.
+    deposits: Vec<u32>,
+    deposit_marks: Vec<(usize, f64)>,
+    best: Vec<u32>,
+    best_length: Option<f64>,
+    state: Vec<u8>,
+    iteration: u32,
+    ant: u32,
+    phase: Phase,
+    counters: Counters,
+}
+
+impl Aco {
+    /// A colony from `start` to `goal`; both must be free cells of `grid`.
+    pub fn new(
+        grid: &Grid,
+        start: Point,
+        goal: Point,
+        neighborhood: Neighborhood,
+        opts: AcoOptions,
+    ) -> Result<Self> {
+        opts.validate()?;
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        let heuristic = Heuristic::default_for(neighborhood);
+        let n = grid.len();
+        let eta_beta = (0..n as u32)
+            .map(|c| {
+                power(
+                    1.0 / (1.0 + heuristic.estimate(grid.point(c), goal)),
+                    opts.beta,
+                )
+            })
+            .collect();
+        let state = grid
+            .cells()
+            .iter()
+            .map(|&b| {
+                if b {
+                    CellState::Blocked as u8
+                } else {
+                    CellState::Free as u8
+                }
+            })
+            .collect();
+        Ok(Aco {
+            grid: grid.clone(),
+            neighborhood,
+            heuristic,
+            opts,
+            start,
+            goal,
+            rng: ChaCha8Rng::seed_from_u64(opts.seed),
+            tau: vec![opts.tau0; n],
+            eta_beta,
+            visited_by: vec![0; n],
+            serial: 0,
+            walk: Vec::new(),
+            walk_g: Vec::new(),
+            deposits: Vec::new(),
+            deposit_marks: Vec::new(),
+            best: Vec::new(),
+            best_length: None,
+            state,
+            iteration: 0,
+            ant: 0,
+            phase: Phase::Place,
+            counters: Counters::default(),
+        })
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &AcoOptions {
+        &self.opts
+    }
+
+    /// The pheromone τ on each cell, row by row.
+    pub fn pheromone(&self) -> &[f64] {
+        &self.tau
+    }
+
+    /// The current ant's path, start first (empty between ants).
+    pub fn ant_path(&self) -> &[u32] {
+        &self.walk
+    }
+
+    /// The iteration now running (0-based; equals `iterations` once all are done).
+    pub fn iteration(&self) -> u32 {
+        self.iteration
+    }
+
+    /// The ant now walking, 0-based within its iteration.
+    pub fn ant(&self) -> u32 {
+        self.ant
+    }
+
+    fn set_state(&mut self, cell: u32, s: CellState) {
+        self.state[cell as usize] = s as u8;
+    }
+
+    /// A uniform number in [0, 1) from one `u32` draw.
+    fn unit(&mut self) -> f64 {
+        self.rng.next_u32() as f64 * (1.0 / 4_294_967_296.0)
+    }
+
+    /// Chooses the next cell among the free, unvisited neighbours of `from`.
+    fn choose(&mut self, from: u32) -> Option<(u32, f64)> {
+        let mut cand = [(0u32, 0.0f64, 0.0f64); 8];
+        let mut len = 0;
+        let mut total = 0.0;
+        for (c, cost) in self.grid.neighbors(from, self.neighborhood) {
+            if self.visited_by[c as usize] != self.serial {
+                let w = power(self.tau[c as usize], self.opts.alpha) * self.eta_beta[c as usize];
+                total += w;
+                cand[len] = (c, cost, w);
+                len += 1;
+            }
+        }
+        match len {
+            0 => None,
+            1 => Some((cand[0].0, cand[0].1)),
+            _ if !(total > 0.0 && total.is_finite()) => {
+                // Weights underflowed or overflowed: choose uniformly instead.
+                let k = (self.unit() * len as f64) as usize;
+                let (c, cost, _) = cand[k.min(len - 1)];
+                Some((c, cost))
+            }
+            _ => {
+                let mut r = self.unit() * total;
+                for &(c, cost, w) in &cand[..len - 1] {
+                    if r < w {
+                        return Some((c, cost));
+                    }
+                    r -= w;
+                }
+                Some((cand[len - 1].0, cand[len - 1].1))
+            }
+        }
+    }
+
+    fn visit(&mut self, cell: u32) {
+        if self.state[cell as usize] == CellState::Free as u8 {
+            self.counters.opened += 1;
+        }
+        self.visited_by[cell as usize] = self.serial;
+        self.set_state(cell, CellState::Open);
+    }
+
+    /// Ends the current ant: its cells become walked, its path is kept for the deposit.
+    fn finish_ant(&mut self, reached: bool) -> Event {
+        let length = reached.then(|| *self.walk_g.last().unwrap_or(&0.0));
+        for i in 0..self.walk.len() {
+            let c = self.walk[i];
+            self.set_state(c, CellState::Closed);
+        }
+        if let Some(l) = length {
+            self.deposits.extend_from_slice(&self.walk);
+            self.deposit_marks.push((self.deposits.len(), l));
+            if self.best_length.is_none_or(|b| l < b) {
+                self.best_length = Some(l);
+                self.best.clone_from(&self.walk);
+            }
+        }
+        self.walk.clear();
+        self.walk_g.clear();
+        let ant = self.ant;
+        self.ant += 1;
+        self.phase = if self.ant == self.opts.ants {
+            Phase::Update
+        } else {
+            Phase::Place
+        };
+        Event::AntDone { ant, length }
+    }
+
+    fn update_pheromone(&mut self) {
+        let keep = 1.0 - self.opts.rho;
+        for t in &mut self.tau {
+            *t *= keep;
+        }
+        let mut from = 0;
+        for &(end, length) in &self.deposit_marks {
+            // A zero-cost path (start = goal) deposits as if it cost one step.
+            let amount = self.opts.q / length.max(1.0);
+            for &c in &self.deposits[from..end] {
+                self.tau[c as usize] += amount;
+            }
+            from = end;
+        }
+        self.deposits.clear();
+        self.deposit_marks.clear();
+    }
+
+    fn step(&mut self) -> Option<Event> {
+        match self.phase {
+            Phase::Done => None,
+            Phase::Place => {
+                self.serial += 1;
+                let s = self.grid.id(self.start);
+                self.walk.push(s);
+                self.walk_g.push(0.0);
+                self.visit(s);
+                self.phase = Phase::Walk;
+                Some(Event::AntMove {
+                    ant: self.ant,
+                    cell: s,
+                })
+            }
+            Phase::Walk => {
+                let here = *self.walk.last()?;
+                if here == self.grid.id(self.goal) {
+                    return Some(self.finish_ant(true));
+                }
+                self.counters.expanded += 1;
+                let cell = if let Some((next, cost)) = self.choose(here) {
+                    let g = self.walk_g.last().copied().unwrap_or(0.0) + cost;
+                    self.walk.push(next);
+                    self.walk_g.push(g);
+                    self.visit(next);
+                    next
+                } else {
+                    // Dead end: step back; the dead end stays tabu.
+                    self.walk.pop();
+                    self.walk_g.pop();
+                    self.set_state(here, CellState::Closed);
+                    match self.walk.last() {
+                        Some(&back) => back,
+                        None => {
+                            self.counters.expanded -= 1;
+                            return Some(self.finish_ant(false));
+                        }
+                    }
+                };
+                Some(Event::AntMove {
+                    ant: self.ant,
+                    cell,
+                })
+            }
+            Phase::Update => {
+                self.update_pheromone();
+                let index = self.iteration;
+                self.iteration += 1;
+                self.ant = 0;
+                self.phase = if self.iteration == self.opts.iterations {
+                    Phase::Finish
+                } else {
+                    Phase::Place
+                };
+                Some(Event::Iteration {
+                    index,
+                    best: self.best_length,
+                })
+            }
+            Phase::Finish => {
+                self.phase = Phase::Done;
+                match self.best_length {
+                    Some(length) => {
+                        for i in 0..self.best.len() {
+                            let c = self.best[i];
+                            self.set_state(c, CellState::Path);
+                        }
+                        Some(Event::Found {
+                            length,
+                            cells: self.best.len() as u32,
+                        })
+                    }
+                    None => Some(Event::Exhausted),
+                }
+            }
+        }
+    }
+}
+
+impl Iterator for Aco {
+    type Item = Event;
+    fn next(&mut self) -> Option<Event> {
+        let ev = self.step();
+        if ev.is_some() {
+            self.counters.events += 1;
+        }
+        ev
+    }
+}
+
+impl StepSearch for Aco {
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn start(&self) -> Point {
+        self.start
+    }
+    fn goal(&self) -> Point {
+        self.goal
+    }
+    fn states(&self) -> &[u8] {
+        &self.state
+    }
+    fn inspect(&self, id: u32) -> CellInfo {
+        let p = self.grid.point(id);
+        CellInfo {
+            point: p,
+            state: CellState::from_byte(self.state[id as usize]).unwrap_or(CellState::Free),
+            g: None,
+            h: self.heuristic.estimate(p, self.goal),
+            cos: cos_theta(p, self.start, self.goal),
+            cos_term: 0.0,
+            f: None,
+            parent: None,
+        }
+    }
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+    fn is_finished(&self) -> bool {
+        self.phase == Phase::Done
+    }
+    /// The best path so far (final once finished).
+    fn path(&self) -> &[u32] {
+        &self.best
+    }
+    /// The cost of the best path so far (final once finished).
+    fn length(&self) -> Option<f64> {
+        self.best_length
+    }
+    fn pheromone(&self) -> Option<&[f64]> {
+        Some(&self.tau)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn walls_make_it_fail_cleanly() {
+        let mut g = Grid::new(5, 1).unwrap();
+        g.set_blocked(Point::new(2, 0), true).unwrap();
+        let mut aco = Aco::new(
+            &g,
+            Point::new(0, 0),
+            Point::new(4, 0),
+            Neighborhood::Four,
+            AcoOptions::default(),
+        )
+        .unwrap();
+        let events: Vec<Event> = aco.by_ref().collect();
+        assert_eq!(events.last(), Some(&Event::Exhausted));
+        assert!(aco.length().is_none() && aco.path().is_empty());
+        // Each ant: placed, one step right, one back, then stuck.
+        let ant_done = events
+            .iter()
+            .filter(|e| matches!(e, Event::AntDone { length: None, .. }))
+            .count();
+        assert_eq!(ant_done, 10 * 20);
+    }
+
+    #[test]
+    fn corridor_is_walked_straight() {
+        let g = Grid::new(6, 1).unwrap();
+        let mut aco = Aco::new(
+            &g,
+            Point::new(0, 0),
+            Point::new(5, 0),
+            Neighborhood::Four,
+            AcoOptions {
+                ants: 2,
+                iterations: 3,
+                ..AcoOptions::default()
+            },
+        )
+        .unwrap();
+        let out = aco.run_to_end();
+        assert_eq!(out.length, Some(5.0));
+        assert_eq!(out.counters.expanded, 5 * 2 * 3);
+        // Evaporated three times, and deposited 100 / 5 by each of two ants each time.
+        let tau = aco.pheromone()[0];
+        let mut want = 1.0;
+        for _ in 0..3 {
+            want = want * 0.9 + 2.0 * 20.0;
+        }
+        assert!((tau - want).abs() < 1e-9, "{tau} vs {want}");
+    }
+
+    #[test]
+    fn rejects_bad_options() {
+        let g = Grid::new(3, 3).unwrap();
+        for opts in [
+            AcoOptions {
+                ants: 0,
+                ..AcoOptions::default()
+            },
+            AcoOptions {
+                rho: 1.5,
+                ..AcoOptions::default()
+            },
+            AcoOptions {
+                beta: f64::NAN,
+                ..AcoOptions::default()
+            },
+            AcoOptions {
+                q: 0.0,
+                ..AcoOptions::default()
+            },
+        ] {
+            let r = Aco::new(
+                &g,
+                Point::new(0, 0),
+                Point::new(2, 2),
+                Neighborhood::Four,
+                opts,
+            );
+            assert!(matches!(r, Err(Error::Parameter(_))));
+        }
+    }
+}
