@@ -458,7 +458,7 @@ impl StepSearch for Aco {
     fn states(&self) -> &[u8] {
         &self.state
     }
-    fn inspect(&self, id: u32) -> CellInfo {
+    fn cell_info(&self, id: u32) -> CellInfo {
         let p = self.grid.point(id);
         CellInfo {
             point: p,

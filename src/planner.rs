@@ -36,6 +36,7 @@ impl Algorithm {
         Algorithm::Astar,
         Algorithm::CpAstar,
         Algorithm::Improved,
+        Algorithm::Aco,
     ];
 
     /// The name used on the command line and in JSON.

@@ -77,6 +77,7 @@ impl PlannerArgs {
             min_cos: self.min_cos,
             cosine: !self.no_cosine,
             filter: self.filter,
+            aco: Default::default(),
         };
         options.validate()?;
         Ok(options)

@@ -146,6 +146,9 @@ fn event_js(e: &Event) -> JsValue {
         Event::Release { cell, g, f } => o.set("cell", cell).set("g", g).set("f", f),
         Event::Found { length, cells } => o.set("length", length).set("cells", cells),
         Event::Exhausted => o,
+        Event::AntMove { ant, cell } => o.set("ant", ant).set("cell", cell),
+        Event::AntDone { ant, length } => o.set("ant", ant).set("length", or_null(length)),
+        Event::Iteration { index, best } => o.set("index", index).set("best", or_null(best)),
     }
     .done()
 }

@@ -57,7 +57,11 @@ impl StepRecord {
             Event::Update { cell, .. } => self.updated.push(cell),
             Event::Filter { cell, .. } => self.filtered.push(cell),
             Event::Release { cell, .. } => self.released.push(cell),
-            Event::Found { .. } | Event::Exhausted => {}
+            Event::AntMove { cell, .. } => self.current = Some(cell),
+            Event::Found { .. }
+            | Event::Exhausted
+            | Event::AntDone { .. }
+            | Event::Iteration { .. } => {}
         }
         self.last = Some(*event);
     }
