@@ -71,19 +71,39 @@ impl From<Neighborhood> for u8 {
 }
 
 /// The neighbours of one cell: at most eight `(cell id, step cost)` pairs, no allocation.
-#[derive(Debug, Clone)]
+///
+/// Kept small (ids only; the orthogonal ones come first) because the search builds one
+/// per expanded cell.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Neighbors {
-    items: [(u32, f64); 8],
+    items: [u32; 8],
     len: u8,
+    orthogonal: u8,
     next: u8,
+}
+
+impl Neighbors {
+    /// Appends `c` when `ok` (branch-free: the slot is written either way).
+    #[inline]
+    fn push(&mut self, ok: bool, c: u32) {
+        self.items[self.len as usize] = c;
+        self.len += ok as u8;
+    }
 }
 
 impl Iterator for Neighbors {
     type Item = (u32, f64);
+    #[inline]
     fn next(&mut self) -> Option<(u32, f64)> {
-        if self.next < self.len {
+        let i = self.next;
+        if i < self.len {
             self.next += 1;
-            Some(self.items[self.next as usize - 1])
+            let cost = if i < self.orthogonal {
+                1.0
+            } else {
+                std::f64::consts::SQRT_2
+            };
+            Some((self.items[i as usize], cost))
         } else {
             None
         }
@@ -284,42 +304,31 @@ impl Grid {
     ///
     /// Order is fixed (right, down, left, up, then down-right, down-left, up-left,
     /// up-right) so every search is deterministic.
+    #[inline]
     pub fn neighbors(&self, id: u32, neighborhood: Neighborhood) -> Neighbors {
         let (w, h) = (self.width, self.height);
         let (x, y) = (id % w, id / w);
-        let mut out = Neighbors {
-            items: [(0, 0.0); 8],
-            len: 0,
-            next: 0,
-        };
         let free = |c: u32| !self.blocked[c as usize];
         let right = x + 1 < w && free(id + 1);
         let down = y + 1 < h && free(id + w);
         let left = x > 0 && free(id - 1);
         let up = y > 0 && free(id - w);
-        let mut push = |ok: bool, c: u32, cost: f64| {
-            if ok {
-                out.items[out.len as usize] = (c, cost);
-                out.len += 1;
-            }
-        };
-        push(right, id.wrapping_add(1), 1.0);
-        push(down, id.wrapping_add(w), 1.0);
-        push(left, id.wrapping_sub(1), 1.0);
-        push(up, id.wrapping_sub(w), 1.0);
+        let mut out = Neighbors::default();
+        out.push(right, id.wrapping_add(1));
+        out.push(down, id.wrapping_add(w));
+        out.push(left, id.wrapping_sub(1));
+        out.push(up, id.wrapping_sub(w));
+        out.orthogonal = out.len;
         if neighborhood == Neighborhood::Eight {
-            let d = std::f64::consts::SQRT_2;
-            push(down && right && free(id + w + 1), id.wrapping_add(w + 1), d);
-            push(
+            out.push(down && right && free(id + w + 1), id.wrapping_add(w + 1));
+            out.push(
                 down && left && free(id + w - 1),
                 id.wrapping_add(w).wrapping_sub(1),
-                d,
             );
-            push(up && left && free(id - w - 1), id.wrapping_sub(w + 1), d);
-            push(
+            out.push(up && left && free(id - w - 1), id.wrapping_sub(w + 1));
+            out.push(
                 up && right && free(id - w + 1),
                 id.wrapping_sub(w).wrapping_add(1),
-                d,
             );
         }
         out

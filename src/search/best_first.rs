@@ -10,7 +10,7 @@ use std::collections::BinaryHeap;
 
 use serde::{Deserialize, Serialize};
 
-use super::{trace_path, CellInfo, CellState, Counters, Event, StepSearch, NO_PARENT};
+use super::{trace_path, CellInfo, CellState, Counters, Event, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cos_theta, cross_term, Heuristic};
@@ -146,21 +146,17 @@ impl BestFirstConfig {
     }
 }
 
-#[derive(Debug, Clone, Copy)]
+/// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
+/// values, so the heap compares integers only: this is the hottest comparison of the
+/// crate. An entry is stale once its cell left OPEN or got a smaller F.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Entry {
-    f: f64,
-    tie: f64,
+    f: u64,
+    tie: u64,
     seq: u32,
     cell: u32,
-    g: f64,
 }
 
-impl PartialEq for Entry {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Entry {}
 impl PartialOrd for Entry {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
@@ -168,20 +164,34 @@ impl PartialOrd for Entry {
 }
 impl Ord for Entry {
     // Reversed, so that std's max-heap pops the smallest (f, tie, seq).
+    #[inline]
     fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.tie.total_cmp(&self.tie))
-            .then_with(|| other.seq.cmp(&self.seq))
+        (other.f, other.tie, other.seq).cmp(&(self.f, self.tie, self.seq))
     }
 }
 
-#[derive(Debug, Clone)]
+/// Maps an f64 to a u64 with the same order (for non-NaN values).
+#[inline]
+fn order_bits(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | (1 << 63)
+    }
+}
+
+/// The inverse of [`order_bits`].
+#[inline]
+fn from_order_bits(b: u64) -> f64 {
+    f64::from_bits(if b >> 63 == 1 { b & !(1 << 63) } else { !b })
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
     Start,
     Pop,
-    Neighbors(u32, Neighbors),
+    Neighbors,
     Found,
     Done,
 }
@@ -213,6 +223,8 @@ pub struct BestFirst {
     deferred: BinaryHeap<Entry>,
     seq: u32,
     phase: Phase,
+    current: u32,
+    around: Neighbors,
     counters: Counters,
     path: Vec<u32>,
 }
@@ -233,6 +245,8 @@ impl BestFirst {
             deferred: BinaryHeap::new(),
             seq: 0,
             phase: Phase::Start,
+            current: 0,
+            around: Neighbors::default(),
             counters: Counters::default(),
             path: Vec::new(),
         };
@@ -245,20 +259,15 @@ impl BestFirst {
         self.cfg.validate()?;
         grid.check_endpoint(start, "start")?;
         grid.check_endpoint(goal, "goal")?;
-        if &self.grid != grid {
-            self.grid.clone_from(grid);
-        }
+        self.grid.clone_from(grid);
         self.start = start;
         self.goal = goal;
         let n = grid.len();
-        self.state.clear();
-        self.state.extend(grid.cells().iter().map(|&b| {
-            if b {
-                CellState::Blocked as u8
-            } else {
-                CellState::Free as u8
-            }
-        }));
+        // Blocked is 1 and Free 0, so the flags are the initial states.
+        self.state.resize(n, 0);
+        for (s, &b) in self.state.iter_mut().zip(grid.cells()) {
+            *s = b as u8;
+        }
         reset(&mut self.g, n, f64::INFINITY);
         reset(&mut self.h, n, f64::NAN);
         reset(&mut self.parent, n, NO_PARENT);
@@ -276,6 +285,7 @@ impl BestFirst {
         &self.cfg
     }
 
+    #[inline]
     fn heuristic(&self, p: Point) -> f64 {
         let mut h = self.cfg.heuristic.estimate(p, self.goal);
         if self.cfg.cross {
@@ -287,12 +297,13 @@ impl BestFirst {
         h
     }
 
+    #[inline]
     fn entry(&mut self, cell: u32) -> Entry {
         let g = self.g[cell as usize];
         let tie = match self.cfg.tie {
-            TieBreak::HighG => -g,
-            TieBreak::LowG => g,
-            TieBreak::Fifo | TieBreak::Lifo => 0.0,
+            TieBreak::HighG => order_bits(-g),
+            TieBreak::LowG => order_bits(g),
+            TieBreak::Fifo | TieBreak::Lifo => 0,
         };
         self.seq += 1;
         let seq = if self.cfg.tie == TieBreak::Lifo {
@@ -301,27 +312,33 @@ impl BestFirst {
             self.seq
         };
         Entry {
-            f: g + self.h[cell as usize],
+            f: order_bits(g + self.h[cell as usize]),
             tie,
             seq,
             cell,
-            g,
         }
     }
 
+    /// Whether `e` still describes its cell, which must be in state `wanted`.
+    #[inline]
+    fn is_live(&self, e: &Entry, wanted: CellState) -> bool {
+        let c = e.cell as usize;
+        self.state[c] == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
+    }
+
+    #[inline]
     fn set_state(&mut self, cell: u32, s: CellState) {
         self.state[cell as usize] = s as u8;
     }
 
+    #[inline]
     fn state_of(&self, cell: u32) -> CellState {
         CellState::from_byte(self.state[cell as usize]).unwrap_or(CellState::Free)
     }
 
     fn pop_open(&mut self) -> Option<Entry> {
         while let Some(e) = self.open.pop() {
-            if self.state[e.cell as usize] == CellState::Open as u8
-                && e.g == self.g[e.cell as usize]
-            {
+            if self.is_live(&e, CellState::Open) {
                 return Some(e);
             }
         }
@@ -330,20 +347,20 @@ impl BestFirst {
 
     fn pop_deferred(&mut self) -> Option<Entry> {
         while let Some(e) = self.deferred.pop() {
-            if self.state[e.cell as usize] == CellState::Filtered as u8
-                && e.g == self.g[e.cell as usize]
-            {
+            if self.is_live(&e, CellState::Filtered) {
                 return Some(e);
             }
         }
         None
     }
 
+    #[inline]
     fn push_open(&mut self, cell: u32) {
         let e = self.entry(cell);
         self.open.push(e);
     }
 
+    #[inline]
     fn enter_open(&mut self, cell: u32) {
         self.set_state(cell, CellState::Open);
         self.counters.open_size += 1;
@@ -352,8 +369,12 @@ impl BestFirst {
     }
 
     /// Looks at one neighbour of `q`; returns the event it causes, if any.
+    #[inline]
     fn relax(&mut self, q: u32, n: u32, cost: f64) -> Option<Event> {
         let state = self.state_of(n);
+        if state == CellState::Closed {
+            return None;
+        }
         let ng = self.g[q as usize] + cost;
         match state {
             CellState::Closed | CellState::Blocked | CellState::Path => None,
@@ -415,7 +436,7 @@ impl BestFirst {
 
     fn step(&mut self) -> Option<Event> {
         loop {
-            match std::mem::replace(&mut self.phase, Phase::Done) {
+            match self.phase {
                 Phase::Done => return None,
                 Phase::Start => {
                     let s = self.grid.id(self.start);
@@ -437,41 +458,43 @@ impl BestFirst {
                         if let Some(d) = self.pop_deferred() {
                             self.enter_open(d.cell);
                             self.counters.released += 1;
-                            self.phase = Phase::Pop;
                             return Some(Event::Release {
                                 cell: d.cell,
-                                g: d.g,
-                                f: d.f,
+                                g: self.g[d.cell as usize],
+                                f: from_order_bits(d.f),
                             });
                         }
+                        self.phase = Phase::Done;
                         return Some(Event::Exhausted);
                     };
                     let q = e.cell;
                     self.set_state(q, CellState::Closed);
                     self.counters.open_size -= 1;
                     self.counters.expanded += 1;
-                    self.phase = if self.grid.point(q) == self.goal {
-                        Phase::Found
+                    if self.grid.point(q) == self.goal {
+                        self.phase = Phase::Found;
                     } else {
-                        Phase::Neighbors(q, self.grid.neighbors(q, self.cfg.neighborhood))
-                    };
+                        self.phase = Phase::Neighbors;
+                        self.current = q;
+                        self.around = self.grid.neighbors(q, self.cfg.neighborhood);
+                    }
                     return Some(Event::Expand {
                         cell: q,
-                        g: e.g,
+                        g: self.g[q as usize],
                         h: self.h[q as usize],
-                        f: e.f,
+                        f: from_order_bits(e.f),
                     });
                 }
-                Phase::Neighbors(q, mut around) => {
-                    while let Some((n, cost)) = around.next() {
-                        if let Some(ev) = self.relax(q, n, cost) {
-                            self.phase = Phase::Neighbors(q, around);
+                Phase::Neighbors => {
+                    while let Some((n, cost)) = self.around.next() {
+                        if let Some(ev) = self.relax(self.current, n, cost) {
                             return Some(ev);
                         }
                     }
                     self.phase = Phase::Pop;
                 }
                 Phase::Found => {
+                    self.phase = Phase::Done;
                     let goal = self.grid.id(self.goal);
                     let mut path = std::mem::take(&mut self.path);
                     trace_path(&self.parent, goal, &mut path);
@@ -506,6 +529,29 @@ impl Iterator for BestFirst {
 }
 
 impl StepSearch for BestFirst {
+    /// The same transitions as stepping, in a loop that skips handing each event out.
+    fn run_to_end(&mut self) -> Outcome {
+        loop {
+            match self.phase {
+                Phase::Done => break,
+                Phase::Neighbors => {
+                    while let Some((n, cost)) = self.around.next() {
+                        if self.relax(self.current, n, cost).is_some() {
+                            self.counters.events += 1;
+                        }
+                    }
+                    self.phase = Phase::Pop;
+                }
+                _ => {
+                    if self.step().is_some() {
+                        self.counters.events += 1;
+                    }
+                }
+            }
+        }
+        self.outcome()
+    }
+
     fn grid(&self) -> &Grid {
         &self.grid
     }
@@ -544,7 +590,7 @@ impl StepSearch for BestFirst {
         self.counters
     }
     fn is_finished(&self) -> bool {
-        matches!(self.phase, Phase::Done)
+        self.phase == Phase::Done
     }
     fn path(&self) -> &[u32] {
         &self.path
