@@ -1,0 +1,292 @@
+// End-to-end tests of the teaching page (www/index.html) in headless chromium: it loads from
+// file:// and HTTP without console errors, its counters equal the wasm API's own run, step
+// back is exact, editing walls changes the search, and the side-by-side view shows what the
+// cosine filter does (and when strict improved A* fails). Screenshots go to test-artifacts/.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launchBrowser, serveDir, WWW_DIR } from "./helpers/browser.mjs";
+import {
+  PAGE_FILE_URL, requirePkg, openPage, settle, shownCounters, num, pageState, loadMapText,
+  setEndpoints, cellPoint, toEnd, screenshot, mapText, wasmInNode,
+} from "./page_helpers.mjs";
+
+let browser, server;
+before(async () => {
+  requirePkg();
+  browser = await launchBrowser();
+  server = await serveDir(WWW_DIR);
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+test("the page loads from file:// with no console errors and draws both panes", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  assert.match(page.url(), /^file:\/\//);
+  const st = await pageState(page);
+  assert.equal(st.panes.length, 2);
+  assert.deepEqual(st.panes.map((p) => p.opts.algorithm), ["astar", "improved"]);
+  // Opens at the end of both searches: counters are numbers and a verdict is shown.
+  for (const i of [0, 1]) {
+    const c = await shownCounters(page, i);
+    assert.ok(num(c.expanded) > 0, `pane ${i} expanded: ${c.expanded}`);
+    assert.match(c.result, /path found|no path/);
+  }
+  // The tie-break of each pane is always on screen.
+  assert.match(await page.textContent("#pane-0 .badge.tie"), /tie-break: FIFO/);
+  assert.match(await page.textContent("#pane-1 .badge.tie"), /tie-break: FIFO/);
+  assert.equal(await page.$$eval("#legend .legend-item", (l) => l.length) >= 9, true);
+  await screenshot(page, "page-file-1366x768.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("the page loads over HTTP with no console errors", async () => {
+  const { page, context, errors } = await openPage(browser, server.url + "index.html");
+  assert.match(page.url(), /^http:\/\/127\.0\.0\.1/);
+  const c = await shownCounters(page, 0);
+  assert.ok(num(c.expanded) > 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a search's counters in the page equal the wasm API's own run on the same map", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  // A 40×40 random map, 25 % obstacles, seed 7, via the form.
+  await page.fill("#map-width", "40");
+  await page.fill("#map-height", "40");
+  await page.fill("#map-rate", "0.25");
+  await page.fill("#map-seed", "7");
+  await page.click("#new-map");
+  await settle(page);
+  await toEnd(page);
+  const st = await pageState(page);
+  const { Grid, Search } = wasmInNode();
+  // The page's map is exactly Grid.random with the same recipe.
+  const g = Grid.random(40, 40, 0.25, 7, st.start.x, st.start.y, st.goal.x, st.goal.y);
+  assert.equal(g.toMap(), st.mapText);
+  for (const i of [0, 1]) {
+    const opts = st.panes[i].opts;
+    const wasmOpts = { algorithm: opts.algorithm, neighborhood: opts.neighborhood, tie: opts.tie };
+    if (opts.algorithm === "improved") Object.assign(wasmOpts, { omega: opts.omega, minCos: opts.minCos, cosine: opts.cosine, filter: opts.filter });
+    const s = new Search(g, st.start.x, st.start.y, st.goal.x, st.goal.y, wasmOpts);
+    const r = s.run();
+    const shown = await shownCounters(page, i);
+    assert.equal(num(shown.expanded), r.counters.expanded, `pane ${i} expanded`);
+    assert.equal(num(shown.openSize), r.counters.openSize, `pane ${i} OPEN`);
+    if (opts.algorithm === "improved") assert.equal(num(shown.filtered), r.counters.filtered, `pane ${i} filtered`);
+    assert.equal(shown.result, r.found ? "path found" : "no path");
+    if (r.found) assert.equal(num(shown.length), Math.round(r.length * 100) / 100);
+    assert.equal(st.panes[i].total, r.counters.events, `pane ${i} events`);
+    s.free();
+  }
+  g.free();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("step back restores the previous counters and cell states exactly", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.click("#pb-reset");
+  await settle(page);
+  const snapshot = async () => ({
+    t: await page.evaluate(() => CA.app.timeline.t),
+    c0: await shownCounters(page, 0),
+    c1: await shownCounters(page, 1),
+    states: await page.evaluate(() => CA.app.panes.map((p) => Array.from(p.search.states()).join(""))),
+    pseudo: await page.$$eval("#pseudo-code li.hl .ln", (l) => l.map((x) => x.textContent).join(",")),
+  });
+  // Forward 37 events with the keyboard (Shift+→ is ten).
+  await page.focus("body");
+  for (let k = 0; k < 3; k++) await page.keyboard.press("Shift+ArrowRight");
+  for (let k = 0; k < 7; k++) await page.keyboard.press("ArrowRight");
+  await settle(page);
+  const before = await snapshot();
+  assert.equal(before.t, 37);
+  await page.keyboard.press("ArrowRight");
+  await settle(page);
+  const ahead = await snapshot();
+  assert.equal(ahead.t, 38);
+  assert.notDeepEqual(ahead.states, before.states, "one event changes some cell");
+  await page.keyboard.press("ArrowLeft");
+  await settle(page);
+  assert.deepEqual(await snapshot(), before);
+  // The button and the scrubber agree with the keyboard.
+  await page.click("#pb-step");
+  await page.click("#pb-back");
+  await settle(page);
+  assert.deepEqual(await snapshot(), before);
+  await page.$eval("#pb-scrub", (s) => { s.value = "37"; s.dispatchEvent(new Event("input")); });
+  await settle(page);
+  assert.deepEqual(await snapshot(), before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("playing advances the search; space pauses it", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.click("#pb-reset");
+  await page.$eval("#pb-speed", (s) => { s.value = "80"; s.dispatchEvent(new Event("input")); });
+  await page.focus("body");
+  await page.keyboard.press("Space");
+  await page.waitForFunction(() => CA.app.timeline.t > 20);
+  await page.keyboard.press("Space");
+  const t = await page.evaluate(() => CA.app.timeline.t);
+  assert.equal(await page.evaluate(() => CA.app.timeline.playing), false);
+  await page.waitForTimeout(150);
+  assert.equal(await page.evaluate(() => CA.app.timeline.t), t, "paused: time stands still");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("drawing a wall with the mouse changes the search", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  const before = await pageState(page);
+  const c0 = await shownCounters(page, 0);
+  // Draw a vertical wall across the middle, between start and goal, leaving the top open.
+  const midX = Math.round((before.start.x + before.goal.x) / 2);
+  const from = await cellPoint(page, 0, midX, 10);
+  const to = await cellPoint(page, 0, midX, 47);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move(to.x, to.y, { steps: 6 });
+  await page.mouse.up();
+  await settle(page);
+  const after = await pageState(page);
+  const walls = await page.evaluate((x) => { let n = 0; for (let y = 0; y < CA.app.model.height; y++) n += CA.app.model.grid.isBlocked(x, y) ? 1 : 0; return n; }, midX);
+  assert.equal(walls, 38, "the drag left no gaps");
+  assert.notEqual(after.mapText, before.mapText);
+  const c1 = await shownCounters(page, 0);
+  assert.notEqual(c1.expanded, c0.expanded, "A* expands a different number of cells");
+  assert.ok(num(c1.length) > num(c0.length), "the path goes around the wall");
+  assert.match(await page.textContent("#map-info"), /edited/);
+  await screenshot(page, "page-drawn-wall.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("dragging the start marker moves the start", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  const { start } = await pageState(page);
+  const a = await cellPoint(page, 1, start.x, start.y);
+  const b = await cellPoint(page, 1, start.x + 3, start.y - 2);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(b.x, b.y, { steps: 4 });
+  await page.mouse.up();
+  await settle(page);
+  const st = await pageState(page);
+  assert.deepEqual(st.start, { x: start.x + 3, y: start.y - 2 });
+  assert.equal(await page.inputValue("#start-xy"), `${start.x + 3}, ${start.y - 2}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("side by side on an open map, improved A* expands fewer cells than plain A*", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-width", "48");
+  await page.fill("#map-height", "48");
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  await toEnd(page);
+  const st = await pageState(page);
+  // Start and goal are not at opposite corners, so the 60° cone cuts the map.
+  assert.ok(!(st.start.x === 0 && st.goal.x === 47));
+  const a = await shownCounters(page, 0), b = await shownCounters(page, 1);
+  assert.match(await page.textContent("#pane-0 .pane-title"), /A\*/);
+  assert.match(await page.textContent("#pane-1 .pane-title"), /Improved A\*/);
+  assert.ok(num(b.expanded) < num(a.expanded), `improved ${b.expanded} < plain ${a.expanded}`);
+  assert.equal(a.deviation, "optimal");
+  assert.equal(b.result, "path found");
+  await screenshot(page, "page-side-by-side-open.png");
+  // Half-way through, the difference is visible too: fewer closed cells in B.
+  await page.$eval("#pb-scrub", (s) => { s.value = String(Math.floor(Number(s.max) / 3)); s.dispatchEvent(new Event("input")); });
+  await settle(page);
+  const closed = await page.evaluate(() => CA.app.panes.map((p) => Array.from(p.search.states()).filter((v) => v === 3).length));
+  assert.ok(closed[1] < closed[0], `closed ${closed}`);
+  await screenshot(page, "page-side-by-side-midway.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("strict improved A* failing where BFS finds a path is shown prominently", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  // A wall between S and G whose only gap is far outside the 60° cone.
+  const rows = [];
+  for (let y = 0; y < 31; y++) {
+    let r = "";
+    for (let x = 0; x < 31; x++) r += x === 15 && y > 0 ? "@" : ".";
+    rows.push(r);
+  }
+  await loadMapText(page, mapText(rows), "gap-at-top.map");
+  await setEndpoints(page, { x: 5, y: 28 }, { x: 25, y: 28 });
+  await toEnd(page);
+  const b = await shownCounters(page, 1);
+  assert.equal(b.result, "no path");
+  const callout = page.locator("#pane-1 .callout.fail");
+  assert.equal(await callout.isVisible(), true);
+  assert.match(await callout.textContent(), /No path found — but one exists/);
+  assert.match(await callout.textContent(), /incomplete/);
+  const a = await shownCounters(page, 0);
+  assert.equal(a.result, "path found");
+  // Deferred keeps the search complete.
+  await page.selectOption("#p1-filter", "deferred");
+  await settle(page);
+  await toEnd(page);
+  assert.equal((await shownCounters(page, 1)).result, "path found");
+  await page.selectOption("#p1-filter", "strict");
+  await settle(page);
+  await toEnd(page);
+  await screenshot(page, "page-strict-failure.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("hovering a filtered cell explains why it was filtered", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  await toEnd(page);
+  const cell = await page.evaluate(() => {
+    const s = CA.app.panes[1].search.states(), w = CA.app.model.width;
+    const i = s.indexOf(4);
+    return i < 0 ? null : { x: i % w, y: Math.floor(i / w) };
+  });
+  assert.ok(cell, "the filter fired on this placement");
+  const p = await cellPoint(page, 1, cell.x, cell.y);
+  await page.mouse.move(p.x, p.y);
+  await settle(page);
+  const text = await page.textContent("#inspector-body");
+  assert.match(text, new RegExp(`\\(${cell.x}, ${cell.y}\\)`));
+  assert.match(text, /cos θ = [-0-9.]+ < c_min = 0\.5/);
+  assert.match(text, /outside the cone/);
+  assert.match(text, /ω·cos θ/);
+  await screenshot(page, "page-inspector.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("large-type mode for a projector", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.check("#large-type");
+  await settle(page);
+  const size = await page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
+  assert.equal(size, 20);
+  await page.$eval("#pb-scrub", (s) => { s.value = String(Math.floor(Number(s.max) / 2)); s.dispatchEvent(new Event("input")); });
+  await settle(page);
+  await screenshot(page, "page-large-type-1366x768.png");
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await settle(page);
+  await screenshot(page, "page-large-type-1920x1080.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -1,0 +1,81 @@
+// The cell inspector: for the hovered cell (or, when not hovering, the node being expanded)
+// every number the planners use — G, H, cos θ, ω·cos θ, F, parent, state — one column per
+// pane, and in words why a cell was filtered.
+(function () {
+  "use strict";
+  const CA = window.CA;
+
+  const STATE_WORDS = {
+    free: "free (not reached)",
+    blocked: "wall",
+    open: "in OPEN",
+    closed: "in CLOSED",
+    filtered: "filtered",
+    path: "on the path",
+  };
+
+  const deg = (c) => (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
+
+  /** Why a cell is (or would be) kept or filtered by a pane's cosine filter, in words. */
+  CA.whyText = function (info, opts, isGoal) {
+    if (!CA.filters(opts)) return opts.algorithm === "improved" ? "Filter off: every neighbour is kept." : "This planner has no cosine filter.";
+    if (isGoal) return "The goal is never filtered.";
+    if (info.state === "blocked") return "A wall: never a neighbour.";
+    const c = info.cos, cmin = opts.minCos;
+    const angle = `θ = ${deg(c).toFixed(1)}°`;
+    if (c < cmin) {
+      const what = info.state === "filtered"
+        ? (opts.filter === "strict"
+          ? "Strict: dropped for good, even if it was the only way on."
+          : "Deferred: waits in a second queue, used only when OPEN runs empty.")
+        : "Would be filtered when reached.";
+      return `cos θ = ${c.toFixed(3)} < c_min = ${cmin} (${angle} > ${deg(cmin).toFixed(0)}°): outside the cone. ${what}`;
+    }
+    return `cos θ = ${c.toFixed(3)} ≥ c_min = ${cmin} (${angle}): inside the cone, kept.`;
+  };
+
+  CA.Inspector = class Inspector {
+    constructor(root) { this.root = root; }
+
+    /**
+     * Shows cell `cell` ({x, y}; `source`: "hover" | "current") for `panes`; nothing when
+     * cell is null.
+     */
+    show(cell, source, panes, model) {
+      if (!cell) {
+        this.root.replaceChildren(CA.el("p", { class: "help", text: "Hover a cell (or step the search: the current node is shown)." }));
+        return;
+      }
+      const live = panes.filter((p) => p.search);
+      const infos = live.map((p) => p.search.inspect(cell.x, cell.y));
+      const isGoal = model.isGoal(cell.x, cell.y), isStart = model.isStart(cell.x, cell.y);
+      const head = CA.el("p", { class: "insp-cell" }, [
+        CA.el("strong", { text: `(${cell.x}, ${cell.y})` }),
+        isStart ? " start S" : isGoal ? " goal G" : "",
+        CA.el("span", { class: "insp-src", text: source === "current" ? " · current node" : " · under the pointer" }),
+      ]);
+      if (!live.length) {
+        this.root.replaceChildren(head);
+        return;
+      }
+      const row = (label, f, title) => CA.el("tr", { title }, [CA.el("th", { scope: "row", text: label }), ...infos.map((inf, i) => CA.el("td", { text: f(inf, live[i].opts) }))]);
+      const improved = (o) => o.algorithm === "improved";
+      const table = CA.el("table", { class: "insp" }, [
+        CA.el("thead", {}, CA.el("tr", {}, [CA.el("th", { text: "" }), ...live.map((p) => CA.el("th", { scope: "col", text: `${p.letter} · ${CA.PLANNERS[p.opts.algorithm].label}` }))])),
+        CA.el("tbody", {}, [
+          row("state", (i) => STATE_WORDS[i.state] || i.state),
+          row("G", (i) => CA.fmt(i.g, 3), "Cost from S to this cell along its parent links"),
+          row("H", (i) => CA.fmt(i.h, 3), "The base estimate of the distance to G"),
+          row("cos θ", (i) => `${CA.fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→G and S→G (Eq. 6)"),
+          row("ω·cos θ", (i, o) => (improved(o) ? CA.fmt(i.cosTerm, 3) : "not used"), "Subtracted from H by improved A* (Eq. 7)"),
+          row("F", (i) => CA.fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H − ω·cos θ)"),
+          row("parent", (i) => (i.parent ? `(${i.parent[0]}, ${i.parent[1]})` : "—"), "The cell it was reached from (drawn as a line)"),
+        ]),
+      ]);
+      const whys = live
+        .filter((p) => p.opts.algorithm === "improved")
+        .map((p, k) => CA.el("p", { class: "why-line" }, [CA.el("strong", { text: `${p.letter}: ` }), CA.whyText(infos[live.indexOf(p)], p.opts, isGoal)]));
+      this.root.replaceChildren(head, table, ...whys);
+    }
+  };
+})();

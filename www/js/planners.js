@@ -1,0 +1,161 @@
+// The planners the page offers and the options each one reads, with a label and a one-line
+// explanation for every control. New planners of the core (ACO, MILP) are added here.
+(function () {
+  "use strict";
+  const CA = window.CA;
+
+  /** Every option, as the controls show it. `wasm` is the field name of the Search options. */
+  CA.OPTIONS = {
+    neighborhood: {
+      label: "Neighbourhood",
+      explain: "4: up/down/left/right (the paper's). 8: diagonals too, cost √2, no corner cutting.",
+      type: "select",
+      values: [[4, "4-connected"], [8, "8-connected"]],
+      def: 4,
+    },
+    heuristic: {
+      label: "Heuristic H",
+      explain: "Estimate of the distance to G. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
+      type: "select",
+      values: [["", "auto"], ["manhattan", "Manhattan"], ["octile", "octile"], ["euclidean", "Euclidean"]],
+      def: "",
+    },
+    tie: {
+      label: "Tie-break",
+      explain: "Which of several cells with equal F leaves OPEN first. It changes what is expanded — and, with H₁, the path.",
+      type: "select",
+      values: [["fifo", "FIFO (first in)"], ["lifo", "LIFO (last in)"], ["high-g", "high G first"], ["low-g", "low G first"]],
+      def: "fifo",
+    },
+    cosine: {
+      label: "Cosine term",
+      explain: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→G get a smaller F.",
+      type: "checkbox",
+      def: true,
+    },
+    omega: {
+      label: "ω (weight)",
+      explain: "Weight of the cosine term. 1 only reorders ties on a 4-grid; larger trades optimality for speed.",
+      type: "number",
+      min: 0,
+      max: 1000,
+      step: 0.1,
+      def: 1,
+    },
+    minCos: {
+      label: "c_min",
+      explain: "Keep a neighbour only if cos θ ≥ c_min. 0.5 = the paper's 60°; −1 keeps everything.",
+      type: "number",
+      min: -1,
+      max: 1,
+      step: 0.05,
+      def: 0.5,
+    },
+    filter: {
+      label: "Filter",
+      explain: "strict: a filtered cell is gone (the paper; may miss paths). deferred: it waits until OPEN is empty (complete). off: no filter.",
+      type: "select",
+      values: [["strict", "strict (paper)"], ["deferred", "deferred (complete)"], ["off", "off"]],
+      def: "strict",
+    },
+  };
+
+  /** The planners, in menu order. `uses` lists the options the planner reads. */
+  CA.PLANNERS = {
+    bfs: {
+      label: "BFS",
+      name: "Breadth-first search",
+      explain: "Expands cells in the order they were found. Fewest steps on a 4-grid: the paper's reference.",
+      uses: ["neighborhood"],
+    },
+    dijkstra: {
+      label: "Dijkstra",
+      name: "Dijkstra's algorithm",
+      explain: "A* with H = 0: expands by cost from S. The reference for 8-connected grids.",
+      uses: ["neighborhood", "tie"],
+    },
+    astar: {
+      label: "A*",
+      name: "A* (F = G + H)",
+      explain: "Expands the OPEN cell with the lowest F = G + H. Optimal with an admissible H.",
+      uses: ["neighborhood", "heuristic", "tie"],
+    },
+    "cp-astar": {
+      label: "CP-A*",
+      name: "A* with the cross-product tie-breaker",
+      explain: "Adds 0.001·|cross(P−G, S−G)| to H: among equal F, prefers cells near the line S→G.",
+      uses: ["neighborhood", "heuristic", "tie"],
+    },
+    improved: {
+      label: "Improved A*",
+      name: "The paper's improved A*",
+      explain: "F = G + H − ω·cos θ, and neighbours with cos θ < c_min are filtered (§IV-B).",
+      uses: ["neighborhood", "heuristic", "tie", "cosine", "omega", "minCos", "filter"],
+    },
+  };
+
+  /** Default options of a planner (every option present, so switching keeps values). */
+  CA.defaultOptions = function (algorithm) {
+    const o = { algorithm };
+    for (const [k, spec] of Object.entries(CA.OPTIONS)) o[k] = spec.def;
+    return o;
+  };
+
+  /** The options object for `new Search(...)`: only what the planner reads, typed. */
+  CA.toWasmOptions = function (opts) {
+    const p = CA.PLANNERS[opts.algorithm];
+    if (!p) throw new Error(`unknown planner "${opts.algorithm}"`);
+    const out = { algorithm: opts.algorithm };
+    for (const k of p.uses) {
+      const v = opts[k];
+      if (k === "heuristic" && !v) continue; // auto
+      out[k] = v;
+    }
+    return out;
+  };
+
+  /** The heuristic in effect, named. */
+  CA.heuristicName = function (opts) {
+    if (opts.heuristic) return opts.heuristic;
+    return Number(opts.neighborhood) === 8 ? "octile" : "manhattan";
+  };
+
+  /** Whether the planner runs the cosine filter. */
+  CA.filters = (opts) => opts.algorithm === "improved" && opts.filter !== "off";
+
+  /** One line naming the planner and what it uses; the tie-break is always named. */
+  CA.describe = function (opts) {
+    const p = CA.PLANNERS[opts.algorithm];
+    const parts = [`${opts.neighborhood}-conn`];
+    if (p.uses.includes("heuristic")) parts.push("H " + CA.heuristicName(opts));
+    if (opts.algorithm === "improved") {
+      parts.push(opts.cosine ? `ω ${opts.omega}` : "no cos term");
+      parts.push(opts.filter === "off" ? "filter off" : `c_min ${opts.minCos} ${opts.filter}`);
+    }
+    return parts.join(" · ");
+  };
+
+  /** The tie-break a pane uses, in words (BFS has none: its queue is first in, first out). */
+  CA.tieName = function (opts) {
+    if (!CA.PLANNERS[opts.algorithm].uses.includes("tie")) return "FIFO queue";
+    return CA.OPTIONS.tie.values.find((v) => v[0] === opts.tie)[1];
+  };
+
+  /**
+   * Checks options as the controls hold them; returns an error text or null. The wasm checks
+   * again (and its message is shown if it disagrees), but this names the field.
+   */
+  CA.checkOptions = function (opts) {
+    if (!CA.PLANNERS[opts.algorithm]) return `unknown planner "${opts.algorithm}"`;
+    if (opts.algorithm === "improved") {
+      if (!Number.isFinite(opts.omega) || opts.omega < 0) return `ω must be a number ≥ 0 (got ${opts.omega})`;
+      if (!Number.isFinite(opts.minCos) || opts.minCos < -1 || opts.minCos > 1)
+        return `c_min must be a number between −1 and 1 (got ${opts.minCos})`;
+    }
+    return null;
+  };
+
+  /** The reference planner of a neighbourhood: BFS (steps) for 4, Dijkstra (√2 diagonals) for 8. */
+  CA.referenceOptions = (neighborhood) =>
+    Number(neighborhood) === 8 ? { algorithm: "dijkstra", neighborhood: 8 } : { algorithm: "bfs", neighborhood: 4 };
+})();

@@ -1,0 +1,79 @@
+// The paper's Algorithm 1, line by line, with the line of the current event highlighted.
+// Where the paper's text cannot be run as written, the line says how we read it.
+(function () {
+  "use strict";
+  const CA = window.CA;
+
+  // [line number as in the paper (or a mark for lines we add), indent, code, our note, events]
+  const LINES = [
+    ["1", 0, "OPEN ← ∅, CLOSED ← ∅", "", []],
+    ["2", 0, "put S into OPEN", "", ["start"]],
+    ["3", 0, "repeat", "", []],
+    ["4", 1, "q ← the node with the lowest F in OPEN", "the paper does not say which of equal F: see the pane's tie-break", ["expand"]],
+    ["5", 1, "remove q from OPEN", "", ["expand"]],
+    ["6", 1, "put q into CLOSED", "", ["expand"]],
+    ["7", 1, "if q is the target node E then", "", ["found"]],
+    ["8", 2, "break", "", ["found"]],
+    ["9", 1, "foreach neighbor of q do", "", []],
+    ["10", 2, "compute F by Eq. (7): G + H − ω·cos θ", "", ["open", "update", "filter"]],
+    ["f", 2, "if cos θ < c_min then drop neighbor", "§IV-B step 2, not in Algorithm 1; the text says “more than 0.5”, we keep cos θ ≥ c_min", ["filter"], "cos"],
+    ["11", 2, "if neighbor is in CLOSED then", "", []],
+    ["12", 3, "break", "read: skip this neighbour (continue)", []],
+    ["14", 2, "if neighbor in OPEN and this F is lower then", "", ["update"]],
+    ["15", 3, "update neighbor with the lower F", "", ["update"]],
+    ["17", 3, "change neighbor's parent to q", "", ["update"]],
+    ["18", 2, "if neighbor is in neither list then", "", ["open"]],
+    ["20", 3, "put neighbor into OPEN", "", ["open"]],
+    ["d", 1, "if OPEN = ∅: move the best filtered cell back into OPEN", "ours: the “deferred” filter, which keeps the search complete", ["release"], "deferred"],
+    ["23", 0, "until OPEN ≠ ∅", "read: until OPEN = ∅ — then there is no path", ["exhausted"]],
+  ];
+
+  CA.Pseudocode = class Pseudocode {
+    constructor(list, note) {
+      this.list = list;
+      this.note = note;
+      this.items = LINES.map(([num, indent, code, comment, events, only]) => {
+        const li = CA.el("li", { class: "line" + (comment ? " has-note" : ""), title: comment || null, "data-events": events.join(" "), "data-only": only || "" }, [
+          CA.el("span", { class: "ln", text: num, "aria-hidden": "true" }),
+          CA.el("code", { style: `--indent:${indent}`, text: code }),
+          comment ? CA.el("span", { class: "note", text: comment }) : null,
+        ]);
+        list.append(li);
+        return { li, events, only };
+      });
+    }
+
+    /** Scrolls the list (only the list, never the page) so that `li` is visible. */
+    reveal(li) {
+      const lr = this.list.getBoundingClientRect(), r = li.getBoundingClientRect();
+      if (r.top < lr.top) this.list.scrollTop -= lr.top - r.top;
+      else if (r.bottom > lr.bottom) this.list.scrollTop += r.bottom - lr.bottom;
+    }
+
+    /** Highlights the line(s) of event `last` of a pane with options `opts`. */
+    show(last, opts, finished, found) {
+      let kind = last ? last.kind : null;
+      if (kind === "open" && (last.parent === null || last.parent === undefined)) kind = "start";
+      const improved = opts && opts.algorithm === "improved";
+      let current = null;
+      for (const it of this.items) {
+        const on = kind !== null && it.events.includes(kind);
+        it.li.classList.toggle("hl", on);
+        if (on && !current) current = it.li;
+        const off = (it.only === "cos" && !(improved && opts.filter !== "off")) || (it.only === "deferred" && !(improved && opts.filter === "deferred"));
+        it.li.classList.toggle("unused", off);
+        it.li.setAttribute("aria-current", on ? "step" : "false");
+      }
+      if (current) this.reveal(current);
+      const a = opts ? opts.algorithm : "";
+      let n = "";
+      if (a === "bfs") n = "BFS uses a first-in first-out queue instead of the lowest F: the same loop, with F ignored.";
+      else if (a === "dijkstra") n = "Dijkstra: H = 0, so F = G.";
+      else if (a === "astar") n = "Plain A*: F = G + H (Eq. 5); no cosine term, no filter.";
+      else if (a === "cp-astar") n = "CP-A*: F = G + H + 0.001·|cross product|; no filter.";
+      else if (improved) n = opts.cosine ? `Improved A*: F = G + H − ${opts.omega}·cos θ.` : "Improved A* with the cosine term off: F = G + H.";
+      if (finished) n += found ? " Finished: path found." : " Finished: no path.";
+      this.note.textContent = n;
+    }
+  };
+})();

@@ -1,0 +1,150 @@
+// Drawing the cell states: one byte a cell from the wasm states() view, turned into pixels
+// four bytes at a time through a colour table, put into a 1-pixel-per-cell canvas, and
+// scaled up without smoothing. Nothing here allocates per frame once the sizes are known.
+(function () {
+  "use strict";
+  const CA = window.CA;
+
+  CA.Renderer = class Renderer {
+    /** @param {HTMLCanvasElement} canvas the visible canvas */
+    constructor(canvas) {
+      this.canvas = canvas;
+      this.ctx = canvas.getContext("2d", { alpha: false });
+      this.cells = document.createElement("canvas");
+      this.cellsCtx = this.cells.getContext("2d");
+      this.image = null;
+      this.pixels = null;
+      this.w = 0;
+      this.h = 0;
+      /** Layout in device pixels: cell size and the map's top-left corner. */
+      this.cell = 1;
+      this.ox = 0;
+      this.oy = 0;
+      this.dpr = 1;
+    }
+
+    /** Sets the canvas to `cssW`×`cssH` CSS pixels (sharp on high-DPI screens). */
+    resize(cssW, cssH) {
+      const dpr = window.devicePixelRatio || 1;
+      const W = Math.max(1, Math.round(cssW * dpr));
+      const H = Math.max(1, Math.round(cssH * dpr));
+      if (this.canvas.width !== W || this.canvas.height !== H) {
+        this.canvas.width = W;
+        this.canvas.height = H;
+      }
+      this.canvas.style.width = cssW + "px";
+      this.canvas.style.height = cssH + "px";
+      this.dpr = dpr;
+      this.layout();
+    }
+
+    /** Fits a w×h map into the canvas, centred. */
+    setMapSize(w, h) {
+      if (w !== this.w || h !== this.h) {
+        this.w = w;
+        this.h = h;
+        this.cells.width = w;
+        this.cells.height = h;
+        this.image = this.cellsCtx.createImageData(w, h);
+        this.pixels = new Uint32Array(this.image.data.buffer);
+      }
+      this.layout();
+    }
+
+    layout() {
+      if (!this.w) return;
+      const W = this.canvas.width, H = this.canvas.height;
+      this.cell = Math.min(W / this.w, H / this.h);
+      // Whole device pixels per cell when cells are big, so the grid lines are even.
+      if (this.cell >= 3) this.cell = Math.floor(this.cell);
+      this.ox = Math.floor((W - this.cell * this.w) / 2);
+      this.oy = Math.floor((H - this.cell * this.h) / 2);
+    }
+
+    /** Centre of cell (x, y) in device pixels. */
+    center(x, y) {
+      return [this.ox + (x + 0.5) * this.cell, this.oy + (y + 0.5) * this.cell];
+    }
+
+    /** The cell under a pointer event (CSS pixels relative to the canvas), or null. */
+    cellAt(clientX, clientY) {
+      const r = this.canvas.getBoundingClientRect();
+      const px = (clientX - r.left) * (this.canvas.width / r.width);
+      const py = (clientY - r.top) * (this.canvas.height / r.height);
+      const x = Math.floor((px - this.ox) / this.cell);
+      const y = Math.floor((py - this.oy) / this.cell);
+      if (x < 0 || y < 0 || x >= this.w || y >= this.h) return null;
+      return { x, y };
+    }
+
+    /**
+     * Draws the states (Uint8Array, one byte a cell) as the base layer. Returns the time
+     * taken in ms (colour table + putImageData + scaled drawImage).
+     */
+    drawStates(states) {
+      const t0 = performance.now();
+      const lut = CA.STATE_LUT, px = this.pixels, n = this.w * this.h;
+      for (let i = 0; i < n; i++) px[i] = lut[states[i]];
+      this.cellsCtx.putImageData(this.image, 0, 0);
+      const ctx = this.ctx;
+      ctx.fillStyle = "#e8e8e8";
+      ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+      ctx.imageSmoothingEnabled = false;
+      ctx.drawImage(this.cells, this.ox, this.oy, this.cell * this.w, this.cell * this.h);
+      if (this.cell >= 7) this.drawGridLines();
+      return performance.now() - t0;
+    }
+
+    /** Thin lines between cells (only when cells are big enough to see them). */
+    drawGridLines() {
+      const ctx = this.ctx, c = this.cell;
+      ctx.beginPath();
+      for (let x = 0; x <= this.w; x++) {
+        const X = this.ox + x * c + 0.5;
+        ctx.moveTo(X, this.oy);
+        ctx.lineTo(X, this.oy + this.h * c);
+      }
+      for (let y = 0; y <= this.h; y++) {
+        const Y = this.oy + y * c + 0.5;
+        ctx.moveTo(this.ox, Y);
+        ctx.lineTo(this.ox + this.w * c, Y);
+      }
+      ctx.strokeStyle = CA.COLORS.grid;
+      ctx.lineWidth = 1;
+      ctx.stroke();
+    }
+
+    /** Draws a message across an empty canvas (e.g. a pane whose planner could not start). */
+    drawMessage(text) {
+      const ctx = this.ctx;
+      ctx.fillStyle = "#f3f3f3";
+      ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+      ctx.fillStyle = "#8a1c00";
+      ctx.font = `${Math.round(14 * this.dpr)}px system-ui, sans-serif`;
+      ctx.textAlign = "center";
+      ctx.textBaseline = "middle";
+      ctx.fillText(text, this.canvas.width / 2, this.canvas.height / 2, this.canvas.width * 0.9);
+    }
+  };
+
+  /**
+   * Times redraws of a w×h map in a detached canvas of `size`×`size` device pixels: returns
+   * { median, max } in ms over `runs` redraws of a search-like pattern of all states.
+   */
+  CA.timeRedraw = function (w, h, size, runs) {
+    const canvas = document.createElement("canvas");
+    canvas.width = size;
+    canvas.height = size;
+    const r = new CA.Renderer(canvas);
+    r.setMapSize(w, h);
+    const states = new Uint8Array(w * h);
+    for (let i = 0; i < states.length; i++) states[i] = (i * 2654435761) % 6;
+    const times = [];
+    for (let k = 0; k < runs; k++) {
+      states[k % states.length] = k % 6; // a change per frame, as in playback
+      times.push(r.drawStates(states));
+    }
+    times.sort((a, b) => a - b);
+    return { median: times[times.length >> 1], max: times[times.length - 1], runs };
+  };
+})();
