@@ -360,7 +360,7 @@ impl BestFirst {
         self.open.push(e);
     }
 
-    #[inline]
+    #[inline(always)]
     fn enter_open(&mut self, cell: u32) {
         self.set_state(cell, CellState::Open);
         self.counters.open_size += 1;
@@ -369,7 +369,7 @@ impl BestFirst {
     }
 
     /// Looks at one neighbour of `q`; returns the event it causes, if any.
-    #[inline]
+    #[inline(always)]
     fn relax(&mut self, q: u32, n: u32, cost: f64) -> Option<Event> {
         let state = self.state_of(n);
         if state == CellState::Closed {
