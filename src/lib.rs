@@ -22,6 +22,7 @@ pub mod error;
 pub mod experiment;
 pub mod grid;
 pub mod heuristic;
+pub mod milp;
 pub mod movingai;
 pub mod planner;
 pub mod search;

@@ -7,6 +7,7 @@ use crate::aco::{Aco, AcoOptions};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::Heuristic;
+use crate::milp::Milp;
 use crate::search::{BestFirst, BestFirstConfig, Bfs, FilterMode, Outcome, StepSearch, TieBreak};
 
 /// The planners of the crate, named as on the command line (`--algo`).
@@ -26,6 +27,8 @@ pub enum Algorithm {
     Improved,
     /// Ant colony optimisation, the paper's other control (see [`crate::aco`]).
     Aco,
+    /// The paper's exact MILP model (§III-B), solved by a general solver (grids ≤ 80×80).
+    Milp,
 }
 
 impl Algorithm {
@@ -37,6 +40,7 @@ impl Algorithm {
         Algorithm::CpAstar,
         Algorithm::Improved,
         Algorithm::Aco,
+        Algorithm::Milp,
     ];
 
     /// The name used on the command line and in JSON.
@@ -48,6 +52,7 @@ impl Algorithm {
             Algorithm::CpAstar => "cp-astar",
             Algorithm::Improved => "improved",
             Algorithm::Aco => "aco",
+            Algorithm::Milp => "milp",
         }
     }
 }
@@ -152,7 +157,7 @@ impl PlannerOptions {
             tie: self.tie,
         };
         match self.algorithm {
-            Algorithm::Bfs | Algorithm::Aco => None,
+            Algorithm::Bfs | Algorithm::Aco | Algorithm::Milp => None,
             Algorithm::Dijkstra => Some(BestFirstConfig {
                 heuristic: Heuristic::Zero,
                 ..base
@@ -189,6 +194,12 @@ impl PlannerOptions {
 
     /// A one-line description naming the planner, its options and the tie-break.
     pub fn describe(&self) -> String {
+        if self.algorithm == Algorithm::Milp {
+            return format!(
+                "milp on a {}-connected grid, solver microlp (via good_lp); ties between equal-cost paths are the solver's",
+                u8::from(self.neighborhood)
+            );
+        }
         let mut s = format!(
             "{} on a {}-connected grid, tie-break {}",
             self.algorithm.name(),
@@ -242,6 +253,14 @@ pub fn plan(
     if options.algorithm == Algorithm::Aco {
         let aco = Aco::new(grid, start, goal, options.neighborhood, options.aco)?;
         return Ok(Box::new(aco));
+    }
+    if options.algorithm == Algorithm::Milp {
+        return Ok(Box::new(Milp::new(
+            grid,
+            start,
+            goal,
+            options.neighborhood,
+        )?));
     }
     match options.best_first() {
         Some(cfg) => Ok(Box::new(BestFirst::new(grid, start, goal, cfg)?)),

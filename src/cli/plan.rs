@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use clap::{Args, ValueEnum};
 use cosine_astar::grid::{Grid, Point};
+use cosine_astar::milp::{Milp, Status};
 use cosine_astar::movingai::write_map;
 use cosine_astar::planner::plan;
 use cosine_astar::search::{CellState, Outcome, StepSearch};
@@ -81,7 +82,13 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let outcome = search.run_to_end();
     let micros = clock.elapsed().as_secs_f64() * 1e6;
     match args.format {
-        Format::Json => println!("{}", plan_json(&outcome, micros, &options.describe())),
+        Format::Json => {
+            let mut json = plan_json(&outcome, micros, &options.describe());
+            if let Some(milp) = search.as_milp() {
+                milp_json(&mut json, milp);
+            }
+            println!("{json}")
+        }
         Format::Text => print_text(&*search, &outcome, micros, &options.describe()),
     }
     Ok(())
@@ -108,6 +115,19 @@ fn plan_json(outcome: &Outcome, micros: f64, planner: &str) -> serde_json::Value
     })
 }
 
+/// The MILP planner's additions: model size and how the solver ended.
+fn milp_json(json: &mut serde_json::Value, milp: &Milp) {
+    let st = milp.stats();
+    json["variables"] = json!(milp.model().variables());
+    json["constraints"] = json!(milp.model().constraints());
+    json["status"] = json!(milp.status().name());
+    if let Status::Failed(message) = milp.status() {
+        json["error"] = json!(message);
+    }
+    json["lpIterations"] = json!(st.lp_iterations);
+    json["nodes"] = json!(st.nodes);
+}
+
 fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: &str) {
     let c = outcome.counters;
     println!("planner:  {planner}");
@@ -118,10 +138,18 @@ fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: 
         search.start(),
         search.goal()
     );
+    let failure = match search.as_milp().map(Milp::status) {
+        Some(Status::Failed(message)) => Some(message.clone()),
+        _ => None,
+    };
     match outcome.length {
         Some(len) => println!(
             "found:    yes, length {len:.4} over {} cells",
             outcome.path.len()
+        ),
+        None if failure.is_some() => println!(
+            "found:    NO PATH reported, but this is not a proof: {}",
+            failure.unwrap_or_default()
         ),
         None if c.filtered > 0 => println!(
             "found:    NO PATH reported ({} cells were filtered; a path may still exist: try --filter deferred)",
@@ -133,6 +161,17 @@ fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: 
         "searched: {} expanded, {} opened, {} updated, {} filtered, max OPEN {}",
         c.expanded, c.opened, c.updated, c.filtered, c.max_open
     );
+    if let Some(milp) = search.as_milp() {
+        let st = milp.stats();
+        println!(
+            "model:    {} variables, {} constraints; solver {}, {} pivots, {} branch & bound nodes",
+            milp.model().variables(),
+            milp.model().constraints(),
+            milp.status().name(),
+            st.lp_iterations,
+            st.nodes
+        );
+    }
     println!("time:     {micros:.1} µs");
     if search.grid().width() <= 120 {
         println!();

@@ -258,6 +258,17 @@ pub trait StepSearch: Iterator<Item = Event> {
         None
     }
 
+    /// The MILP planner behind this search (model size, solver status, sliced
+    /// solving); `None` for the others.
+    fn as_milp(&self) -> Option<&crate::milp::Milp> {
+        None
+    }
+
+    /// Mutable access to the MILP planner, for [`Milp::advance`](crate::milp::Milp::advance).
+    fn as_milp_mut(&mut self) -> Option<&mut crate::milp::Milp> {
+        None
+    }
+
     /// Runs to the end and returns the result.
     fn run_to_end(&mut self) -> Outcome {
         while self.next().is_some() {}

@@ -1,0 +1,73 @@
+//! The MILP planner on the issue's benchmark maps: 80×80, 20 % obstacles, corner to
+//! corner, both neighbourhoods, three seeds each. Goal: ≤ 3 s per solve natively (the
+//! page's goal, ≤ 10 s in wasm, is measured by benches/milp.mjs).
+//!
+//! Prints wall time and, because the build machine is shared, the CPU time of this
+//! thread (Linux: /proc/thread-self/schedstat) next to BFS/Dijkstra on the same map.
+//! `cargo bench --bench milp`
+use std::time::Instant;
+
+use cosine_astar::grid::{Grid, Neighborhood, Point};
+use cosine_astar::milp::Milp;
+use cosine_astar::planner::{solve, Algorithm, PlannerOptions};
+use cosine_astar::search::StepSearch;
+
+/// CPU seconds this thread has run, when the OS tells us.
+fn cpu_seconds() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns / 1e9)
+}
+
+fn main() {
+    const GOAL_S: f64 = 3.0;
+    let (start, goal) = (Point::new(0, 0), Point::new(79, 79));
+    let mut worst = 0.0f64;
+    for nb in [Neighborhood::Four, Neighborhood::Eight] {
+        let reference = if nb == Neighborhood::Four {
+            Algorithm::Bfs
+        } else {
+            Algorithm::Dijkstra
+        };
+        // Seeds 1, 3, 4 have a path corner to corner (seed 2 walls the start in).
+        for seed in [1u64, 3, 4] {
+            let grid = Grid::random(80, 80, 0.2, seed, &[start, goal]).unwrap();
+            let (wall, cpu) = (Instant::now(), cpu_seconds());
+            let mut milp = Milp::new(&grid, start, goal, nb).unwrap();
+            let out = milp.run_to_end();
+            let wall = wall.elapsed().as_secs_f64();
+            let cpu = cpu.and_then(|c| Some(cpu_seconds()? - c));
+            let t = Instant::now();
+            let opts = PlannerOptions {
+                neighborhood: nb,
+                ..PlannerOptions::new(reference)
+            };
+            let exact = solve(&grid, start, goal, &opts).unwrap();
+            let ref_s = t.elapsed().as_secs_f64();
+            let st = milp.stats();
+            let time = cpu.unwrap_or(wall);
+            worst = worst.max(time);
+            println!(
+                "milp {}-conn seed {seed}: {} variables, {} constraints; wall {wall:.3} s, cpu {}; \
+                 {} pivots, {} B&B nodes; length {:?} ({} {:?}, {:.2} ms, MILP/{} = {:.0}×)",
+                u8::from(nb),
+                milp.model().variables(),
+                milp.model().constraints(),
+                cpu.map_or("n/a".into(), |c| format!("{c:.3} s")),
+                st.lp_iterations,
+                st.nodes,
+                out.length,
+                reference.name(),
+                exact.length,
+                ref_s * 1e3,
+                reference.name(),
+                wall / ref_s
+            );
+            assert_eq!(out.found, exact.found);
+        }
+    }
+    println!(
+        "worst solve {worst:.3} s (cpu if known): goal ≤ {GOAL_S} s {}",
+        if worst <= GOAL_S { "met" } else { "MISSED" }
+    );
+}

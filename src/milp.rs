@@ -1,0 +1,538 @@
+//! The paper's exact formulation (§III-B) as a mixed integer linear program, built with
+//! [`good_lp`] and solved by the pure-Rust [`microlp`], natively and in WebAssembly.
+//!
+//! # From the paper's equations to the model
+//!
+//! The paper has a boolean p_ij for "the UAV flies from region R_i to R_j" for every
+//! ordered pair of the m regions (cells), minimises T = Σ p_ij and states (1)–(4).
+//! Here:
+//!
+//! * **Variables, (1) and (2).** (1) allows p_ij = 1 only between adjacent cells and
+//!   (2) forbids flying into or out of a blocked cell. Instead of m² variables most of
+//!   which are forced to 0, the model has one binary variable per *ordered pair of
+//!   adjacent free cells* ([`Model::arcs`]): (1) and (2) become the variable set. The
+//!   paper's distance ≤ 1 is the 4-neighbourhood; the 8-connected model adds the
+//!   diagonal moves of [`Grid::neighbors`] (no corner cutting).
+//! * **Objective.** Σ p_ij, each term weighted by its step cost: 1 for an orthogonal
+//!   move, √2 for a diagonal one. On 4-connected grids this is exactly the paper's T.
+//! * **(3) and (4) → flow conservation.** At every free cell c, one constraint
+//!   Σ_j p_cj − Σ_i p_ic = b_c with b = 1 at the start, −1 at the goal and 0 elsewhere
+//!   (0 at all cells when start = goal). The supply at the start and the demand at the
+//!   goal are (3) (the start is left once, the goal entered once); b_c = 0 everywhere
+//!   else is (4) (whoever enters a cell leaves it: no stop mid-path).
+//!
+//! # Where the paper is loose
+//!
+//! * (4) "if Σ_i p_ij = 1 then Σ_k p_jk = 1" is an implication, not a linear
+//!   constraint; the equality "in = out" at every intermediate cell is its linear
+//!   form (and also forbids leaving a cell that was never entered).
+//! * (3) writes p_0,i and p_j,m with indices that are not the start and goal of a
+//!   numbering 1..m; we read them as "out of the start" and "into the goal".
+//! * The text says the formulation "guarantees that all regions are fully covered"
+//!   and minimises "the maximum time cost of all UAVs". The model has one UAV and
+//!   one start-to-goal path; nothing in (1)–(4) asks for coverage, and with one UAV
+//!   there is no maximum to take. What it solves is a shortest path.
+//!
+//! # Why the solution is integral
+//!
+//! The constraint matrix is the node-arc incidence matrix of the grid graph (one +1
+//! and one −1 per column), which is totally unimodular; with integral b and bounds
+//! 0 ≤ p ≤ 1 every vertex of the LP relaxation is integral. A simplex solver ends on
+//! a vertex, so the root relaxation already gives a 0/1 solution and branch & bound
+//! stops there. We still declare the variables binary (it is the paper's MILP) and do
+//! not rely on total unimodularity for correctness: the solver checks integrality.
+//! With all costs positive an optimal solution contains no cycle; the path extraction
+//! ([`extract_path`]) still walks the chosen moves defensively and drops any cycle.
+//!
+//! ```
+//! use cosine_astar::grid::{Grid, Neighborhood, Point};
+//! use cosine_astar::milp::Milp;
+//! use cosine_astar::search::StepSearch;
+//! let grid = Grid::new(4, 3).unwrap();
+//! let mut milp = Milp::new(&grid, Point::new(0, 0), Point::new(3, 2), Neighborhood::Four).unwrap();
+//! assert_eq!((milp.model().variables(), milp.model().constraints()), (34, 12));
+//! assert_eq!(milp.run_to_end().length, Some(5.0));
+//! ```
+
+use std::time::Duration;
+
+use good_lp::{variable, Expression, ProblemVariables};
+use microlp::{ResumeOptions, SolutionStatus, SolveOptions, SolveOutcome};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::grid::{Grid, Neighborhood, Point};
+use crate::heuristic::cos_theta;
+use crate::search::{CellInfo, CellState, Counters, Event, StepSearch};
+
+/// The largest grid (in cells) the MILP planner accepts: 80 × 80.
+pub const MAX_CELLS: usize = 80 * 80;
+
+const NONE: u32 = u32::MAX;
+
+/// One variable p_ij of the model: a move between two adjacent free cells.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Arc {
+    /// The cell flown from (i).
+    pub from: u32,
+    /// The cell flown to (j).
+    pub to: u32,
+    /// Its weight in the objective: 1, or √2 for a diagonal move.
+    pub cost: f64,
+}
+
+/// The paper's model built for one grid, start and goal: the variables and the
+/// right-hand sides of the flow constraints. Building it is cheap; solving is not.
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Neighborhood, Point};
+/// use cosine_astar::milp::Model;
+/// // 3×1 corridor: 2 adjacent pairs, each in both directions; 3 free cells.
+/// let grid = Grid::new(3, 1).unwrap();
+/// let model = Model::new(&grid, Point::new(0, 0), Point::new(2, 0), Neighborhood::Four).unwrap();
+/// assert_eq!((model.variables(), model.constraints()), (4, 3));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    arcs: Vec<Arc>,
+    rows: Vec<u32>,
+    start: u32,
+    goal: u32,
+}
+
+impl Model {
+    /// The model for a path from `start` to `goal`. Errors on a bad endpoint or a grid
+    /// larger than [`MAX_CELLS`].
+    pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
+        if grid.len() > MAX_CELLS {
+            return Err(Error::Size(format!(
+                "the MILP planner handles at most {MAX_CELLS} cells (80×80); this {}×{} grid has {}",
+                grid.width(),
+                grid.height(),
+                grid.len()
+            )));
+        }
+        let start = grid.check_endpoint(start, "start")?;
+        let goal = grid.check_endpoint(goal, "goal")?;
+        let rows: Vec<u32> = (0..grid.len() as u32)
+            .filter(|&c| !grid.is_blocked(c))
+            .collect();
+        let mut arcs = Vec::with_capacity(rows.len() * 4);
+        for &from in &rows {
+            arcs.extend(grid.neighbors(from, neighborhood).map(|(to, cost)| Arc {
+                from,
+                to,
+                cost,
+            }));
+        }
+        Ok(Model {
+            arcs,
+            rows,
+            start,
+            goal,
+        })
+    }
+
+    /// Number of variables p_ij: ordered pairs of adjacent free cells.
+    pub fn variables(&self) -> usize {
+        self.arcs.len()
+    }
+
+    /// Number of constraints: one flow-conservation equality per free cell.
+    pub fn constraints(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// The variables, in the order they are given to the solver.
+    pub fn arcs(&self) -> &[Arc] {
+        &self.arcs
+    }
+
+    /// The cells with a constraint (every free cell), in constraint order.
+    pub fn rows(&self) -> &[u32] {
+        &self.rows
+    }
+
+    /// The right-hand side b of cell `cell`'s constraint (out − in = b).
+    pub fn supply(&self, cell: u32) -> f64 {
+        let mut b = 0.0;
+        if cell == self.start {
+            b += 1.0;
+        }
+        if cell == self.goal {
+            b -= 1.0;
+        }
+        b
+    }
+
+    /// Writes the model with `good_lp`, hands it to `microlp` and starts solving.
+    fn solve(
+        &self,
+        grid_len: usize,
+        options: SolveOptions,
+    ) -> std::result::Result<SolveOutcome, microlp::Error> {
+        let mut vars = ProblemVariables::new();
+        let p = vars.add_vector(variable().binary(), self.arcs.len());
+        let mut objective = Expression::with_capacity(self.arcs.len());
+        // Row index of each cell, so the incidence sums are built in one pass.
+        let mut row = vec![NONE; grid_len];
+        for (r, &c) in self.rows.iter().enumerate() {
+            row[c as usize] = r as u32;
+        }
+        let mut flow: Vec<Expression> = (0..self.rows.len())
+            .map(|_| Expression::with_capacity(8))
+            .collect();
+        for (a, &v) in self.arcs.iter().zip(&p) {
+            objective.add_mul(a.cost, v);
+            flow[row[a.from as usize] as usize].add_mul(1.0, v);
+            flow[row[a.to as usize] as usize].add_mul(-1.0, v);
+        }
+        let mut model = vars.minimise(objective).using(good_lp::microlp);
+        for (expr, &c) in flow.into_iter().zip(&self.rows) {
+            good_lp::SolverModel::add_constraint(&mut model, expr.eq(self.supply(c)));
+        }
+        model.as_inner().solve_with(options)
+    }
+}
+
+/// How a solve ended, as reported by [`Milp::status`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// Not started, or interrupted by a time slice and waiting to be resumed.
+    Solving,
+    /// Solved to proven optimality.
+    Optimal,
+    /// The model has no feasible solution: there is no path.
+    Infeasible,
+    /// The solver failed (numerical trouble, an inconsistent solution); the search
+    /// reports "not found" but this is not a proof that no path exists.
+    Failed(String),
+}
+
+impl Status {
+    /// `"solving"`, `"optimal"`, `"infeasible"` or `"failed"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Status::Solving => "solving",
+            Status::Optimal => "optimal",
+            Status::Infeasible => "infeasible",
+            Status::Failed(_) => "failed",
+        }
+    }
+}
+
+/// What the solver did so far.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SolverStats {
+    /// Simplex pivots, root relaxation included.
+    pub lp_iterations: u64,
+    /// Branch & bound nodes solved after the root (0 when the root is integral).
+    pub nodes: u64,
+    /// Wall-clock time inside the solver, in milliseconds (model building excluded).
+    pub solve_ms: f64,
+    /// The objective Σ cost·p of the solution, once solved.
+    pub objective: Option<f64>,
+    /// Moves with p = 1 that are not on the extracted path (cycles; 0 at an optimum).
+    pub off_path_moves: u64,
+}
+
+enum Phase {
+    Pending,
+    Running(Box<SolveOutcome>),
+    Done,
+}
+
+/// The MILP planner as a step-wise search.
+///
+/// Its events are few: solving happens in [`Milp::advance`] (or in full on the first
+/// [`Iterator::next`]), after which the search emits one [`Event::Found`] (the path
+/// cells become [`CellState::Path`]) or [`Event::Exhausted`]. For a page that must not
+/// freeze, call [`Milp::advance`] with a small time budget until it returns an event.
+pub struct Milp {
+    grid: Grid,
+    start: Point,
+    goal: Point,
+    model: Model,
+    state: Vec<u8>,
+    g: Vec<f64>,
+    parent: Vec<u32>,
+    path: Vec<u32>,
+    length: Option<f64>,
+    phase: Phase,
+    status: Status,
+    stats: SolverStats,
+    counters: Counters,
+}
+
+impl std::fmt::Debug for Milp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Milp")
+            .field("start", &self.start)
+            .field("goal", &self.goal)
+            .field("variables", &self.model.variables())
+            .field("constraints", &self.model.constraints())
+            .field("status", &self.status)
+            .finish()
+    }
+}
+
+impl Milp {
+    /// A MILP search from `start` to `goal`; builds the model (not the solver problem).
+    pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
+        let model = Model::new(grid, start, goal, neighborhood)?;
+        Ok(Milp {
+            grid: grid.clone(),
+            start,
+            goal,
+            model,
+            state: grid
+                .cells()
+                .iter()
+                .map(|&b| {
+                    if b {
+                        CellState::Blocked as u8
+                    } else {
+                        CellState::Free as u8
+                    }
+                })
+                .collect(),
+            g: vec![f64::INFINITY; grid.len()],
+            parent: vec![NONE; grid.len()],
+            path: Vec::new(),
+            length: None,
+            phase: Phase::Pending,
+            status: Status::Solving,
+            stats: SolverStats::default(),
+            counters: Counters::default(),
+        })
+    }
+
+    /// The model being solved (its size is known before solving).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// How the solve stands.
+    pub fn status(&self) -> &Status {
+        &self.status
+    }
+
+    /// Solver statistics so far.
+    pub fn stats(&self) -> SolverStats {
+        self.stats
+    }
+
+    /// Solves for at most about `budget` (all the way with `None`), then returns the
+    /// final event, or `None` if the solve was interrupted and needs another call.
+    /// Once the final event was returned (here or by [`Iterator::next`]), returns `None`.
+    ///
+    /// The first call also builds the solver problem, which is not sliced.
+    pub fn advance(&mut self, budget: Option<Duration>) -> Option<Event> {
+        let result = match std::mem::replace(&mut self.phase, Phase::Done) {
+            Phase::Done => return None,
+            Phase::Pending => {
+                let mut options = SolveOptions::default();
+                options.time_limit = budget;
+                self.model.solve(self.grid.len(), options)
+            }
+            Phase::Running(outcome) => {
+                let mut options = ResumeOptions::default();
+                options.time_limit = budget;
+                outcome.resume_with(options)
+            }
+        };
+        let event = match result {
+            Ok(outcome) => {
+                let st = outcome.stats();
+                self.stats.lp_iterations = st.lp_iterations;
+                self.stats.nodes = st.nodes_solved;
+                self.stats.solve_ms = st.elapsed.as_secs_f64() * 1e3;
+                match outcome {
+                    SolveOutcome::Solution(sol) if sol.status() == SolutionStatus::Optimal => {
+                        let values: Vec<f64> = sol.iter().map(|(_, v)| v).collect();
+                        self.stats.objective = Some(sol.objective());
+                        self.finish(&values)
+                    }
+                    unfinished => {
+                        self.phase = Phase::Running(Box::new(unfinished));
+                        return None;
+                    }
+                }
+            }
+            Err(microlp::Error::Infeasible) => {
+                self.status = Status::Infeasible;
+                Event::Exhausted
+            }
+            Err(e) => {
+                self.status = Status::Failed(format!("the MILP solver failed: {e}"));
+                Event::Exhausted
+            }
+        };
+        self.counters.events += 1;
+        Some(event)
+    }
+
+    /// Reads the path off an optimal solution and marks it.
+    fn finish(&mut self, values: &[f64]) -> Event {
+        match extract_path(&self.model, values, self.grid.len()) {
+            Ok((path, off_path)) => {
+                self.stats.off_path_moves = off_path as u64;
+                let mut g = 0.0;
+                let mut prev = NONE;
+                for &c in &path {
+                    if prev != NONE {
+                        g += step_cost(&self.grid, prev, c);
+                    }
+                    self.g[c as usize] = g;
+                    self.parent[c as usize] = prev;
+                    self.state[c as usize] = CellState::Path as u8;
+                    prev = c;
+                }
+                self.status = Status::Optimal;
+                self.length = Some(g);
+                self.path = path;
+                Event::Found {
+                    length: g,
+                    cells: self.path.len() as u32,
+                }
+            }
+            Err(message) => {
+                self.status = Status::Failed(message);
+                Event::Exhausted
+            }
+        }
+    }
+}
+
+fn step_cost(grid: &Grid, a: u32, b: u32) -> f64 {
+    let (p, q) = (grid.point(a), grid.point(b));
+    if p.x != q.x && p.y != q.y {
+        std::f64::consts::SQRT_2
+    } else {
+        1.0
+    }
+}
+
+/// Follows p_ij = 1 from the start to the goal in a solution of `model` (one value per
+/// arc) and returns the simple path with the number of chosen moves not on it.
+///
+/// Each chosen move is used at most once, and a walk that comes back to a cell drops
+/// the loop it closed, so cycles and subtours in the solution cannot hang or panic it.
+/// An inconsistent solution (a dead end before the goal) is an error.
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Neighborhood, Point};
+/// use cosine_astar::milp::{extract_path, Model};
+/// let grid = Grid::new(3, 1).unwrap();
+/// let model = Model::new(&grid, Point::new(0, 0), Point::new(2, 0), Neighborhood::Four).unwrap();
+/// // Arcs: 0→1, 1→2, 1→0, 2→1. Choose 0→1, 1→2.
+/// assert_eq!(extract_path(&model, &[1.0, 1.0, 0.0, 0.0], 3), Ok((vec![0, 1, 2], 0)));
+/// assert!(extract_path(&model, &[1.0, 0.0, 0.0, 0.0], 3).is_err());
+/// ```
+pub fn extract_path(
+    model: &Model,
+    values: &[f64],
+    grid_len: usize,
+) -> std::result::Result<(Vec<u32>, usize), String> {
+    if values.len() != model.arcs.len() {
+        return Err(format!(
+            "the solution has {} values for {} variables",
+            values.len(),
+            model.arcs.len()
+        ));
+    }
+    // Chosen moves as singly linked lists per cell: flat arrays, no maps.
+    let mut first = vec![NONE; grid_len];
+    let mut next = vec![NONE; model.arcs.len()];
+    let mut chosen = 0usize;
+    for (i, (a, &v)) in model.arcs.iter().zip(values).enumerate().rev() {
+        if v > 0.5 {
+            next[i] = first[a.from as usize];
+            first[a.from as usize] = i as u32;
+            chosen += 1;
+        }
+    }
+    let mut pos = vec![NONE; grid_len];
+    let mut path = vec![model.start];
+    pos[model.start as usize] = 0;
+    let mut cur = model.start;
+    while cur != model.goal {
+        let a = first[cur as usize];
+        if a == NONE {
+            return Err(format!(
+                "inconsistent solution: the chosen moves stop at cell {cur} before the goal"
+            ));
+        }
+        first[cur as usize] = next[a as usize];
+        cur = model.arcs[a as usize].to;
+        let seen = pos[cur as usize];
+        if seen != NONE {
+            // Came back: drop the loop.
+            for &c in &path[seen as usize + 1..] {
+                pos[c as usize] = NONE;
+            }
+            path.truncate(seen as usize + 1);
+        } else {
+            pos[cur as usize] = path.len() as u32;
+            path.push(cur);
+        }
+    }
+    Ok((path.clone(), chosen - (path.len() - 1)))
+}
+
+impl Iterator for Milp {
+    type Item = Event;
+    fn next(&mut self) -> Option<Event> {
+        self.advance(None)
+    }
+}
+
+impl StepSearch for Milp {
+    fn grid(&self) -> &Grid {
+        &self.grid
+    }
+    fn start(&self) -> Point {
+        self.start
+    }
+    fn goal(&self) -> Point {
+        self.goal
+    }
+    fn states(&self) -> &[u8] {
+        &self.state
+    }
+    fn cell_info(&self, id: u32) -> CellInfo {
+        let i = id as usize;
+        let p = self.grid.point(id);
+        let on_path = self.g[i].is_finite();
+        CellInfo {
+            point: p,
+            state: CellState::from_byte(self.state[i]).unwrap_or(CellState::Free),
+            g: on_path.then_some(self.g[i]),
+            h: 0.0,
+            cos: cos_theta(p, self.start, self.goal),
+            cos_term: 0.0,
+            f: on_path.then_some(self.g[i]),
+            parent: (self.parent[i] != NONE).then(|| self.grid.point(self.parent[i])),
+        }
+    }
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+    fn is_finished(&self) -> bool {
+        self.status != Status::Solving
+    }
+    fn path(&self) -> &[u32] {
+        &self.path
+    }
+    fn length(&self) -> Option<f64> {
+        self.length
+    }
+    fn as_milp(&self) -> Option<&Milp> {
+        Some(self)
+    }
+    fn as_milp_mut(&mut self) -> Option<&mut Milp> {
+        Some(self)
+    }
+}
