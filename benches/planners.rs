@@ -101,16 +101,18 @@ fn measure(work: &Workload, rounds: usize) -> (f64, f64, f64) {
     (best_ours, best_fresh, best_theirs)
 }
 
-fn workloads() -> Vec<Workload> {
+/// The workloads; `quick` (under `cargo test`) keeps a few problems of each.
+fn workloads(quick: bool) -> Vec<Workload> {
+    let (maps, big) = if quick { (5, 2) } else { (100, 20) };
     let mut out = Vec::new();
     for rate in [0.10, 0.20, 0.35] {
         let (s, g) = (Point::new(0, 0), Point::new(79, 79));
-        let problems = (0..100)
+        let problems = (0..maps)
             .map(|seed| (Grid::random(80, 80, rate, seed, &[s, g]).unwrap(), s, g))
             .collect();
         out.push(Workload {
             name: format!(
-                "80×80, {:.0} % obstacles, corners, 4-connected, 100 maps",
+                "80×80, {:.0} % obstacles, corners, 4-connected, {maps} maps",
                 rate * 100.0
             ),
             problems,
@@ -121,7 +123,7 @@ fn workloads() -> Vec<Workload> {
     let grid = Grid::random(512, 512, 0.2, 7, &[]).unwrap();
     let mut problems = Vec::new();
     let mut k = 0u32;
-    while problems.len() < 20 {
+    while problems.len() < big {
         let pick = |i: u32| Point::new((i * 7919 + 13) % 512, (i * 104_729 + 71) % 512);
         let (s, g) = (pick(2 * k), pick(2 * k + 1));
         k += 1;
@@ -131,7 +133,7 @@ fn workloads() -> Vec<Workload> {
         }
     }
     out.push(Workload {
-        name: "512×512, 20 % obstacles, 8-connected, 20 problems".into(),
+        name: format!("512×512, 20 % obstacles, 8-connected, {big} problems"),
         problems,
         neighborhood: Neighborhood::Eight,
     });
@@ -139,15 +141,12 @@ fn workloads() -> Vec<Workload> {
 }
 
 fn main() {
-    // `cargo test --benches` runs this with `--bench` absent: do one quick round.
-    let rounds = if std::env::args().any(|a| a == "--bench") {
-        7
-    } else {
-        1
-    };
+    // `cargo test --benches` runs this without `--bench`: a quick check that both agree.
+    let full = std::env::args().any(|a| a == "--bench");
+    let rounds = if full { 7 } else { 1 };
     println!("| workload | ours (searches/s) | ours, fresh buffers | pathfinding::astar | ratio (ours / pathfinding) |");
     println!("|---|---:|---:|---:|---:|");
-    for work in workloads() {
+    for work in workloads(!full) {
         let (a, f, b) = measure(&work, rounds);
         let n = work.problems.len() as f64;
         println!(
