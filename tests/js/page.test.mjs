@@ -86,6 +86,31 @@ test("a search's counters in the page equal the wasm API's own run on the same m
   await context.close();
 });
 
+test("every planner's counters in the page equal the wasm API's run with default options", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  const { Grid, Search } = wasmInNode();
+  const st0 = await pageState(page);
+  const g = Grid.fromMap(st0.mapText);
+  for (const algorithm of ["bfs", "dijkstra", "astar", "cp-astar", "improved", "aco"]) {
+    await page.selectOption("#p0-algorithm", algorithm);
+    await settle(page);
+    await toEnd(page);
+    // The page's defaults are the core's defaults: only the planner is named here.
+    const s = new Search(g, st0.start.x, st0.start.y, st0.goal.x, st0.goal.y, { algorithm });
+    const r = s.run();
+    s.free();
+    const shown = await shownCounters(page, 0);
+    assert.equal(num(shown.expanded), r.counters.expanded, `${algorithm}: expanded`);
+    assert.equal(shown.result, r.found ? "path found" : "no path", `${algorithm}: result`);
+    if (r.found) assert.equal(num(shown.length), Math.round(r.length * 100) / 100, `${algorithm}: length`);
+    assert.equal((await pageState(page)).panes[0].total, r.counters.events, `${algorithm}: events`);
+  }
+  assert.equal(await page.textContent("#pane-0 .c-expanded dt"), "ant moves");
+  g.free();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("step back restores the previous counters and cell states exactly", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   await page.click("#pb-reset");

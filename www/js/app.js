@@ -378,10 +378,10 @@
 
     updateDebug() {
       const rows = [["map", `${this.model.width} × ${this.model.height}`]];
-      for (const p of this.activePanes()) rows.push([`redraw ${p.letter}`, `${p.drawMs.toFixed(2)} ms`]);
+      for (const p of this.activePanes()) rows.push([`cells→canvas ${p.letter}`, `${p.drawMs.toFixed(2)} ms (last frame)`]);
       for (const p of this.activePanes()) if (p.search) rows.push([`search ${p.letter}`, `${CA.int(p.total)} events, ${CA.fmt((p.runMicros || 0) / 1000, 2)} ms to run`]);
       if (this.rebuildMs !== undefined) rows.push(["rebuild", `${this.rebuildMs.toFixed(1)} ms`]);
-      if (this.bench) rows.push(["512² redraw", `median ${this.bench.median.toFixed(2)} ms, max ${this.bench.max.toFixed(2)} ms (${this.bench.runs} runs)`]);
+      if (this.bench) rows.push(["512² redraw", `rasterised: median ${this.bench.median.toFixed(2)} ms, max ${this.bench.max.toFixed(2)} ms (${this.bench.runs} runs)`]);
       $("debug-out").replaceChildren(...rows.flatMap(([k, v]) => [CA.el("dt", { text: k }), CA.el("dd", { text: v })]));
     }
 

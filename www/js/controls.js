@@ -77,6 +77,7 @@
       for (const k of Object.keys(CA.OPTIONS)) this.rows[k].hidden = !p.uses.includes(k);
       // ω means nothing without the cosine term.
       this.inputs.omega.disabled = !this.opts.cosine;
+      this.root.classList.toggle("aco", this.opts.algorithm === "aco");
     }
 
     /** Reads the controls; an invalid field is reported and the previous options stay. */

@@ -35,7 +35,7 @@
   };
 
   CA.Inspector = class Inspector {
-    constructor(root) { this.root = root; }
+    constructor(root) { this.root = root; this.key = undefined; }
 
     /**
      * Shows cell `cell` ({x, y}; `source`: "hover" | "current") for `panes`; nothing when
@@ -43,11 +43,17 @@
      */
     show(cell, source, panes, model) {
       if (!cell) {
+        if (this.key === null) return;
+        this.key = null;
         this.root.replaceChildren(CA.el("p", { class: "help", text: "Hover a cell (or step the search: the current node is shown)." }));
         return;
       }
       const live = panes.filter((p) => p.search);
       const infos = live.map((p) => p.search.inspect(cell.x, cell.y));
+      // Rebuild the table only when something in it changed.
+      const key = JSON.stringify([cell, source, infos, live.map((p) => p.opts)]);
+      if (key === this.key) return;
+      this.key = key;
       const isGoal = model.isGoal(cell.x, cell.y), isStart = model.isStart(cell.x, cell.y);
       const head = CA.el("p", { class: "insp-cell" }, [
         CA.el("strong", { text: `(${cell.x}, ${cell.y})` }),

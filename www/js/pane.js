@@ -80,6 +80,9 @@
       this.desc.title = CA.describe(this.opts);
       this.tieBadge.textContent = "tie-break: " + CA.tieName(this.opts);
       this.root.classList.toggle("is-improved", this.opts.algorithm === "improved");
+      // Counter names that depend on the planner (ACO counts ant moves).
+      const names = (CA.PLANNERS[this.opts.algorithm].counters) || {};
+      this.counterEls.expanded.previousSibling.textContent = names.expanded || "expanded";
     }
 
     /** Frees the wasm search. */
@@ -149,6 +152,7 @@
       switch (e.kind) {
         case "expand":
         case "release":
+        case "ant-move":
           return e.cell;
         case "open":
         case "update":
@@ -206,9 +210,11 @@
         return;
       }
       const c = this.search.counters();
-      const uses = CA.PLANNERS[this.opts.algorithm].uses;
+      const planner = CA.PLANNERS[this.opts.algorithm];
+      const uses = planner.uses;
       set("expanded", CA.int(c.expanded));
-      set("openSize", CA.int(c.openSize));
+      const hasOpen = !(planner.counters && planner.counters.openSize === null);
+      set("openSize", hasOpen ? CA.int(c.openSize) : "n/a", hasOpen ? "" : "na");
       set("filtered", CA.filters(this.opts) ? CA.int(c.filtered) : "n/a", CA.filters(this.opts) ? "" : "na");
       const done = this.finished;
       this.progress.textContent = `event ${CA.int(this.eventIndex)} of ${CA.int(this.total)}` + (done ? " · finished" : "");
@@ -249,6 +255,8 @@
           say("fail", `<strong>No path found — but one exists</strong> (${refName}: length ${CA.fmt(ref.length, 2)}). ` +
             `The strict filter dropped ${CA.int(c.filtered)} neighbours, every way around the walls among them: ` +
             `the paper's filter makes A* <em>incomplete</em>. Try filter “deferred”.`);
+        } else if (this.opts.algorithm === "aco") {
+          say("fail", `<strong>No ant reached G</strong>, but ${refName} finds a path of length ${CA.fmt(ref.length, 2)}. More ants or iterations, or a larger β, help.`);
         } else {
           say("fail", `<strong>No path found, but ${refName} finds one</strong> (length ${CA.fmt(ref.length, 2)}).`);
         }
@@ -256,6 +264,7 @@
         say("info", `No path exists on this map: ${refName} finds none either.`);
       } else if (dev !== null && dev >= 1e-12) {
         say("warn", `<strong>The path is ${(dev * 100).toFixed(2)} % longer than the optimum</strong> (${CA.fmt(this.finalLength, 2)} vs ${CA.fmt(ref.length, 2)}). ` +
+          (this.opts.algorithm === "aco" ? "ACO keeps the best path its ants walked; nothing guarantees it is the shortest." : "") +
           (this.opts.algorithm === "improved" ? "H₁ = H − ω·cos θ is not consistent, so the first path to reach G need not be the shortest; how often depends on ω and the tie-break." : ""));
       } else if (this.opts.algorithm === "improved" && this.opts.filter !== "off" && c.filtered === 0) {
         say("info", "The filter never fired: every cell reached lies inside the cone. (With S and G at opposite corners the whole map is inside the 60° cone.)");

@@ -35,7 +35,10 @@
   };
 
   // Short names of the options in the hash.
-  const SHORT = { neighborhood: "nb", heuristic: "h", tie: "tie", cosine: "cos", omega: "w", minCos: "c", filter: "f" };
+  const SHORT = {
+    neighborhood: "nb", heuristic: "h", tie: "tie", cosine: "cos", omega: "w", minCos: "c", filter: "f",
+    ants: "ants", iterations: "it", alpha: "al", beta: "be", rho: "rho", acoSeed: "as",
+  };
 
   const xy = (p) => `${p.x},${p.y}`;
 

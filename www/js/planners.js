@@ -58,6 +58,13 @@
       values: [["strict", "strict (paper)"], ["deferred", "deferred (complete)"], ["off", "off"]],
       def: "strict",
     },
+    // ACO (the paper's other control). Sent to wasm nested as { aco: { ants, ... } }.
+    ants: { label: "Ants", explain: "Ants per iteration; each walks from S until it reaches G or gets stuck.", type: "number", min: 1, max: 10000, step: 1, def: 10, aco: "ants", int: true },
+    iterations: { label: "Iterations", explain: "Rounds of ants; pheromone evaporates and is laid after each round.", type: "number", min: 1, max: 100000, step: 1, def: 20, aco: "iterations", int: true },
+    alpha: { label: "α (pheromone)", explain: "Weight of the pheromone τ in an ant's choice τ^α · η^β.", type: "number", min: 0, max: 20, step: 0.5, def: 1, aco: "alpha" },
+    beta: { label: "β (heuristic)", explain: "Weight of η = 1 / (1 + H): how strongly ants head for G.", type: "number", min: 0, max: 20, step: 0.5, def: 3, aco: "beta" },
+    rho: { label: "ρ (evaporation)", explain: "Share of pheromone that evaporates after each iteration (0–1).", type: "number", min: 0, max: 1, step: 0.05, def: 0.1, aco: "rho" },
+    acoSeed: { label: "Ant seed", explain: "Seed of the ants' random choices: the same seed gives the same run here and in the CLI.", type: "number", min: 0, step: 1, def: 1, aco: "seed", int: true },
   };
 
   /** The planners, in menu order. `uses` lists the options the planner reads. */
@@ -92,6 +99,14 @@
       explain: "F = G + H − ω·cos θ, and neighbours with cos θ < c_min are filtered (§IV-B).",
       uses: ["neighborhood", "heuristic", "tie", "cosine", "omega", "minCos", "filter"],
     },
+    aco: {
+      label: "ACO",
+      name: "Ant colony optimisation",
+      explain: "Ants walk at random, biased by pheromone and by distance to G; the best path of all ants wins. No optimality guarantee.",
+      uses: ["neighborhood", "ants", "iterations", "alpha", "beta", "rho", "acoSeed"],
+      // ACO counts work in ant moves and has no OPEN list.
+      counters: { expanded: "ant moves", openSize: null },
+    },
   };
 
   /** Default options of a planner (every option present, so switching keeps values). */
@@ -109,7 +124,9 @@
     for (const k of p.uses) {
       const v = opts[k];
       if (k === "heuristic" && !v) continue; // auto
-      out[k] = v;
+      const spec = CA.OPTIONS[k];
+      if (spec.aco) (out.aco = out.aco || {})[spec.aco] = v;
+      else out[k] = v;
     }
     return out;
   };
@@ -132,11 +149,15 @@
       parts.push(opts.cosine ? `ω ${opts.omega}` : "no cos term");
       parts.push(opts.filter === "off" ? "filter off" : `c_min ${opts.minCos} ${opts.filter}`);
     }
+    if (opts.algorithm === "aco") {
+      parts.push(`${opts.ants} ants × ${opts.iterations}`, `α ${opts.alpha} β ${opts.beta} ρ ${opts.rho}`, `seed ${opts.acoSeed}`);
+    }
     return parts.join(" · ");
   };
 
   /** The tie-break a pane uses, in words (BFS has none: its queue is first in, first out). */
   CA.tieName = function (opts) {
+    if (opts.algorithm === "aco") return "none (random, seeded)";
     if (!CA.PLANNERS[opts.algorithm].uses.includes("tie")) return "FIFO queue";
     return CA.OPTIONS.tie.values.find((v) => v[0] === opts.tie)[1];
   };
@@ -151,6 +172,13 @@
       if (!Number.isFinite(opts.omega) || opts.omega < 0) return `ω must be a number ≥ 0 (got ${opts.omega})`;
       if (!Number.isFinite(opts.minCos) || opts.minCos < -1 || opts.minCos > 1)
         return `c_min must be a number between −1 and 1 (got ${opts.minCos})`;
+    }
+    for (const k of CA.PLANNERS[opts.algorithm].uses) {
+      const spec = CA.OPTIONS[k];
+      if (spec.type !== "number" || k === "omega" || k === "minCos") continue;
+      const v = opts[k];
+      const ok = Number.isFinite(v) && (!spec.int || Number.isInteger(v)) && (spec.min === undefined || v >= spec.min) && (spec.max === undefined || v <= spec.max);
+      if (!ok) return `${spec.label} must be ${spec.int ? "a whole number" : "a number"}${spec.min !== undefined ? " from " + spec.min : ""}${spec.max !== undefined ? " to " + spec.max : ""} (got ${v})`;
     }
     return null;
   };

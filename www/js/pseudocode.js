@@ -54,20 +54,26 @@
     show(last, opts, finished, found) {
       let kind = last ? last.kind : null;
       if (kind === "open" && (last.parent === null || last.parent === undefined)) kind = "start";
+      // Nothing to do when the same kind of event follows itself (most frames while playing).
+      const key = [kind, opts && opts.algorithm, opts && opts.filter, opts && opts.cosine, opts && opts.omega, finished, found].join("|");
+      if (key === this.key) return;
+      this.key = key;
       const improved = opts && opts.algorithm === "improved";
+      const a0 = opts ? opts.algorithm : "";
       let current = null;
       for (const it of this.items) {
         const on = kind !== null && it.events.includes(kind);
         it.li.classList.toggle("hl", on);
         if (on && !current) current = it.li;
-        const off = (it.only === "cos" && !(improved && opts.filter !== "off")) || (it.only === "deferred" && !(improved && opts.filter === "deferred"));
+        const off = a0 === "aco" || (it.only === "cos" && !(improved && opts.filter !== "off")) || (it.only === "deferred" && !(improved && opts.filter === "deferred"));
         it.li.classList.toggle("unused", off);
         it.li.setAttribute("aria-current", on ? "step" : "false");
       }
       if (current) this.reveal(current);
       const a = opts ? opts.algorithm : "";
       let n = "";
-      if (a === "bfs") n = "BFS uses a first-in first-out queue instead of the lowest F: the same loop, with F ignored.";
+      if (a === "aco") n = "ACO does not follow Algorithm 1: ants walk from S choosing neighbours by τ^α·η^β; the shortest ant path wins.";
+      else if (a === "bfs") n = "BFS uses a first-in first-out queue instead of the lowest F: the same loop, with F ignored.";
       else if (a === "dijkstra") n = "Dijkstra: H = 0, so F = G.";
       else if (a === "astar") n = "Plain A*: F = G + H (Eq. 5); no cosine term, no filter.";
       else if (a === "cp-astar") n = "CP-A*: F = G + H + 0.001·|cross product|; no filter.";

@@ -128,8 +128,9 @@
   };
 
   /**
-   * Times redraws of a w×h map in a detached canvas of `size`×`size` device pixels: returns
-   * { median, max } in ms over `runs` redraws of a search-like pattern of all states.
+   * Times redraws of a w×h map in a detached canvas of `size`×`size` device pixels, each
+   * finished by a 1-pixel read-back so the time includes rasterising: returns
+   * { median, max } in ms over `runs` redraws of a pattern of all states.
    */
   CA.timeRedraw = function (w, h, size, runs) {
     const canvas = document.createElement("canvas");
@@ -142,7 +143,10 @@
     const times = [];
     for (let k = 0; k < runs; k++) {
       states[k % states.length] = k % 6; // a change per frame, as in playback
-      times.push(r.drawStates(states));
+      const t0 = performance.now();
+      r.drawStates(states);
+      r.ctx.getImageData(0, 0, 1, 1); // a read-back makes chromium finish rasterising
+      times.push(performance.now() - t0);
     }
     times.sort((a, b) => a - b);
     return { median: times[times.length >> 1], max: times[times.length - 1], runs };
