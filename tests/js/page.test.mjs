@@ -194,6 +194,25 @@ test("drawing a wall with the mouse changes the search", async () => {
   await context.close();
 });
 
+test("a tap on a touch screen toggles a wall", async () => {
+  const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, hasTouch: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  const p = await cellPoint(page, 1, 5, 5);
+  await page.touchscreen.tap(p.x, p.y);
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(5, 5)), true);
+  await page.touchscreen.tap(p.x, p.y);
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(5, 5)), false);
+  // The canvas describes itself for screen readers.
+  assert.match(await page.getAttribute("#pane-1 canvas", "aria-label"), /Map of pane B, Improved A\*: event \d+ of \d+, \d+ expanded/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("dragging the start marker moves the start", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   await page.fill("#map-rate", "0");

@@ -37,7 +37,7 @@
       this.drawPending = false;
       this.rebuildPending = false;
       this.timeline = new CA.Timeline(() => this.activePanes(), () => this.requestDraw());
-      this.editor = new CA.Editor(this.model, () => document.querySelector('input[name="tool"]:checked').value, (c) => this.setHover(c));
+      this.editor = new CA.Editor(this.model, () => document.querySelector('input[name="tool"]:checked').value, (c, e) => this.setHover(c, e));
       for (const p of this.panes) this.editor.attach(p.canvas, p.renderer);
       this.inspector = new CA.Inspector($("inspector-body"));
       this.pseudo = new CA.Pseudocode($("pseudo-code"), $("pseudo-note"));
@@ -328,6 +328,7 @@
         p.draw(view);
         p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
       }
+      this.placeTips();
       this.updatePlayback();
       this.updateWhy();
       this.updateDebug();
@@ -385,11 +386,34 @@
       $("debug-out").replaceChildren(...rows.flatMap(([k, v]) => [CA.el("dt", { text: k }), CA.el("dd", { text: v })]));
     }
 
-    setHover(c) {
+    /** The cell under the pointer (null when it left the map) and where the pointer is. */
+    setHover(c, e) {
+      if (e && c) {
+        const pane = this.panes[Number(e.currentTarget && e.currentTarget.dataset ? e.currentTarget.dataset.pane : 0)] || this.panes[0];
+        const wrap = pane.canvasWrap.getBoundingClientRect();
+        this.tipAt = { pane: pane.index, x: e.clientX - wrap.left, y: e.clientY - wrap.top, w: wrap.width };
+      } else if (!c) this.tipAt = null;
       const same = (a, b) => (a === b) || (a && b && a.x === b.x && a.y === b.y);
-      if (same(c, this.hover)) return;
+      if (same(c, this.hover)) {
+        this.placeTips();
+        return;
+      }
       this.hover = c;
       this.requestDraw();
+    }
+
+    /** The hover card of the pane under the pointer; the other panes show none. */
+    placeTips() {
+      for (const p of this.panes) {
+        const on = this.hover && this.tipAt && this.tipAt.pane === p.index && p.search;
+        p.tip.hidden = !on;
+        if (!on) continue;
+        p.fillTip(this.hover, this.model);
+        const t = this.tipAt;
+        const right = t.x + 18 + p.tip.offsetWidth < t.w;
+        p.tip.style.left = (right ? t.x + 18 : Math.max(0, t.x - 18 - p.tip.offsetWidth)) + "px";
+        p.tip.style.top = Math.max(0, t.y + 14) + "px";
+      }
     }
 
     // --- playback, why, keyboard -----------------------------------------------------------

@@ -9,7 +9,7 @@
     /**
      * @param {CA.MapModel} model
      * @param {() => string} tool "auto" | "draw" | "erase"
-     * @param {(cell|null) => void} onHover
+     * @param {(cell|null, e?: PointerEvent) => void} onHover
      */
     constructor(model, tool, onHover) {
       this.model = model;
@@ -48,7 +48,7 @@
     move(e, r) {
       const c = r.cellAt(e.clientX, e.clientY);
       if (!this.drag) {
-        this.onHover(c);
+        this.onHover(c, e);
         return;
       }
       if (!c || e.pointerId !== this.drag.pointerId) return;
@@ -61,7 +61,7 @@
         m.moveEndpoint(d.mode, c.x, c.y);
       }
       d.last = c;
-      this.onHover(c);
+      this.onHover(c, e);
     }
 
     up(e, r) {

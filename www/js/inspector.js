@@ -5,14 +5,14 @@
   "use strict";
   const CA = window.CA;
 
-  const STATE_WORDS = {
+  const STATE_WORDS = (CA.STATE_WORDS = {
     free: "free (not reached)",
     blocked: "wall",
     open: "in OPEN",
     closed: "in CLOSED",
     filtered: "filtered",
     path: "on the path",
-  };
+  });
 
   const deg = (c) => (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
 

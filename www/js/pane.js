@@ -43,7 +43,9 @@
         this.calloutText,
         CA.el("button", { type: "button", class: "callout-close", "aria-label": "Hide this note", text: "×", onclick: () => { this.calloutHidden = true; this.callout.hidden = true; } }),
       ]);
-      this.canvasWrap = CA.el("div", { class: "canvas-wrap" }, [this.canvas, this.callout]);
+      // The hover card: the numbers of the cell under the pointer, next to it.
+      this.tip = CA.el("div", { class: "tip", hidden: true, "aria-hidden": "true" });
+      this.canvasWrap = CA.el("div", { class: "canvas-wrap" }, [this.canvas, this.callout, this.tip]);
       this.counterEls = {};
       const counter = (key, label, title) => {
         const dd = CA.el("dd", { "data-counter": key, text: "—" });
@@ -196,6 +198,25 @@
       CA.overlay.endpoint(r, m.goal, CA.COLORS.goal, "G");
     }
 
+    /** Fills the hover card for cell {x, y}. */
+    fillTip(cell, model) {
+      const i = this.search.inspect(cell.x, cell.y);
+      const deg = (Math.acos(Math.max(-1, Math.min(1, i.cos))) * 180) / Math.PI;
+      const where = model.isStart(cell.x, cell.y) ? " · S" : model.isGoal(cell.x, cell.y) ? " · G" : "";
+      const rows = [
+        `<b>(${cell.x}, ${cell.y})${where}</b> ${CA.STATE_WORDS[i.state] || i.state}`,
+        `G ${CA.fmt(i.g, 2)} · H ${CA.fmt(i.h, 2)} · F ${CA.fmt(i.f, 2)}`,
+        `cos θ ${i.cos.toFixed(3)} (${deg.toFixed(1)}°)` + (this.opts.algorithm === "improved" ? ` · ω·cos θ ${i.cosTerm.toFixed(3)}` : ""),
+      ];
+      if (i.parent) rows.push(`parent (${i.parent[0]}, ${i.parent[1]})`);
+      if (this.opts.algorithm === "improved" && i.state !== "blocked") rows.push(`<span class="tip-why">${CA.whyText(i, this.opts, model.isGoal(cell.x, cell.y))}</span>`);
+      const html = rows.join("<br>");
+      if (html !== this.tipHtml) {
+        this.tipHtml = html;
+        this.tip.innerHTML = html;
+      }
+    }
+
     /** Live counters and, once finished, the verdict. `ref`: the optimum {found, length}. */
     updateCounters(ref) {
       const set = (k, v, cls) => {
@@ -217,6 +238,10 @@
       set("openSize", hasOpen ? CA.int(c.openSize) : "n/a", hasOpen ? "" : "na");
       set("filtered", CA.filters(this.opts) ? CA.int(c.filtered) : "n/a", CA.filters(this.opts) ? "" : "na");
       const done = this.finished;
+      // What the canvas shows, for screen readers.
+      this.canvas.setAttribute("aria-label", `Map of pane ${this.letter}, ${CA.PLANNERS[this.opts.algorithm].label}: event ${this.eventIndex} of ${this.total}, ` +
+        `${c.expanded} expanded, ${c.openSize} in OPEN` + (CA.filters(this.opts) ? `, ${c.filtered} filtered` : "") +
+        (done ? (this.finalFound ? `, path found, length ${CA.fmt(this.finalLength, 2)}` : ", no path found") : ""));
       this.progress.textContent = `event ${CA.int(this.eventIndex)} of ${CA.int(this.total)}` + (done ? " · finished" : "");
       if (!done) {
         set("length", "…");
