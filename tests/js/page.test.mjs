@@ -250,6 +250,8 @@ test("side by side on an open map, improved A* expands fewer cells than plain A*
   assert.ok(num(b.expanded) < num(a.expanded), `improved ${b.expanded} < plain ${a.expanded}`);
   assert.equal(a.deviation, "optimal");
   assert.equal(b.result, "path found");
+  const pct = Math.round((100 * (num(b.expanded) - num(a.expanded))) / num(a.expanded));
+  assert.equal(await page.textContent("#compare-line"), `B expanded ${b.expanded} cells, A ${a.expanded} (−${-pct} %) · same path length.`);
   await screenshot(page, "page-side-by-side-open.png");
   // Half-way through, the difference is visible too: fewer closed cells in B.
   await page.$eval("#pb-scrub", (s) => { s.value = String(Math.floor(Number(s.max) / 3)); s.dispatchEvent(new Event("input")); });

@@ -4,8 +4,10 @@
 // Save writes the map as a Moving AI file.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
-import { launchBrowser } from "./helpers/browser.mjs";
+import { readFileSync, mkdtempSync, cpSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { launchBrowser, fileUrl, WWW_DIR } from "./helpers/browser.mjs";
 import {
   PAGE_FILE_URL, requirePkg, openPage, settle, shownCounters, pageState, loadMapText,
   cellPoint, screenshot, mapText, wasmInNode,
@@ -159,4 +161,21 @@ test("Save .map downloads the map as a Moving AI file", async () => {
   assert.equal(readFileSync(path, "utf8"), st.mapText);
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+test("without the wasm build the page says how to build it instead of going blank", async () => {
+  const dir = mkdtempSync(join(tmpdir(), "cosine-astar-nopkg-"));
+  try {
+    cpSync(WWW_DIR, dir, { recursive: true, filter: (src) => !src.includes(`${join(WWW_DIR, "pkg")}`) });
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    await page.goto(fileUrl(dir, "index.html"));
+    await page.waitForSelector(".msg.error");
+    assert.match(await page.textContent(".msg.error"), /WebAssembly build is missing.*run \.\/tasks\.sh build/);
+    assert.equal(await page.evaluate(() => document.body.classList.contains("no-wasm")), true);
+    assert.equal(await page.isVisible("#map-panel"), true, "the page itself is still there");
+    await context.close();
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });

@@ -329,6 +329,7 @@
         p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
       }
       this.placeTips();
+      this.updateCompareLine();
       this.updatePlayback();
       this.updateWhy();
       this.updateDebug();
@@ -355,6 +356,33 @@
       $("pb-reset").disabled = tl.t === 0;
       $("pb-step").disabled = tl.atEnd;
       $("pb-end").disabled = tl.atEnd;
+    }
+
+    /** One sentence comparing B with A at this moment of the timeline. */
+    updateCompareLine() {
+      const el = $("compare-line");
+      const [a, b] = this.panes;
+      if (!this.compare || !a.search || !b.search) {
+        el.textContent = "";
+        el.hidden = true;
+        return;
+      }
+      el.hidden = false;
+      const ca = a.search.counters(), cb = b.search.counters();
+      const pct = (x, y) => (y > 0 ? Math.round((100 * (x - y)) / y) : 0);
+      const d = pct(cb.expanded, ca.expanded);
+      const done = a.finished && b.finished;
+      const parts = [`${done ? "" : "So far "}B expanded <strong>${CA.int(cb.expanded)}</strong> cells, A <strong>${CA.int(ca.expanded)}</strong>` +
+        (ca.expanded ? ` (${d === 0 ? "the same" : (d < 0 ? "−" : "+") + Math.abs(d) + " %"})` : "")];
+      if (done) {
+        if (a.finalFound && b.finalFound) {
+          const dl = b.finalLength - a.finalLength;
+          parts.push(Math.abs(dl) < 1e-9 ? "same path length" : `B's path is ${dl > 0 ? "longer" : "shorter"} by ${CA.fmt(Math.abs(dl), 2)}`);
+        } else if (a.finalFound !== b.finalFound) {
+          parts.push(`<strong class="bad">only ${a.finalFound ? "A" : "B"} found a path</strong>`);
+        } else parts.push("neither found a path");
+      }
+      el.innerHTML = parts.join(" · ") + ".";
     }
 
     followedPane() {

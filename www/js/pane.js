@@ -189,6 +189,12 @@
       if (cur !== null && cur !== undefined) {
         CA.overlay.ring(r, { x: cur % m.width, y: Math.floor(cur / m.width) }, CA.COLORS.current, 8);
       }
+      // The cell the last event was about (a neighbour being opened, updated or filtered).
+      const e = this.last;
+      if (!this.finished && e && (e.kind === "open" || e.kind === "update" || e.kind === "filter") && e.cell !== cur) {
+        const color = e.kind === "filter" ? CA.COLORS.filtered : CA.COLORS.open;
+        CA.overlay.ring(r, { x: e.cell % m.width, y: Math.floor(e.cell / m.width) }, color, 6);
+      }
       if (view.hover) {
         const info = this.search.inspect(view.hover.x, view.hover.y);
         CA.overlay.parentLink(r, view.hover, info.parent);
