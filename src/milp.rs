@@ -39,8 +39,19 @@
 //! and one −1 per column), which is totally unimodular; with integral b and bounds
 //! 0 ≤ p ≤ 1 every vertex of the LP relaxation is integral. A simplex solver ends on
 //! a vertex, so the root relaxation already gives a 0/1 solution and branch & bound
-//! stops there. We still declare the variables binary (it is the paper's MILP) and do
-//! not rely on total unimodularity for correctness: the solver checks integrality.
+//! stops there: on every map we tried the solver reports 0 branch & bound nodes (a
+//! test checks it). We still declare the variables binary (it is the paper's MILP) and
+//! do not rely on total unimodularity for correctness: the solver checks integrality.
+//! Solving the LP relaxation instead would not be faster here: on the 80×80 benchmark
+//! maps it takes the same simplex pivots, because the MILP *is* its root LP.
+//!
+//! # Cost
+//!
+//! The model has one variable per ordered adjacent pair (≈ 16 000 on an 80×80 map at
+//! 20 % obstacles, 4-connected; ≈ 26 000 8-connected) and one row per free cell
+//! (≈ 5 100). microlp's simplex needs about one pivot per row, so an 80×80 map takes
+//! seconds where BFS takes a fraction of a millisecond (`cargo bench --bench milp`,
+//! `node benches/milp.mjs`). Hence [`MAX_CELLS`].
 //! With all costs positive an optimal solution contains no cycle; the path extraction
 //! ([`extract_path`]) still walks the chosen moves defensively and drops any cycle.
 //!

@@ -70,8 +70,8 @@ fn milp_length_equals_bfs_and_dijkstra_on_random_maps() {
         } else {
             Algorithm::Dijkstra
         };
-        for case in 0..60u64 {
-            let (w, h) = (4 + lcg(&mut rng) % 15, 3 + lcg(&mut rng) % 14);
+        for case in 0..150u64 {
+            let (w, h) = (4 + lcg(&mut rng) % 27, 3 + lcg(&mut rng) % 24);
             let rate = [0.0, 0.15, 0.3, 0.4][case as usize % 4];
             let start = Point::new(lcg(&mut rng) % w, lcg(&mut rng) % h);
             let goal = Point::new(lcg(&mut rng) % w, lcg(&mut rng) % h);
@@ -95,6 +95,8 @@ fn milp_length_equals_bfs_and_dijkstra_on_random_maps() {
                     assert_legal(&grid, nb, &out.path, start, goal, a);
                     assert_eq!(milp.status(), &Status::Optimal, "{label}");
                     assert_eq!(milp.stats().off_path_moves, 0, "{label}");
+                    // Total unimodularity at work: the root LP is already integral.
+                    assert_eq!(milp.stats().nodes, 0, "{label}: branch & bound was needed");
                     let objective = milp.stats().objective.unwrap();
                     assert!(
                         (objective - a).abs() < 1e-6,
