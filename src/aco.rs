@@ -2,9 +2,13 @@
 //!
 //! The colony works in iterations. In each, `ants` ants walk one after the other from the
 //! start; an ant at cell `i` picks a free neighbour `j` it has not visited yet (its
-//! tabu list) with probability proportional to `τ(j)^α · η(j)^β`, where `τ` is the
-//! pheromone on `j` and `η(j) = 1 / (1 + H(j))` favours cells close to the goal (`H` is
-//! Manhattan on 4-connected grids, octile on 8-connected ones).
+//! tabu list) with probability proportional to `τ(j)^α · η(i, j)^β`, where `τ` is the
+//! pheromone on `j` and `η` comes from the distance to the goal `H` (Manhattan on
+//! 4-connected grids, octile on 8-connected ones): `η(i, j) = 1 / (1 + c(i, j) + H(j) −
+//! H(i))`, one over one plus the step's cost beyond the progress it makes towards the
+//! goal (A\*'s reduced cost). A step straight towards the goal has η = 1, a step away
+//! η = 1/3 on a 4-connected grid. The textbook `1 / H(j)` would hardly tell the two
+//! apart far from the goal (1/100 against 1/102), and the ants would wander.
 //!
 //! * **Dead ends**: an ant with no unvisited free neighbour steps back to the previous
 //!   cell of its path (the dead end stays tabu) and chooses again. An ant that backs up
@@ -116,12 +120,16 @@ impl AcoOptions {
     }
 }
 
-/// `x^e`, exact for e = 1 and through the pure-Rust `libm` otherwise, so that wasm and
-/// native builds agree bit for bit.
+/// `x^e` by multiplication for small whole `e` and through the pure-Rust `libm`
+/// otherwise, so that wasm and native builds agree bit for bit.
 #[inline]
 fn power(x: f64, e: f64) -> f64 {
-    if e == 1.0 {
-        x
+    if e == e.trunc() && (0.0..=8.0).contains(&e) {
+        let mut r = 1.0;
+        for _ in 0..e as u32 {
+            r *= x;
+        }
+        r
     } else {
         libm::pow(x, e)
     }
@@ -153,8 +161,8 @@ pub struct Aco {
     goal: Point,
     rng: ChaCha8Rng,
     tau: Vec<f64>,
-    /// η^β per cell, computed once.
-    eta_beta: Vec<f64>,
+    /// H per cell, computed once.
+    h: Vec<f64>,
     /// The serial of the last ant that visited each cell (its tabu list).
     visited_by: Vec<u32>,
     serial: u32,
@@ -187,13 +195,8 @@ impl Aco {
         grid.check_endpoint(goal, "goal")?;
         let heuristic = Heuristic::default_for(neighborhood);
         let n = grid.len();
-        let eta_beta = (0..n as u32)
-            .map(|c| {
-                power(
-                    1.0 / (1.0 + heuristic.estimate(grid.point(c), goal)),
-                    opts.beta,
-                )
-            })
+        let h = (0..n as u32)
+            .map(|c| heuristic.estimate(grid.point(c), goal))
             .collect();
         let state = grid
             .cells()
@@ -215,7 +218,7 @@ impl Aco {
             goal,
             rng: ChaCha8Rng::seed_from_u64(opts.seed),
             tau: vec![opts.tau0; n],
-            eta_beta,
+            h,
             visited_by: vec![0; n],
             serial: 0,
             walk: Vec::new(),
@@ -271,9 +274,12 @@ impl Aco {
         let mut cand = [(0u32, 0.0f64, 0.0f64); 8];
         let mut len = 0;
         let mut total = 0.0;
+        let h_from = self.h[from as usize];
         for (c, cost) in self.grid.neighbors(from, self.neighborhood) {
             if self.visited_by[c as usize] != self.serial {
-                let w = power(self.tau[c as usize], self.opts.alpha) * self.eta_beta[c as usize];
+                let reduced = (cost + self.h[c as usize] - h_from).max(0.0);
+                let eta = power(1.0 / (1.0 + reduced), self.opts.beta);
+                let w = power(self.tau[c as usize], self.opts.alpha) * eta;
                 total += w;
                 cand[len] = (c, cost, w);
                 len += 1;

@@ -12,7 +12,9 @@
 //! search is timed as a batch: it is repeated until the batch has lasted at least
 //! [`ExperimentConfig::min_batch_us`], and the time per search is the batch time
 //! divided by the repetitions, so a coarse browser timer still gives a fair mean.
-//! Algorithms take turns on each map, so a machine's load changes hit them alike.
+//! [`ExperimentConfig::batches`] such batches are timed and the fastest kept, so that a
+//! search the operating system interrupted does not count (interruptions only ever add
+//! time). Algorithms take turns on each map, so a machine's load changes hit them alike.
 //!
 //! Everything but the times depends only on the configuration: the same seed gives the
 //! same maps, expansions, deviations and success rates natively and in wasm.
@@ -259,9 +261,16 @@ pub struct ExperimentConfig {
     pub sweep: Option<Sweep>,
     /// Each search is repeated until its batch lasts this long (µs, ≥ 0; 2000 by default).
     pub min_batch_us: f64,
-    /// The most repetitions of one search (≥ 1; 1000 by default).
+    /// The most repetitions of one search in a batch (≥ 1; 1000 by default).
     pub max_repeats: u32,
+    /// Batches timed per search, the fastest kept (≥ 1; 3 by default). A search that
+    /// alone lasts longer than [`LONG_SEARCH_US`] is timed once.
+    pub batches: u32,
 }
+
+/// A search at least this long (µs) is timed in one batch of one: interruptions are
+/// small beside it, and repeating ACO would triple the experiment's running time.
+pub const LONG_SEARCH_US: f64 = 10_000.0;
 
 impl Default for ExperimentConfig {
     fn default() -> Self {
@@ -274,8 +283,9 @@ impl Default for ExperimentConfig {
             algorithms: ExpAlgorithm::DEFAULT.to_vec(),
             options: PlannerOptions::default(),
             sweep: None,
-            min_batch_us: 2000.0,
+            min_batch_us: 1000.0,
             max_repeats: 1000,
+            batches: 3,
         }
     }
 }
@@ -314,6 +324,9 @@ impl ExperimentConfig {
         }
         if self.max_repeats == 0 {
             return bad("max repeats must be at least 1".into());
+        }
+        if self.batches == 0 {
+            return bad("batches must be at least 1".into());
         }
         if let Some(sweep) = &self.sweep {
             if sweep.values.is_empty() {
@@ -364,7 +377,7 @@ impl ExperimentConfig {
         format!(
             "tie-break {}; {}×{} maps, {}-connected, H {}, pairs {}, {} maps per rate, seed {}; \
              improved: ω {}, c_min {}; ACO: {} ants × {} iterations, α {}, β {}, ρ {}, Q {}; \
-             times: batches of ≥ {} µs",
+             times: fastest of {} batches of ≥ {} µs",
             o.tie.name(),
             self.size,
             self.size,
@@ -381,6 +394,7 @@ impl ExperimentConfig {
             a.beta,
             a.rho,
             a.q,
+            self.batches,
             self.min_batch_us
         )
     }
@@ -693,13 +707,7 @@ impl Experiment {
         for (v, variant) in self.variants.iter().enumerate() {
             let mut options = variant.options;
             options.aco.seed = mix(options.aco.seed ^ drawn.seed);
-            let r = run_search(
-                &drawn,
-                &options,
-                clock.as_deref_mut(),
-                self.config.min_batch_us,
-                self.config.max_repeats,
-            )?;
+            let r = run_search(&drawn, &options, clock.as_deref_mut(), &self.config)?;
             let acc = &mut self.acc[rate_index * self.variants.len() + v];
             acc.maps += 1;
             acc.expanded += r.expanded;
@@ -817,25 +825,42 @@ fn run_search(
     map: &DrawnMap,
     options: &PlannerOptions,
     clock: Option<&mut (dyn FnMut() -> f64 + '_)>,
-    min_batch_us: f64,
-    max_repeats: u32,
+    config: &ExperimentConfig,
 ) -> Result<SearchResult> {
     let once = || Ok::<_, Error>(plan(&map.grid, map.start, map.goal, options)?.run_to_end());
-    let (out, time_us, repeats) = match clock {
-        None => (once()?, None, 1),
-        Some(clock) => {
-            let t0 = clock();
-            let mut repeats = 0u32;
-            loop {
-                let out = once()?;
-                repeats += 1;
-                let elapsed = clock() - t0;
-                if elapsed >= min_batch_us || repeats >= max_repeats {
-                    break (out, Some(elapsed / repeats as f64), repeats);
-                }
+    let Some(clock) = clock else {
+        let out = once()?;
+        return Ok(SearchResult {
+            length: out.length,
+            expanded: out.counters.expanded,
+            filtered: out.counters.filtered,
+            time_us: None,
+            repeats: 1,
+        });
+    };
+    // One batch: repeat until it lasts min_batch_us; (last outcome, µs per search, repeats).
+    let mut batch = || -> Result<(Outcome, f64, u32)> {
+        let t0 = clock();
+        let mut repeats = 0u32;
+        loop {
+            let out = once()?;
+            repeats += 1;
+            let elapsed = clock() - t0;
+            if elapsed >= config.min_batch_us || repeats >= config.max_repeats {
+                return Ok((out, elapsed / repeats as f64, repeats));
             }
         }
     };
+    let (out, mut best, mut repeats) = batch()?;
+    for _ in 1..config.batches {
+        if best >= LONG_SEARCH_US {
+            break;
+        }
+        let (_, t, r) = batch()?;
+        best = best.min(t);
+        repeats += r;
+    }
+    let time_us = Some(best);
     Ok(SearchResult {
         length: out.length,
         expanded: out.counters.expanded,

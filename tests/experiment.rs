@@ -351,3 +351,154 @@ fn bad_configurations_are_errors() {
     assert_eq!(json.size, 30);
     assert_eq!(json.maps, 100);
 }
+
+fn cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_cosine-astar"))
+        .arg("experiment")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn cli_json_has_exactly_the_issue_keys() {
+    let out = cli(&[
+        "--size",
+        "16",
+        "--rates",
+        "0.1,0.3",
+        "--maps",
+        "3",
+        "--format",
+        "json",
+        "--ants",
+        "2",
+        "--iterations",
+        "2",
+        "--min-batch-us",
+        "0",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Not a terminal: no progress bar.
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<serde_json::Map<String, serde_json::Value>> =
+        serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(rows.len(), 2 * 6);
+    for row in &rows {
+        let mut keys: Vec<&str> = row.keys().map(|k| k.as_str()).collect();
+        keys.sort_unstable();
+        let mut want = CSV_COLUMNS.to_vec();
+        want.sort_unstable();
+        assert_eq!(keys, want);
+    }
+    let names: Vec<&str> = rows[..6]
+        .iter()
+        .map(|r| r["algorithm"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "bfs",
+            "astar",
+            "cp-astar",
+            "improved-strict",
+            "improved-deferred",
+            "aco"
+        ]
+    );
+    assert_eq!(rows[0]["success_rate"], 1.0);
+    assert_eq!(rows[0]["mean_deviation"], 0.0);
+    assert!(rows[1]["mean_time_us"].as_f64().unwrap() > 0.0);
+    // The library gives the same numbers for the same seed.
+    let config = ExperimentConfig {
+        size: 16,
+        rates: vec![0.1, 0.3],
+        maps: 3,
+        options: PlannerOptions {
+            aco: AcoOptions {
+                ants: 2,
+                iterations: 2,
+                seed: 1,
+                ..AcoOptions::default()
+            },
+            ..PlannerOptions::default()
+        },
+        ..ExperimentConfig::default()
+    };
+    let lib = run(config, false);
+    // serde_json's default float parsing may miss the last bit: compare closely.
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+    for (cli_row, lib_row) in rows.iter().zip(&lib.rows) {
+        assert_eq!(cli_row["algorithm"], lib_row.algorithm.as_str());
+        assert_eq!(cli_row["max_expanded"], lib_row.max_expanded);
+        assert!(close(
+            cli_row["mean_expanded"].as_f64().unwrap(),
+            lib_row.mean_expanded
+        ));
+        let dev = cli_row["max_deviation"].as_f64().unwrap();
+        assert!(close(dev, lib_row.max_deviation.unwrap()));
+    }
+}
+
+#[test]
+fn cli_sweep_and_errors() {
+    let out = cli(&[
+        "--size",
+        "16",
+        "--rates",
+        "0.2",
+        "--maps",
+        "2",
+        "--format",
+        "json",
+        "--sweep",
+        "omega",
+        "--values",
+        "0,4",
+        "--min-batch-us",
+        "0",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    // astar, then improved-strict and improved-deferred for ω 0 and 4.
+    assert_eq!(rows.len(), 5);
+    assert!(rows[0].get("omega").is_none());
+    assert_eq!(rows[1]["omega"], 0.0);
+    assert_eq!(rows[2]["omega"], 4.0);
+    let out = cli(&[
+        "--format",
+        "csv",
+        "--size",
+        "12",
+        "--maps",
+        "1",
+        "--rates",
+        "0.1",
+        "--min-batch-us",
+        "0",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stdout).starts_with(&CSV_COLUMNS.join(",")));
+    for bad in [
+        &["--rates", "0.1,1.5"][..],
+        &["--algos", "astar,dfs"],
+        &["--pairs", "diagonal"],
+        &["--size", "1"],
+        &["--sweep", "rho"],
+    ] {
+        let out = cli(bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        assert!(!out.stderr.is_empty());
+    }
+}

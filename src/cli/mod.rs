@@ -1,5 +1,6 @@
 //! Argument definitions shared by the subcommands, and the dispatch.
 
+mod experiment;
 mod plan;
 mod scen;
 
@@ -26,6 +27,8 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Run every problem of a Moving AI scenario (.scen) file.
     Scen(scen::ScenArgs),
+    /// Run the paper's experiment (§V) or an ω / c_min sweep on seeded random maps.
+    Experiment(experiment::ExperimentArgs),
 }
 
 /// Runs the parsed command.
@@ -33,6 +36,7 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Plan(args) => plan::run(args),
         Command::Scen(args) => scen::run(args),
+        Command::Experiment(args) => experiment::run(args),
     }
 }
 

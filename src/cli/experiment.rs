@@ -1,0 +1,211 @@
+//! `cosine-astar experiment`: the paper's §V experiment, and the ω / c_min sweeps.
+
+use std::io::{IsTerminal, Write};
+use std::time::Instant;
+
+use clap::{Args, ValueEnum};
+use cosine_astar::aco::AcoOptions;
+use cosine_astar::experiment::{
+    ExpAlgorithm, Experiment, ExperimentConfig, Pairs, Sweep, SweepParam,
+};
+use cosine_astar::grid::Neighborhood;
+use cosine_astar::planner::{PlannerOptions, DEFAULT_MIN_COS, DEFAULT_OMEGA};
+use cosine_astar::search::TieBreak;
+use cosine_astar::{Error, Result};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Table,
+    Csv,
+    Json,
+}
+
+/// Arguments of `experiment`.
+#[derive(Debug, Args)]
+pub struct ExperimentArgs {
+    /// Side of the square maps.
+    #[arg(long, default_value_t = 80, value_name = "N")]
+    size: u32,
+    /// Obstacle rates, comma-separated.
+    #[arg(
+        long,
+        default_value = "0.10,0.15,0.20,0.25,0.30,0.35",
+        value_name = "R,R,…",
+        value_delimiter = ','
+    )]
+    rates: Vec<f64>,
+    /// Maps per rate.
+    #[arg(long, default_value_t = 100, value_name = "N")]
+    maps: u32,
+    /// Seed of the maps (and of ACO).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    seed: u64,
+    /// Start/goal placement: corners ((0,0) → (N−1,N−1)) or random (free cells at
+    /// Manhattan distance ≥ N).
+    #[arg(long, default_value = "corners", value_name = "corners|random", value_parser = parse_pairs)]
+    pairs: Pairs,
+    /// Algorithms, comma-separated: bfs, astar, cp-astar, improved-strict,
+    /// improved-deferred, improved-off, aco, dijkstra [default: bfs, astar, cp-astar,
+    /// improved-strict, improved-deferred, aco; with --sweep: astar and the improved ones].
+    #[arg(long, value_name = "NAME,…", value_delimiter = ',', value_parser = parse_algo)]
+    algos: Vec<ExpAlgorithm>,
+    /// ω of H₁ = H − ω·cos θ.
+    #[arg(long, default_value_t = DEFAULT_OMEGA, value_name = "W")]
+    omega: f64,
+    /// c_min of the cosine filter; 0.5 = 60°.
+    #[arg(long, default_value_t = DEFAULT_MIN_COS, value_name = "C", allow_negative_numbers = true)]
+    min_cos: f64,
+    /// Order among equal F in every A* variant: fifo, lifo, high-g or low-g.
+    #[arg(long, default_value = "fifo", value_name = "NAME")]
+    tie: TieBreak,
+    /// 4 (the paper's) or 8.
+    #[arg(long, default_value = "4", value_name = "4|8", value_parser = parse_neighborhood)]
+    neighborhood: Neighborhood,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+    /// Vary ω or c_min over the improved variants.
+    #[arg(long, value_name = "omega|min-cos", value_parser = parse_sweep)]
+    sweep: Option<SweepParam>,
+    /// The swept values, comma-separated [default: ω 0,0.5,1,2,4,8,16,32,64; c_min
+    /// 0,0.5,0.7,0.75,0.8,0.85,0.9,0.95].
+    #[arg(
+        long,
+        value_name = "V,V,…",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    values: Vec<f64>,
+    /// ACO: ants per iteration.
+    #[arg(long, default_value_t = AcoOptions::default().ants, value_name = "N")]
+    ants: u32,
+    /// ACO: iterations.
+    #[arg(long, default_value_t = AcoOptions::default().iterations, value_name = "N")]
+    iterations: u32,
+    /// ACO: α, the weight of pheromone.
+    #[arg(long, default_value_t = AcoOptions::default().alpha, value_name = "A")]
+    alpha: f64,
+    /// ACO: β, the weight of the heuristic.
+    #[arg(long, default_value_t = AcoOptions::default().beta, value_name = "B")]
+    beta: f64,
+    /// ACO: ρ, the evaporation rate.
+    #[arg(long, default_value_t = AcoOptions::default().rho, value_name = "R")]
+    rho: f64,
+    /// Each search is repeated until its timed batch lasts this many µs.
+    #[arg(long, default_value_t = 1000.0, value_name = "US")]
+    min_batch_us: f64,
+}
+
+fn parse_pairs(s: &str) -> Result<Pairs> {
+    s.parse()
+}
+
+fn parse_algo(s: &str) -> Result<ExpAlgorithm> {
+    s.trim().parse()
+}
+
+fn parse_sweep(s: &str) -> Result<SweepParam> {
+    s.parse()
+}
+
+fn parse_neighborhood(s: &str) -> Result<Neighborhood> {
+    let n: u8 = s
+        .parse()
+        .map_err(|_| Error::Parameter(format!("neighbourhood must be 4 or 8, got `{s}`")))?;
+    Neighborhood::try_from(n)
+}
+
+impl ExperimentArgs {
+    /// The experiment these arguments describe.
+    fn config(&self) -> ExperimentConfig {
+        let sweep = self.sweep.map(|param| Sweep {
+            param,
+            values: if self.values.is_empty() {
+                param.default_values()
+            } else {
+                self.values.clone()
+            },
+        });
+        let algorithms = match (&sweep, self.algos.is_empty()) {
+            (_, false) => self.algos.clone(),
+            (None, true) => ExpAlgorithm::DEFAULT.to_vec(),
+            (Some(_), true) => vec![
+                ExpAlgorithm::Astar,
+                ExpAlgorithm::ImprovedStrict,
+                ExpAlgorithm::ImprovedDeferred,
+            ],
+        };
+        let base = PlannerOptions::default();
+        ExperimentConfig {
+            size: self.size,
+            rates: self.rates.clone(),
+            maps: self.maps,
+            seed: self.seed,
+            pairs: self.pairs,
+            algorithms,
+            options: PlannerOptions {
+                neighborhood: self.neighborhood,
+                tie: self.tie,
+                omega: self.omega,
+                min_cos: self.min_cos,
+                aco: AcoOptions {
+                    ants: self.ants,
+                    iterations: self.iterations,
+                    alpha: self.alpha,
+                    beta: self.beta,
+                    rho: self.rho,
+                    seed: self.seed,
+                    ..base.aco
+                },
+                ..base
+            },
+            sweep,
+            min_batch_us: self.min_batch_us,
+            ..ExperimentConfig::default()
+        }
+    }
+}
+
+/// Draws `[####....] done/total` on stderr, in place.
+fn progress_bar(done: usize, total: usize) {
+    let width = 40;
+    let filled = done * width / total.max(1);
+    let mut err = std::io::stderr().lock();
+    let _ = write!(
+        err,
+        "\r[{}{}] {done}/{total} maps",
+        "#".repeat(filled),
+        ".".repeat(width - filled)
+    );
+    if done == total {
+        let _ = writeln!(err);
+    }
+    let _ = err.flush();
+}
+
+/// Runs `experiment`.
+pub fn run(args: ExperimentArgs) -> Result<()> {
+    let mut exp = Experiment::new(args.config())?;
+    let origin = Instant::now();
+    let mut clock = move || origin.elapsed().as_secs_f64() * 1e6;
+    let interactive = std::io::stderr().is_terminal();
+    let report = exp.run(Some(&mut clock), |done, total| {
+        if interactive {
+            progress_bar(done, total);
+        }
+    })?;
+    let text = match args.format {
+        Format::Table => report.to_table(),
+        Format::Csv => report.to_csv(),
+        Format::Json => {
+            let mut s = serde_json::to_string_pretty(&report.rows)
+                .map_err(|e| Error::Io(format!("cannot write JSON: {e}")))?;
+            s.push('\n');
+            s
+        }
+    };
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| Error::Io(format!("cannot write to stdout: {e}")))
+}
