@@ -38,7 +38,7 @@
       ctx.lineTo(gx + far * Math.cos(a), gy + far * Math.sin(a));
     }
     ctx.setLineDash([6 * r.dpr, 5 * r.dpr]);
-    ctx.lineWidth = 1.5 * r.dpr;
+    ctx.lineWidth = 1.5 * r.dpr * r.ui;
     ctx.strokeStyle = C.cone;
     ctx.stroke();
     ctx.setLineDash([]);
@@ -50,7 +50,7 @@
     ctx.lineWidth = 1.2 * r.dpr;
     ctx.stroke();
     const la = axis - half / 2;
-    textWithHalo(ctx, r, label, gx + (rad + 14 * r.dpr) * Math.cos(la), gy + (rad + 14 * r.dpr) * Math.sin(la), 12);
+    textWithHalo(ctx, r, label, gx + (rad + 14 * r.dpr * r.ui) * Math.cos(la), gy + (rad + 14 * r.dpr * r.ui) * Math.sin(la), 12 * r.ui);
     ctx.restore();
   };
 
@@ -106,7 +106,7 @@
   CA.overlay.endpoint = function (r, p, color, letter) {
     const ctx = r.ctx;
     const [x, y] = r.center(p.x, p.y);
-    const rad = Math.max(r.cell * 0.48, 7 * r.dpr);
+    const rad = Math.max(r.cell * 0.48, 7 * r.dpr * r.ui);
     ctx.save();
     ctx.beginPath();
     ctx.arc(x, y, rad, 0, 2 * Math.PI);
@@ -127,7 +127,7 @@
   CA.overlay.ring = function (r, p, color, minPx) {
     const ctx = r.ctx;
     const c = r.cell;
-    const pad = Math.max((minPx * r.dpr - c) / 2, 0);
+    const pad = Math.max((minPx * r.dpr * r.ui - c) / 2, 0);
     const x = r.ox + p.x * c - pad, y = r.oy + p.y * c - pad, s = c + 2 * pad;
     ctx.save();
     ctx.lineWidth = Math.max(2 * r.dpr, c * 0.12);

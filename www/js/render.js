@@ -21,6 +21,8 @@
       this.ox = 0;
       this.oy = 0;
       this.dpr = 1;
+      /** Size of markers and labels relative to normal (larger in large-type mode). */
+      this.ui = 1;
     }
 
     /** Sets the canvas to `cssW`×`cssH` CSS pixels (sharp on high-DPI screens). */
@@ -35,6 +37,7 @@
       this.canvas.style.width = cssW + "px";
       this.canvas.style.height = cssH + "px";
       this.dpr = dpr;
+      this.ui = document.documentElement.classList.contains("large") ? 1.5 : 1;
       this.layout();
     }
 
