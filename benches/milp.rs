@@ -19,6 +19,29 @@ fn cpu_seconds() -> Option<f64> {
     Some(ns / 1e9)
 }
 
+/// How the page would solve: 50 ms budgets, repainting in between. Reports the
+/// number of slices and the longest one (microlp checks the clock every 1000 pivots).
+fn sliced(start: Point, goal: Point) {
+    let grid = Grid::random(80, 80, 0.2, 1, &[start, goal]).unwrap();
+    let mut milp = Milp::new(&grid, start, goal, Neighborhood::Four).unwrap();
+    let (mut slices, mut longest) = (0, 0.0f64);
+    let total = Instant::now();
+    loop {
+        let t = Instant::now();
+        let done = milp.advance(Some(std::time::Duration::from_millis(50)));
+        slices += 1;
+        longest = longest.max(t.elapsed().as_secs_f64());
+        if done.is_some() {
+            break;
+        }
+    }
+    println!(
+        "sliced (50 ms budget) 4-conn seed 1: {slices} slices, longest {longest:.3} s, total {:.3} s, length {:?}",
+        total.elapsed().as_secs_f64(),
+        milp.length()
+    );
+}
+
 fn main() {
     const GOAL_S: f64 = 3.0;
     let (start, goal) = (Point::new(0, 0), Point::new(79, 79));
@@ -66,6 +89,7 @@ fn main() {
             assert_eq!(out.found, exact.found);
         }
     }
+    sliced(start, goal);
     println!(
         "worst solve {worst:.3} s (cpu if known): goal ≤ {GOAL_S} s {}",
         if worst <= GOAL_S { "met" } else { "MISSED" }

@@ -339,7 +339,29 @@ impl Milp {
     /// final event, or `None` if the solve was interrupted and needs another call.
     /// Once the final event was returned (here or by [`Iterator::next`]), returns `None`.
     ///
-    /// The first call also builds the solver problem, which is not sliced.
+    /// The first call also builds the solver problem, which is not sliced. microlp looks
+    /// at the clock every 1000 simplex pivots, so a slice lasts at least that long
+    /// (≈ 0.3–0.5 s on 80×80 maps) unless the solve ends first.
+    ///
+    /// ```
+    /// use std::time::Duration;
+    /// use cosine_astar::grid::{Grid, Neighborhood, Point};
+    /// use cosine_astar::milp::{Milp, Status};
+    /// use cosine_astar::search::{Event, StepSearch};
+    /// let (s, g) = (Point::new(0, 0), Point::new(29, 29));
+    /// let grid = Grid::random(30, 30, 0.2, 1, &[s, g]).unwrap();
+    /// let mut milp = Milp::new(&grid, s, g, Neighborhood::Four).unwrap();
+    /// let size = (milp.model().variables(), milp.model().constraints()); // known upfront
+    /// assert_eq!(size.1, grid.free_count());
+    /// let event = loop {
+    ///     if let Some(event) = milp.advance(Some(Duration::from_millis(50))) {
+    ///         break event;
+    ///     }
+    ///     // … show "solving", repaint, then continue.
+    /// };
+    /// assert!(milp.is_finished() && milp.status() != &Status::Solving);
+    /// assert_eq!(matches!(event, Event::Found { .. }), milp.length().is_some());
+    /// ```
     pub fn advance(&mut self, budget: Option<Duration>) -> Option<Event> {
         let result = match std::mem::replace(&mut self.phase, Phase::Done) {
             Phase::Done => return None,
