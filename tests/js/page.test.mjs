@@ -149,6 +149,27 @@ test("step back restores the previous counters and cell states exactly", async (
   await context.close();
 });
 
+test("stepping by expansion lands on the followed pane's expansions, forwards and back", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.click("#pb-reset");
+  await page.selectOption("#pb-unit", "expand");
+  await page.focus("body");
+  const at = () => page.evaluate(() => ({ t: CA.app.timeline.t, kind: CA.app.panes[1].last && CA.app.panes[1].last.kind, expanded: CA.app.panes[1].search.counters().expanded }));
+  const seen = [];
+  for (let k = 0; k < 5; k++) {
+    await page.keyboard.press("ArrowRight");
+    seen.push(await at());
+  }
+  assert.deepEqual(seen.map((s) => s.kind), ["expand", "expand", "expand", "expand", "expand"]);
+  assert.deepEqual(seen.map((s) => s.expanded), [1, 2, 3, 4, 5]);
+  await page.keyboard.press("ArrowLeft");
+  assert.deepEqual(await at(), seen[3]);
+  await page.keyboard.press("ArrowLeft");
+  assert.deepEqual(await at(), seen[2]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("playing advances the search; space pauses it", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   await page.click("#pb-reset");

@@ -75,6 +75,7 @@
         const r = document.querySelector(`input[name="tool"][value="${s.tool}"]`);
         if (r) r.checked = true;
       }
+      if (s.stepUnit === "expand" || s.stepUnit === "event") $("pb-unit").value = s.stepUnit;
       const speed = Number.isFinite(s.speed) ? s.speed : CA.sliderToSpeed(Number($("pb-speed").value));
       this.timeline.speed = speed;
       $("pb-speed").value = CA.speedToSlider(speed);
@@ -448,8 +449,9 @@
     wirePlayback() {
       const tl = this.timeline;
       $("pb-play").addEventListener("click", () => tl.toggle());
-      $("pb-step").addEventListener("click", () => { tl.pause(); tl.step(1); });
-      $("pb-back").addEventListener("click", () => tl.back(1));
+      $("pb-step").addEventListener("click", () => this.stepForward(1));
+      $("pb-back").addEventListener("click", () => this.stepBack(1));
+      $("pb-unit").addEventListener("change", () => this.persistSoon());
       $("pb-reset").addEventListener("click", () => tl.toStart());
       $("pb-end").addEventListener("click", () => tl.toEnd());
       $("pb-scrub").addEventListener("input", (e) => { tl.pause(); tl.seek(Number(e.target.value)); });
@@ -469,6 +471,35 @@
         this.rebuildNow();
         this.persistSoon();
       });
+    }
+
+    /** Step unit: "event" (all panes one event) or "expand" (to the followed pane's next expansion). */
+    get stepUnit() { return $("pb-unit").value; }
+
+    stepForward(n) {
+      const tl = this.timeline;
+      tl.pause();
+      const p = this.followedPane();
+      if (this.stepUnit !== "expand" || !p.search || p.finished) return tl.step(n);
+      for (let k = 0; k < n && !p.finished; k++) {
+        do p.goTo(p.eventIndex + 1);
+        while (!p.finished && !(p.last && p.last.kind === "expand"));
+      }
+      tl.seek(p.eventIndex);
+    }
+
+    stepBack(n) {
+      const tl = this.timeline;
+      tl.pause();
+      const p = this.followedPane();
+      if (this.stepUnit !== "expand" || !p.search || tl.t > p.total) return tl.back(n);
+      // Walk back to the n-th expansion before now (each goTo back is a replay in wasm).
+      let t = tl.t;
+      for (let k = 0; k < n && t > 0; k++) {
+        do p.goTo(--t);
+        while (t > 0 && !(p.last && p.last.kind === "expand"));
+      }
+      tl.seek(t);
     }
 
     wireWhy() {
@@ -517,12 +548,11 @@
             break;
           case "ArrowRight":
             e.preventDefault();
-            tl.pause();
-            tl.step(n);
+            this.stepForward(n);
             break;
           case "ArrowLeft":
             e.preventDefault();
-            tl.back(n);
+            this.stepBack(n);
             break;
           case "Home":
             e.preventDefault();
@@ -589,6 +619,7 @@
         showCone: this.showCone,
         largeType: document.body.classList.contains("large"),
         tool: document.querySelector('input[name="tool"]:checked').value,
+        stepUnit: this.stepUnit,
       });
       if (err) CA.message("Not kept for the next visit: " + err + ".", "warning", "storage");
       else CA.clearMessage("storage");
