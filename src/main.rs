@@ -2,13 +2,14 @@
 //!
 //! Every bad input is reported on stderr with exit status 2, never a panic.
 
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 
-use std::process::ExitCode;
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    use clap::Parser;
+    use std::process::ExitCode;
 
-use clap::Parser;
-
-fn main() -> ExitCode {
     let args = cli::Cli::parse();
     match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
@@ -18,3 +19,8 @@ fn main() -> ExitCode {
         }
     }
 }
+
+/// The CLI is native only; `wasm-pack test` builds every target of the package for wasm32,
+/// so the binary is empty there.
+#[cfg(target_arch = "wasm32")]
+fn main() {}

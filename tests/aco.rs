@@ -1,5 +1,8 @@
 //! ACO: every path it returns is a valid walk from start to goal, and a seed fixes the run.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use cosine_astar::aco::{Aco, AcoOptions};
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};

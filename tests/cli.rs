@@ -1,6 +1,9 @@
 //! The `cosine-astar` binary as a user runs it: JSON shape, scenarios, and exit status 2
 //! with a clear message for every bad input.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 

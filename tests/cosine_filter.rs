@@ -1,5 +1,8 @@
 //! The paper's cosine term and filter on hand-made maps whose answers are known.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::heuristic::cos_theta;
 use cosine_astar::movingai::parse_map;

@@ -1,5 +1,8 @@
 //! The experiment runner: deterministic apart from times, with the invariants of §V.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use cosine_astar::aco::AcoOptions;
 use cosine_astar::experiment::{
     draw_map, ExpAlgorithm, Experiment, ExperimentConfig, Pairs, Report, Sweep, SweepParam,

@@ -2,6 +2,9 @@
 //! finds none, the model size of hand-made maps, the size limit, sliced solving and a
 //! path extraction that survives cycles in a solution.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::time::Duration;
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};

@@ -1,5 +1,8 @@
 //! Moving AI `.map` and `.scen` files, well-formed and malformed.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::movingai::{parse_map, parse_scen, write_map};
 use cosine_astar::Error;

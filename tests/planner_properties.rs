@@ -1,6 +1,9 @@
 //! Property tests of every planner on random grids, with the `pathfinding` crate as an
 //! independent oracle.
 
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};
 use cosine_astar::search::{Event, FilterMode, Outcome, TieBreak};
