@@ -317,6 +317,35 @@ test("strict improved A* failing where BFS finds a path is shown prominently", a
   await context.close();
 });
 
+test("the lessons set up what they say", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  const lesson = async (id) => {
+    await page.click(`#lesson-${id}`);
+    await settle(page);
+    assert.equal(await page.evaluate(() => CA.app.timeline.t), 0, `${id} starts at event 0`);
+    await toEnd(page);
+    return [await shownCounters(page, 0), await shownCounters(page, 1)];
+  };
+  let [a, b] = await lesson("open");
+  assert.ok(num(b.expanded) < num(a.expanded));
+  [a, b] = await lesson("gap");
+  assert.equal(a.result, "path found");
+  assert.equal(b.result, "no path");
+  assert.equal(await page.isVisible("#pane-1 .callout.fail"), true);
+  [a, b] = await lesson("deferred");
+  assert.equal(a.result, "no path");
+  assert.equal(b.result, "path found");
+  [a, b] = await lesson("tie");
+  assert.match(await page.textContent("#pane-0 .badge.tie"), /high G first/);
+  assert.ok(num(a.expanded) < num(b.expanded), `high-G A* ${a.expanded} < improved ${b.expanded}`);
+  [a, b] = await lesson("corners");
+  assert.equal(b.filtered, "0");
+  assert.match(await page.textContent("#pane-1 .callout"), /The filter never fired/);
+  await screenshot(page, "page-lesson-corners.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("hovering a filtered cell explains why it was filtered", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   await page.fill("#map-rate", "0");

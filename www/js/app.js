@@ -42,6 +42,7 @@
       this.inspector = new CA.Inspector($("inspector-body"));
       this.pseudo = new CA.Pseudocode($("pseudo-code"), $("pseudo-note"));
       CA.buildLegend($("legend"));
+      CA.buildLessons($("lessons-panel"), (l) => this.applyLesson(l));
       $("version").textContent = "v" + CA.wasm.version();
 
       this.model.onChange((kind) => this.mapChanged(kind));
@@ -251,6 +252,36 @@
       a.remove();
       setTimeout(() => URL.revokeObjectURL(url), 5000);
       CA.message(`Saved ${name} (start and goal are not part of the .map format: they are ${this.model.start.x},${this.model.start.y} and ${this.model.goal.x},${this.model.goal.y}).`, "info", "save");
+    }
+
+    /** Puts a lesson on screen: its map, its planners, side by side, at event 0. */
+    applyLesson(l) {
+      CA.guard(`Lesson “${l.title}”`, () => {
+        this.compare = true;
+        $("compare").checked = true;
+        this.applyCompare();
+        this.panes.forEach((p, i) => {
+          const opts = { ...CA.defaultOptions(l.panes[i].algorithm), ...l.panes[i] };
+          p.setOptions(opts);
+          this.controls[i].set(opts);
+        });
+        if (l.random) {
+          const r = l.random;
+          const ep = l.start && l.goal ? { start: l.start, goal: l.goal } : undefined;
+          this.model.random(r.width, r.height, r.rate, r.seed, ep);
+        } else {
+          this.model.loadText(l.map(), `lesson-${l.id}.map`);
+          for (const w of this.model.isGoal(l.start.x, l.start.y) ? ["goal", "start"] : ["start", "goal"]) {
+            const p = l[w];
+            if (!(this.model[w].x === p.x && this.model[w].y === p.y)) this.model.moveEndpoint(w, p.x, p.y);
+          }
+        }
+        this.timeline.pause();
+        this.timeline.t = 0;
+        this.rebuildNow();
+        this.persistSoon();
+        CA.message(`${l.title}: ${l.explain} Press Play (Space).`, "info", "lesson");
+      }, "lesson");
     }
 
     // --- planners --------------------------------------------------------------------------
