@@ -38,6 +38,11 @@ test("the page loads from file:// with no console errors and draws both panes", 
   assert.match(await page.textContent("#pane-1 .badge.tie"), /tie-break: FIFO/);
   assert.equal(await page.$$eval("#legend .legend-item", (l) => l.length) >= 9, true);
   await screenshot(page, "page-file-1366x768.png");
+  // The debug readout measures redraws (the numbers themselves are benchmarked, not tested).
+  await page.click("#debug summary");
+  await page.click("#bench-draw");
+  assert.match(await page.textContent("#debug-out"), /512² redraw.*median \d+\.\d+ ms/);
+  assert.match(await page.textContent("#debug-out"), /cells→canvas A.*\d+\.\d+ ms/);
   assert.deepEqual(errors, []);
   await context.close();
 });

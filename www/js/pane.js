@@ -238,7 +238,6 @@
       }
       const c = this.search.counters();
       const planner = CA.PLANNERS[this.opts.algorithm];
-      const uses = planner.uses;
       set("expanded", CA.int(c.expanded));
       const hasOpen = !(planner.counters && planner.counters.openSize === null);
       set("openSize", hasOpen ? CA.int(c.openSize) : "n/a", hasOpen ? "" : "na");
@@ -267,10 +266,10 @@
       let dev = null;
       if (this.finalFound && ref && ref.found && ref.length > 0) dev = (this.finalLength - ref.length) / ref.length;
       set("deviation", dev === null ? "—" : dev < 1e-12 ? "optimal" : "+" + (dev * 100).toFixed(2) + " %", dev !== null && dev >= 1e-12 ? "warn" : "");
-      this.showVerdict(c, ref, dev, uses);
+      this.showVerdict(c, ref, dev);
     }
 
-    showVerdict(c, ref, dev, uses) {
+    showVerdict(c, ref, dev) {
       const say = (cls, html) => {
         this.callout.className = "callout " + cls;
         if (this.calloutHtml !== html) {
@@ -302,7 +301,6 @@
       } else if (this.opts.algorithm === "improved" && this.opts.filter === "deferred" && c.released > 0) {
         say("info", `OPEN ran empty ${CA.int(c.released)} times; the deferred queue handed filtered cells back, so the search stayed complete.`);
       }
-      void uses;
     }
   };
 })();
