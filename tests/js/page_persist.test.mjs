@@ -109,7 +109,11 @@ test("reload keeps a drawn map, its start and goal, and the settings", async () 
   await settle(page);
   const before = await pageState(page);
   assert.equal(before.mapText.split("\n").filter((l) => l.includes("@")).length, 1);
-  await page.waitForTimeout(400); // the page saves 250 ms after the last change
+  // The page saves a moment after the last change: wait until the saved map is this one.
+  await page.waitForFunction((text) => {
+    const s = JSON.parse(localStorage.getItem(CA.STORAGE_KEY) || "null");
+    return s && s.map && s.map.text === text && s.map.goal.x === 40 && s.panes[0].tie === "lifo";
+  }, before.mapText);
   assert.doesNotMatch(page.url(), /seed=/, "an edited map is not described by the link");
   await page.reload();
   await settle(page);
