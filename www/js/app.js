@@ -435,6 +435,8 @@
       if (cell && !this.model.contains(cell.x, cell.y)) cell = null;
       this.inspector.show(cell, src, this.activePanes(), this.model);
       this.pseudo.show(fp.last, fp.opts, fp.finished, fp.finalFound);
+      const line = `${fp.letter}: ` + CA.narrate(fp, this.model.width);
+      if ($("event-line").textContent !== line) $("event-line").textContent = line;
     }
 
     updateDebug() {

@@ -28,6 +28,45 @@
     ["23", 0, "until OPEN ≠ ∅", "read: until OPEN = ∅ — then there is no path", ["exhausted"]],
   ];
 
+  /** The last event of a pane in one sentence (what just happened, with its numbers). */
+  CA.narrate = function (pane, width) {
+    const e = pane.last;
+    if (!pane.search) return "";
+    if (!e) return "Event 0: nothing has happened yet. Step forward (→) or press Play.";
+    const at = (id) => `(${id % width}, ${Math.floor(id / width)})`;
+    const n = `Event ${CA.int(pane.eventIndex)}: `;
+    const f2 = (x) => CA.fmt(x, 2);
+    switch (e.kind) {
+      case "open":
+        return e.parent === null || e.parent === undefined
+          ? n + `S ${at(e.cell)} goes into OPEN (G 0, F ${f2(e.f)}).`
+          : n + `${at(e.cell)} is reached from ${at(e.parent)} and goes into OPEN: G ${f2(e.g)}, H ${f2(e.h)}, F ${f2(e.f)}.`;
+      case "expand":
+        return n + `${at(e.cell)} has the lowest F (${f2(e.f)}) in OPEN: it moves to CLOSED and its neighbours are looked at.`;
+      case "update":
+        return n + `${at(e.cell)} is cheaper through ${at(e.parent)}: G ${f2(e.g)}, F ${f2(e.f)}; its parent changes.`;
+      case "filter": {
+        const deg = (Math.acos(Math.max(-1, Math.min(1, e.cos))) * 180) / Math.PI;
+        return n + `${at(e.cell)} is filtered: cos θ = ${e.cos.toFixed(3)} (θ = ${deg.toFixed(1)}°) < c_min = ${pane.opts.minCos}` +
+          (pane.opts.filter === "deferred" ? "; it waits in the deferred queue." : "; it is dropped for good.");
+      }
+      case "release":
+        return n + `OPEN is empty: the best deferred cell ${at(e.cell)} (F ${f2(e.f)}) goes back into OPEN.`;
+      case "found":
+        return n + `G was taken out of OPEN: the path (length ${f2(e.length)}, ${e.cells} cells) is read back along the parents.`;
+      case "exhausted":
+        return n + "OPEN is empty and G was never reached: the search reports “no path”.";
+      case "ant-move":
+        return n + `ant ${e.ant + 1} steps to ${at(e.cell)}.`;
+      case "ant-done":
+        return n + `ant ${e.ant + 1} ` + (e.length === null || e.length === undefined ? "got stuck." : `reached G, path length ${f2(e.length)}.`);
+      case "iteration":
+        return n + `iteration ${e.index + 1} done: pheromone evaporates and is laid on the ants' paths; best so far ${e.best === null || e.best === undefined ? "none" : f2(e.best)}.`;
+      default:
+        return n + e.kind;
+    }
+  };
+
   CA.Pseudocode = class Pseudocode {
     constructor(list, note) {
       this.list = list;
