@@ -247,7 +247,8 @@ pub struct ExperimentConfig {
     pub rates: Vec<f64>,
     /// Maps per rate (1..=1 000 000; 100 by default).
     pub maps: u32,
-    /// Seed of every map (and, mixed with the map's, of ACO).
+    /// Seed of every map. ACO on a map is seeded with a mix of the map's seed and
+    /// `options.aco.seed`, so the default `options.aco.seed` (1) needs no change.
     pub seed: u64,
     /// Start and goal placement.
     pub pairs: Pairs,
@@ -263,6 +264,9 @@ pub struct ExperimentConfig {
     pub min_batch_us: f64,
     /// The most repetitions of one search in a batch (≥ 1; 1000 by default).
     pub max_repeats: u32,
+    /// What the caller's clock measures, named in [`describe`](Self::describe)
+    /// ("wall clock" by default; the CLI uses "thread CPU time").
+    pub clock: String,
     /// Batches timed per search, the fastest kept (≥ 1; 3 by default). A search that
     /// alone lasts longer than [`LONG_SEARCH_US`] is timed once.
     pub batches: u32,
@@ -286,6 +290,7 @@ impl Default for ExperimentConfig {
             min_batch_us: 1000.0,
             max_repeats: 1000,
             batches: 3,
+            clock: "wall clock".into(),
         }
     }
 }
@@ -377,7 +382,7 @@ impl ExperimentConfig {
         format!(
             "tie-break {}; {}×{} maps, {}-connected, H {}, pairs {}, {} maps per rate, seed {}; \
              improved: ω {}, c_min {}; ACO: {} ants × {} iterations, α {}, β {}, ρ {}, Q {}; \
-             times: fastest of {} batches of ≥ {} µs",
+             times ({}): fastest of {} batches of ≥ {} µs",
             o.tie.name(),
             self.size,
             self.size,
@@ -394,6 +399,7 @@ impl ExperimentConfig {
             a.beta,
             a.rho,
             a.q,
+            self.clock,
             self.batches,
             self.min_batch_us
         )

@@ -14,6 +14,14 @@ use cosine_astar::search::TieBreak;
 use cosine_astar::{Error, Result};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Clock {
+    /// CPU time of this thread: time the process spent waiting for a core is not counted.
+    Cpu,
+    /// Wall-clock time (std::time::Instant), as a browser's performance.now().
+    Wall,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Format {
     Table,
     Csv,
@@ -37,7 +45,7 @@ pub struct ExperimentArgs {
     /// Maps per rate.
     #[arg(long, default_value_t = 100, value_name = "N")]
     maps: u32,
-    /// Seed of the maps (and of ACO).
+    /// Seed of the maps; each map's ACO seed is mixed from it.
     #[arg(long, default_value_t = 1, value_name = "N")]
     seed: u64,
     /// Start/goal placement: corners ((0,0) → (N−1,N−1)) or random (free cells at
@@ -91,9 +99,16 @@ pub struct ExperimentArgs {
     /// ACO: ρ, the evaporation rate.
     #[arg(long, default_value_t = AcoOptions::default().rho, value_name = "R")]
     rho: f64,
+    /// What the times measure: cpu (this thread's CPU time; the default, because on a
+    /// shared machine wall time mostly measures the other processes) or wall.
+    #[arg(long, value_enum, default_value = "cpu")]
+    clock: Clock,
     /// Each search is repeated until its timed batch lasts this many µs.
     #[arg(long, default_value_t = 1000.0, value_name = "US")]
     min_batch_us: f64,
+    /// Batches timed per search; the fastest is kept.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    batches: u32,
 }
 
 fn parse_pairs(s: &str) -> Result<Pairs> {
@@ -154,13 +169,17 @@ impl ExperimentArgs {
                     alpha: self.alpha,
                     beta: self.beta,
                     rho: self.rho,
-                    seed: self.seed,
                     ..base.aco
                 },
                 ..base
             },
             sweep,
             min_batch_us: self.min_batch_us,
+            batches: self.batches,
+            clock: match self.clock {
+                Clock::Cpu => "thread CPU time".into(),
+                Clock::Wall => "wall clock".into(),
+            },
             ..ExperimentConfig::default()
         }
     }
@@ -187,9 +206,19 @@ fn progress_bar(done: usize, total: usize) {
 pub fn run(args: ExperimentArgs) -> Result<()> {
     let mut exp = Experiment::new(args.config())?;
     let origin = Instant::now();
-    let mut clock = move || origin.elapsed().as_secs_f64() * 1e6;
+    let mut wall = move || origin.elapsed().as_secs_f64() * 1e6;
+    let mut cpu = thread_cpu_us;
+    let clock: &mut dyn FnMut() -> f64 = match args.clock {
+        Clock::Cpu if thread_cpu_available() => &mut cpu,
+        Clock::Cpu => {
+            return Err(Error::Parameter(
+                "this system has no thread CPU clock; use --clock wall".into(),
+            ))
+        }
+        Clock::Wall => &mut wall,
+    };
     let interactive = std::io::stderr().is_terminal();
-    let report = exp.run(Some(&mut clock), |done, total| {
+    let report = exp.run(Some(clock), |done, total| {
         if interactive {
             progress_bar(done, total);
         }
@@ -208,4 +237,30 @@ pub fn run(args: ExperimentArgs) -> Result<()> {
     out.write_all(text.as_bytes())
         .and_then(|()| out.flush())
         .map_err(|e| Error::Io(format!("cannot write to stdout: {e}")))
+}
+
+/// Reads this thread's CPU clock; `None` where there is none.
+#[cfg(unix)]
+fn read_thread_cpu() -> Option<f64> {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime only writes the timespec it is given a valid pointer to.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    (rc == 0).then(|| ts.tv_sec as f64 * 1e6 + ts.tv_nsec as f64 / 1e3)
+}
+
+#[cfg(not(unix))]
+fn read_thread_cpu() -> Option<f64> {
+    None
+}
+
+fn thread_cpu_available() -> bool {
+    read_thread_cpu().is_some()
+}
+
+/// Microseconds of CPU time this thread has used (checked available before use).
+fn thread_cpu_us() -> f64 {
+    read_thread_cpu().unwrap_or(f64::NAN)
 }
