@@ -126,6 +126,8 @@ test("step back restores the previous counters and cell states exactly", async (
     c1: await shownCounters(page, 1),
     states: await page.evaluate(() => CA.app.panes.map((p) => Array.from(p.search.states()).join(""))),
     pseudo: await page.$$eval("#pseudo-code li.hl .ln", (l) => l.map((x) => x.textContent).join(",")),
+    narration: await page.textContent("#event-line"),
+    current: await page.evaluate(() => CA.app.panes.map((p) => p.currentCell())),
   });
   // Forward 37 events with the keyboard (Shift+→ is ten).
   await page.focus("body");

@@ -139,8 +139,9 @@
         s.reset();
         this.last = null;
       } else {
-        s.seek(k - 1);
-        this.last = s.step(1).last;
+        // Going back is a replay in wasm; step(0) then reports the last event reached.
+        s.seek(k);
+        this.last = s.step(0).last;
       }
     }
 
