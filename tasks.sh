@@ -48,6 +48,17 @@ lock_version() {
   ' Cargo.lock
 }
 
+# cargo_install CRATE VERSION [ARGS...]: install exactly that version. --locked first (the
+# dependency versions the tool was released with); when the registry no longer serves one of
+# them (seen for wasm-bindgen-cli 0.2.130: its locked webpki-roots 1.0.11 is not there), cargo
+# fails within seconds and we resolve afresh.
+cargo_install() {
+  local crate="$1" version="$2"; shift 2
+  cargo install "$crate" --version "=$version" --locked "$@" ||
+    { log "setup: 'cargo install --locked $crate' failed, retrying without --locked"
+      cargo install "$crate" --version "=$version" "$@"; }
+}
+
 # --- setup ------------------------------------------------------------------------------------
 setup_item() { printf 'setup: %-28s %s\n' "$1" "$2"; }
 
@@ -75,7 +86,8 @@ setup_wasm_pack() {
   if have wasm-pack; then
     setup_item "wasm-pack" "ok (present: $(wasm-pack --version 2>/dev/null))"
   else
-    cargo install wasm-pack --version "$WASM_PACK_VERSION" --locked
+    log "setup: installing wasm-pack $WASM_PACK_VERSION (cargo install), takes a few minutes..."
+    cargo_install wasm-pack "$WASM_PACK_VERSION"
     setup_item "wasm-pack" "installed ($(wasm-pack --version))"
   fi
 }
@@ -91,11 +103,7 @@ setup_wasm_bindgen() {
     setup_item "wasm-bindgen-cli $want" "ok (present)"
   else
     log "setup: installing wasm-bindgen-cli $want (Cargo.lock's wasm-bindgen; found '${have_v:-none}'), takes a few minutes..."
-    # --locked first (the versions wasm-bindgen-cli was released with); when the registry no
-    # longer serves one of those, cargo fails within a second and we resolve afresh.
-    cargo install wasm-bindgen-cli --version "=$want" --locked --force ||
-      { log "setup: --locked install failed, retrying without --locked"
-        cargo install wasm-bindgen-cli --version "=$want" --force; }
+    cargo_install wasm-bindgen-cli "$want" --force
     have_v="$(wasm-bindgen --version | awk '{print $2}')"
     [[ $have_v == "$want" ]] || die "wasm-bindgen on PATH is '$have_v' after installing $want (PATH order?)"
     setup_item "wasm-bindgen-cli $want" "installed (cargo install wasm-bindgen-cli)"
