@@ -78,6 +78,23 @@ fn js_err(e: Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// A JS string for a static name, made once: decoding a fresh string on every use
+/// costs about a microsecond in Node, more than a search event.
+fn name(s: &'static str) -> JsValue {
+    thread_local! {
+        static NAMES: RefCell<Vec<(&'static str, JsValue)>> = const { RefCell::new(Vec::new()) };
+    }
+    NAMES.with(|names| {
+        let mut names = names.borrow_mut();
+        if let Some((_, v)) = names.iter().find(|(n, _)| *n == s) {
+            return v.clone();
+        }
+        let v = JsValue::from_str(s);
+        names.push((s, v.clone()));
+        v
+    })
+}
+
 /// A plain JS object built field by field.
 struct Obj(Object);
 
@@ -85,9 +102,9 @@ impl Obj {
     fn new() -> Obj {
         Obj(Object::new())
     }
-    fn set(self, key: &str, value: impl Into<JsValue>) -> Obj {
+    fn set(self, key: &'static str, value: impl Into<JsValue>) -> Obj {
         // Setting a property of a fresh plain object cannot throw.
-        let _ = Reflect::set(&self.0, &JsValue::from_str(key), &value.into());
+        let _ = Reflect::set(&self.0, &name(key), &value.into());
         self
     }
     fn done(self) -> JsValue {
@@ -115,7 +132,7 @@ fn state_name(s: CellState) -> &'static str {
 }
 
 fn event_js(e: &Event) -> JsValue {
-    let o = Obj::new().set("kind", e.kind());
+    let o = Obj::new().set("kind", name(e.kind()));
     match *e {
         Event::Expand { cell, g, h, f } => o.set("cell", cell).set("g", g).set("h", h).set("f", f),
         Event::Open {
@@ -177,7 +194,7 @@ fn cell_js(info: &CellInfo) -> JsValue {
     Obj::new()
         .set("x", info.point.x)
         .set("y", info.point.y)
-        .set("state", state_name(info.state))
+        .set("state", name(state_name(info.state)))
         .set("g", or_null(info.g))
         .set("h", info.h)
         .set("cos", info.cos)
@@ -192,7 +209,7 @@ fn cell_js(info: &CellInfo) -> JsValue {
 fn now_ms() -> f64 {
     thread_local! {
         static PERFORMANCE: Option<web_sys::Performance> = {
-            Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+            Reflect::get(&js_sys::global(), &name("performance"))
                 .ok()
                 .filter(|p| p.is_object())
                 .map(JsCast::unchecked_into)
@@ -684,6 +701,25 @@ impl Search {
     pub fn goal(&self) -> JsValue {
         point_js(self.session.goal())
     }
+}
+
+impl Drop for Search {
+    /// Frees this search's `StepChanges` now: left to JS, its Rust side would live until
+    /// the garbage collector runs its finalizers, which a busy loop never lets happen.
+    fn drop(&mut self) {
+        if let Some(changes) = self.changes.take() {
+            // If JS already freed it, `free` does nothing.
+            let _ = changes.unchecked_into::<Freeable>().free();
+        }
+    }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// Any wasm-bindgen object, seen through its `free()` method.
+    type Freeable;
+    #[wasm_bindgen(method, catch)]
+    fn free(this: &Freeable) -> Result<(), JsValue>;
 }
 
 impl Search {
