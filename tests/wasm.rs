@@ -1,0 +1,481 @@
+//! The JS-facing façade under `wasm-pack test --node`: every function, its errors, the
+//! golden record replayed in wasm, stepping against run(), and wasm memory over 10,000
+//! searches. (Native `cargo test` compiles this file to nothing; the façade's plain-Rust
+//! layer has its own native tests in src/wasm/.)
+#![cfg(target_arch = "wasm32")]
+
+#[path = "common/golden.rs"]
+mod golden;
+
+use cosine_astar::search::Event;
+use cosine_astar::wasm::{version, JsGrid, Search};
+use js_sys::{Array, Object, Reflect, Uint32Array, Uint8ClampedArray};
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+
+const RECORD: &str = include_str!("golden/wasm_events.json");
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    Reflect::get(v, &JsValue::from_str(key)).unwrap()
+}
+
+fn num(v: &JsValue, key: &str) -> f64 {
+    get(v, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn opt_num(v: &JsValue, key: &str) -> Option<f64> {
+    let x = get(v, key);
+    assert!(!x.is_undefined(), "{key} missing");
+    x.as_f64()
+}
+
+/// The message of the JS Error that `r` throws; fails if it succeeds or throws a non-Error.
+fn thrown<T>(r: Result<T, JsError>) -> String {
+    let Err(e) = r else {
+        panic!("expected a thrown Error")
+    };
+    let e: JsValue = e.into();
+    let e = e.dyn_into::<js_sys::Error>().expect("a JS Error");
+    String::from(e.message())
+}
+
+fn js(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap()
+}
+
+fn grid16() -> JsGrid {
+    JsGrid::random(
+        16.0,
+        16.0,
+        golden::RATE,
+        JsValue::from(golden::SEED as f64),
+        golden::START.0 as f64,
+        golden::START.1 as f64,
+        golden::GOAL.0 as f64,
+        golden::GOAL.1 as f64,
+    )
+    .unwrap()
+}
+
+fn search(grid: &JsGrid, options: &str) -> Search {
+    let (s, g) = (golden::START, golden::GOAL);
+    Search::new(
+        grid,
+        s.0 as f64,
+        s.1 as f64,
+        g.0 as f64,
+        g.1 as f64,
+        js(options),
+    )
+    .unwrap()
+}
+
+/// The core event that a `last` object describes.
+fn event_from_js(v: &JsValue) -> Event {
+    let kind = get(v, "kind").as_string().unwrap();
+    let cell = || num(v, "cell") as u32;
+    match kind.as_str() {
+        "open" => Event::Open {
+            cell: cell(),
+            parent: opt_num(v, "parent").map(|p| p as u32),
+            g: num(v, "g"),
+            h: num(v, "h"),
+            f: num(v, "f"),
+        },
+        "expand" => Event::Expand {
+            cell: cell(),
+            g: num(v, "g"),
+            h: num(v, "h"),
+            f: num(v, "f"),
+        },
+        "update" => Event::Update {
+            cell: cell(),
+            parent: num(v, "parent") as u32,
+            g: num(v, "g"),
+            h: num(v, "h"),
+            f: num(v, "f"),
+        },
+        "filter" => Event::Filter {
+            cell: cell(),
+            cos: num(v, "cos"),
+        },
+        "release" => Event::Release {
+            cell: cell(),
+            g: num(v, "g"),
+            f: num(v, "f"),
+        },
+        "found" => Event::Found {
+            length: num(v, "length"),
+            cells: num(v, "cells") as u32,
+        },
+        "exhausted" => Event::Exhausted,
+        other => panic!("unknown event kind {other}"),
+    }
+}
+
+fn u32s(a: &JsValue) -> Vec<u32> {
+    a.dyn_ref::<Uint32Array>().expect("a Uint32Array").to_vec()
+}
+
+fn record() -> Value {
+    serde_json::from_str(RECORD).unwrap()
+}
+
+// ---------------------------------------------------------------- Grid
+
+#[wasm_bindgen_test]
+fn grid_empty_random_and_cells() {
+    let mut g = JsGrid::empty(7.0, 3.0).unwrap();
+    assert_eq!((g.width(), g.height(), g.blocked_count()), (7, 3, 0));
+    g.set_blocked(6.0, 2.0, true).unwrap();
+    assert!(g.is_blocked(6.0, 2.0).unwrap() && !g.is_blocked(5.0, 2.0).unwrap());
+    let copy = g.duplicate();
+    g.set_blocked(6.0, 2.0, false).unwrap();
+    assert!(copy.is_blocked(6.0, 2.0).unwrap() && !g.is_blocked(6.0, 2.0).unwrap());
+
+    // Same cells as the native build (the record holds the native map text).
+    let rec = record();
+    assert_eq!(grid16().to_map(), rec["map"].as_str().unwrap());
+    let r = JsGrid::random(10.0, 10.0, 0.3, JsValue::from(5.0), 0.0, 0.0, 9.0, 9.0).unwrap();
+    assert_eq!(r.blocked_count(), 30);
+    assert!(!r.is_blocked(0.0, 0.0).unwrap() && !r.is_blocked(9.0, 9.0).unwrap());
+    // A BigInt seed gives the same map as the equal number.
+    let big = JsGrid::random(10.0, 10.0, 0.3, JsValue::from(5u64), 0.0, 0.0, 9.0, 9.0).unwrap();
+    assert_eq!(big.to_map(), r.to_map());
+    let huge = JsGrid::random(10.0, 10.0, 0.3, JsValue::from(u64::MAX), 0.0, 0.0, 9.0, 9.0);
+    assert_eq!(huge.unwrap().blocked_count(), 30);
+}
+
+#[wasm_bindgen_test]
+fn grid_map_text_round_trip() {
+    let text = "type octile\nheight 2\nwidth 3\nmap\n.@.\nT..\n";
+    let g = JsGrid::from_map(JsValue::from_str(text)).unwrap();
+    assert_eq!((g.width(), g.height(), g.blocked_count()), (3, 2, 2));
+    let again = JsGrid::from_map(JsValue::from_str(&g.to_map())).unwrap();
+    assert_eq!(again.to_map(), g.to_map());
+}
+
+#[wasm_bindgen_test]
+fn grid_errors_are_clear_and_leave_it_usable() {
+    let msg = thrown(JsGrid::empty(0.0, 5.0));
+    assert!(
+        msg.contains("width must be an integer in 1..=4096, got 0"),
+        "{msg}"
+    );
+    assert!(thrown(JsGrid::empty(5.0, 4097.0)).contains("height"));
+    assert!(thrown(JsGrid::empty(1.5, 5.0)).contains("got 1.5"));
+    assert!(thrown(JsGrid::empty(f64::NAN, 5.0)).contains("NaN"));
+    let rnd =
+        |rate: f64, seed: JsValue, sx: f64| JsGrid::random(5.0, 5.0, rate, seed, sx, 0.0, 4.0, 4.0);
+    assert!(thrown(rnd(1.0, 1.into(), 0.0)).contains("obstacle rate must be in [0, 1)"));
+    assert!(thrown(rnd(f64::INFINITY, 1.into(), 0.0)).contains("obstacle rate"));
+    assert!(thrown(rnd(0.2, (-1).into(), 0.0)).contains("seed"));
+    assert!(thrown(rnd(0.2, 0.5.into(), 0.0)).contains("seed"));
+    assert!(thrown(rnd(0.2, JsValue::from_str("x"), 0.0)).contains("seed"));
+    assert!(thrown(rnd(0.2, 1.into(), 5.0)).contains("outside the 5×5 grid"));
+    let bad = thrown(JsGrid::from_map(JsValue::from_str(
+        "type octile\nheight 2\nwidth 3\nmap\n.@.\n",
+    )));
+    assert!(bad.starts_with("line "), "{bad}");
+    assert!(thrown(JsGrid::from_map(JsValue::from(3))).contains("must be a string"));
+    let mut g = JsGrid::empty(3.0, 3.0).unwrap();
+    assert!(thrown(g.is_blocked(3.0, 0.0)).contains("outside the 3×3 grid"));
+    assert!(thrown(g.set_blocked(-1.0, 0.0, true)).contains("cell x must be an integer"));
+    g.set_blocked(1.0, 1.0, true).unwrap();
+    assert_eq!(g.blocked_count(), 1);
+}
+
+// ---------------------------------------------------------------- Search
+
+#[wasm_bindgen_test]
+fn search_errors_are_clear_and_leave_everything_usable() {
+    let mut grid = JsGrid::empty(8.0, 8.0).unwrap();
+    grid.set_blocked(3.0, 3.0, true).unwrap();
+    let new = |sx: f64, gx: f64, opts: &str| Search::new(&grid, sx, 0.0, gx, 3.0, js(opts));
+    assert!(thrown(new(8.0, 7.0, "{}")).contains("start (8, 0) is outside the 8×8 grid"));
+    assert!(thrown(new(0.0, 3.0, "{}")).contains("goal (3, 3) is on a blocked cell"));
+    assert!(thrown(new(-2.0, 7.0, "{}")).contains("start x must be an integer"));
+    assert!(thrown(new(0.0, 7.0, r#"{"bogus":1}"#)).contains("unknown search option `bogus`"));
+    assert!(thrown(new(0.0, 7.0, r#"{"algorithm":"a*"}"#)).contains("unknown variant `a*`"));
+    assert!(thrown(new(0.0, 7.0, r#"{"neighborhood":6}"#)).contains("must be 4 or 8"));
+    assert!(thrown(new(0.0, 7.0, r#"{"minCos":2}"#)).contains("c_min"));
+    assert!(thrown(new(0.0, 7.0, r#"{"omega":-1}"#)).contains("ω (omega)"));
+    assert!(thrown(new(0.0, 7.0, r#"[1]"#)).contains("options must be an object"));
+    let nan = Object::new();
+    Reflect::set(&nan, &"omega".into(), &f64::NAN.into()).unwrap();
+    let msg = thrown(Search::new(&grid, 0.0, 0.0, 7.0, 7.0, nan.into()));
+    assert!(msg.contains("ω (omega) must be a finite number"), "{msg}");
+    // Defaults for undefined options.
+    let mut s = Search::new(&grid, 0.0, 0.0, 7.0, 7.0, JsValue::UNDEFINED).unwrap();
+    assert!(thrown(s.step(Some(-1.0))).contains("step count"));
+    assert!(thrown(s.step(Some(0.5))).contains("step count"));
+    assert!(thrown(s.seek(f64::NAN)).contains("event index"));
+    assert!(thrown(s.inspect(9.0, 0.0)).contains("outside the 8×8 grid"));
+    assert!(thrown(s.paint(Object::new().into())).contains("ImageData of the grid's size"));
+    let msg = thrown(s.image());
+    assert!(msg.contains("browser only"), "{msg}");
+    // Still usable after every error above.
+    let run = s.run();
+    assert_eq!(get(&run, "found"), JsValue::TRUE);
+    assert_eq!(num(&run, "length"), 14.0);
+}
+
+#[wasm_bindgen_test]
+fn step_reports_what_changed() {
+    let grid = JsGrid::empty(5.0, 5.0).unwrap();
+    let mut s = Search::new(&grid, 0.0, 0.0, 4.0, 4.0, js(r#"{"algorithm":"astar"}"#)).unwrap();
+    let c = s.step(None).unwrap();
+    assert_eq!(num(&c, "events"), 1.0);
+    assert_eq!(u32s(&get(&c, "opened")), vec![0]);
+    assert!(get(&c, "current").is_null() && get(&c, "found").is_null());
+    let last = get(&c, "last");
+    assert_eq!(get(&last, "kind"), JsValue::from_str("open"));
+    assert!(get(&last, "parent").is_null());
+    let c2 = s.step(Some(3.0)).unwrap();
+    // The same object, refreshed in place.
+    assert!(Object::is(&c, &c2));
+    assert_eq!(num(&c, "events"), 3.0);
+    assert_eq!(u32s(&get(&c, "closed")), vec![0]);
+    assert_eq!(u32s(&get(&c, "opened")), vec![1, 5]);
+    assert_eq!(num(&c, "current"), 0.0);
+    assert_eq!(get(&get(&c, "last"), "kind"), JsValue::from_str("expand"));
+    let snap = c
+        .unchecked_ref::<cosine_astar::wasm::StepChanges>()
+        .to_json();
+    assert!(Array::is_array(&get(&snap, "opened")));
+    assert_eq!(s.event_index(), 4.0);
+    assert_eq!(num(&s.step(Some(0.0)).unwrap(), "events"), 0.0);
+    let end = s.step(Some(1e9)).unwrap();
+    assert_eq!(get(&end, "finished"), JsValue::TRUE);
+    assert_eq!(get(&end, "found"), JsValue::TRUE);
+    assert_eq!(get(&get(&end, "last"), "kind"), JsValue::from_str("found"));
+    assert_eq!(num(&get(&end, "last"), "length"), 8.0);
+    assert_eq!(num(&s.step(None).unwrap(), "events"), 0.0);
+}
+
+#[wasm_bindgen_test]
+fn states_view_inspect_counters_and_path() {
+    let grid = grid16();
+    let mut s = search(&grid, r#"{"algorithm":"improved","filter":"deferred"}"#);
+    let view = s.states();
+    assert_eq!(view.length(), 256);
+    let blocked = (0..256).filter(|&i| view.get_index(i) == 1).count() as u32;
+    assert_eq!(blocked, grid.blocked_count());
+    s.step(Some(30.0)).unwrap();
+    // The view is live: it shows the steps done since it was taken.
+    let fresh = s.states();
+    assert_eq!(view.to_vec(), fresh.to_vec());
+    assert!(view.to_vec().contains(&3) && view.to_vec().contains(&2));
+    let (sx, sy) = golden::START;
+    let info = s.inspect(sx as f64, sy as f64).unwrap();
+    assert_eq!(get(&info, "state"), JsValue::from_str("closed"));
+    assert_eq!(num(&info, "g"), 0.0);
+    assert!(get(&info, "parent").is_null());
+    for key in ["h", "cos", "cosTerm", "f", "x", "y"] {
+        assert!(get(&info, key).as_f64().is_some(), "{key}");
+    }
+    let far = s.inspect(15.0, 0.0).unwrap();
+    assert!(get(&far, "g").is_null() && get(&far, "f").is_null());
+    let c = s.counters();
+    assert_eq!(num(&c, "events"), 30.0);
+    assert!(num(&c, "expanded") >= 1.0 && num(&c, "openSize") >= 1.0);
+    assert!(get(&c, "pathLength").is_null() && get(&c, "found").is_null());
+    assert_eq!(get(&c, "finished"), JsValue::FALSE);
+    assert_eq!(s.path().length(), 0);
+    let run = s.run();
+    let path = s.path().to_vec();
+    let pairs = Array::from(&get(&run, "path"));
+    assert_eq!(pairs.length() as usize, path.len());
+    let first = Array::from(&pairs.get(0));
+    assert_eq!(
+        (first.get(0).as_f64(), first.get(1).as_f64()),
+        (Some(sx as f64), Some(sy as f64))
+    );
+    assert_eq!(path[0], sy * 16 + sx);
+    assert!(num(&run, "micros") >= 0.0);
+    let counters = get(&run, "counters");
+    assert_eq!(num(&counters, "pathLength"), num(&run, "length"));
+    assert_eq!(get(&counters, "found"), JsValue::TRUE);
+    // Path cells are painted as state 5 in a freshly taken view.
+    let states = s.states().to_vec();
+    assert!(path.iter().all(|&c| states[c as usize] == 5));
+}
+
+#[wasm_bindgen_test]
+fn reset_and_seek_replay_the_same_states() {
+    let grid = grid16();
+    let mut s = search(&grid, r#"{"algorithm":"improved","filter":"deferred"}"#);
+    s.step(Some(57.0)).unwrap();
+    let at57 = s.states().to_vec();
+    let inspect57 = js_sys::JSON::stringify(&s.inspect(3.0, 7.0).unwrap()).unwrap();
+    s.step(Some(40.0)).unwrap();
+    assert_eq!(s.seek(57.0).unwrap(), 57.0);
+    assert_eq!(s.states().to_vec(), at57);
+    assert_eq!(
+        js_sys::JSON::stringify(&s.inspect(3.0, 7.0).unwrap()).unwrap(),
+        inspect57
+    );
+    let end = s.seek(1e9).unwrap();
+    assert_eq!(end, s.event_index());
+    assert_eq!(get(&s.counters(), "finished"), JsValue::TRUE);
+    s.reset().unwrap();
+    assert_eq!(s.event_index(), 0.0);
+    let blank = s.states().to_vec();
+    assert!(blank.iter().all(|&b| b <= 1));
+    assert_eq!(s.seek(57.0).unwrap(), 57.0);
+    assert_eq!(s.states().to_vec(), at57);
+}
+
+#[wasm_bindgen_test]
+fn paint_options_describe_and_version() {
+    let grid = JsGrid::empty(3.0, 2.0).unwrap();
+    let mut s = Search::new(&grid, 0.0, 0.0, 2.0, 1.0, js(r#"{"tie":"lifo"}"#)).unwrap();
+    s.run();
+    let image = Object::new();
+    let data = Uint8ClampedArray::new_with_length(3 * 2 * 4);
+    Reflect::set(&image, &"width".into(), &3.into()).unwrap();
+    Reflect::set(&image, &"height".into(), &2.into()).unwrap();
+    Reflect::set(&image, &"data".into(), &data).unwrap();
+    let back = s.paint(image.clone().into()).unwrap();
+    assert!(Object::is(&back, &image));
+    let px = data.to_vec();
+    assert_eq!(&px[0..4], &cosine_astar::wasm::paint::START);
+    assert_eq!(&px[20..24], &cosine_astar::wasm::paint::GOAL);
+    let path_px = cosine_astar::wasm::paint::PALETTE[5];
+    assert!(px.chunks(4).filter(|p| *p == path_px).count() >= 2);
+    assert!(s.describe().contains("tie-break lifo"));
+    let opts = s.options().unwrap();
+    assert_eq!(get(&opts, "algorithm"), JsValue::from_str("astar"));
+    assert_eq!(get(&opts, "neighborhood"), JsValue::from(4));
+    assert!(get(&opts, "heuristic").is_null());
+    assert_eq!((s.width(), s.height()), (3, 2));
+    assert_eq!(Array::from(&s.goal()).get(0), JsValue::from(2));
+    assert_eq!(version(), env!("CARGO_PKG_VERSION"));
+}
+
+// ---------------------------------------------------------------- same as native
+
+#[wasm_bindgen_test]
+fn wasm_replays_the_native_golden_record() {
+    let rec = record();
+    let grid = grid16();
+    assert_eq!(grid.to_map(), rec["map"].as_str().unwrap());
+    for run in rec["runs"].as_array().unwrap() {
+        let options = run["options"].to_string();
+        let mut s = search(&grid, &options);
+        assert_eq!(s.describe(), run["describe"].as_str().unwrap());
+        let mut lines = Vec::new();
+        loop {
+            let c = s.step(Some(1.0)).unwrap();
+            if num(&c, "events") == 0.0 {
+                break;
+            }
+            lines.push(golden::event_line(&event_from_js(&get(&c, "last"))));
+        }
+        let expected: Vec<&str> = run["events"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l.as_str().unwrap())
+            .collect();
+        assert_eq!(lines.len(), expected.len(), "{options}: number of events");
+        for (i, (got, want)) in lines.iter().zip(&expected).enumerate() {
+            assert_eq!(got, want, "{options}: event {i}");
+        }
+        assert_eq!(
+            golden::path_line(&s.path().to_vec()),
+            run["path"].as_str().unwrap()
+        );
+        let c = s.counters();
+        for (key, want) in run["counters"].as_object().unwrap() {
+            assert_eq!(num(&c, key), want.as_f64().unwrap(), "{options}: {key}");
+        }
+        assert_eq!(get(&c, "found").as_bool(), run["found"].as_bool());
+        match run["length"].as_f64() {
+            Some(len) => assert!((num(&c, "pathLength") - len).abs() < 1e-9),
+            None => assert!(get(&c, "pathLength").is_null()),
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn stepping_one_event_at_a_time_ends_like_run() {
+    let grid = grid16();
+    for options in golden::CASES {
+        let mut stepped = search(&grid, options);
+        let mut n = 0;
+        while get(&stepped.step(None).unwrap(), "finished") != JsValue::TRUE {
+            n += 1;
+        }
+        let mut whole = search(&grid, options);
+        let run = whole.run();
+        let a = js_sys::JSON::stringify(&stepped.counters()).unwrap();
+        let b = js_sys::JSON::stringify(&get(&run, "counters")).unwrap();
+        assert_eq!(a, b, "{options}");
+        assert_eq!(stepped.path().to_vec(), whole.path().to_vec(), "{options}");
+        assert_eq!(
+            stepped.states().to_vec(),
+            whole.states().to_vec(),
+            "{options}"
+        );
+        assert_eq!(n + 1, stepped.event_index() as usize);
+    }
+}
+
+// ---------------------------------------------------------------- memory
+
+fn memory_bytes() -> f64 {
+    let memory = wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>();
+    memory
+        .buffer()
+        .unchecked_into::<js_sys::ArrayBuffer>()
+        .byte_length() as f64
+}
+
+#[wasm_bindgen_test]
+fn ten_thousand_searches_do_not_grow_wasm_memory() {
+    let algorithms = ["astar", "improved", "bfs", "dijkstra", "cp-astar"];
+    let mut after_warm_up = 0.0;
+    let mut found = 0;
+    for i in 0..10_000u32 {
+        let rate = 0.10 + 0.05 * f64::from(i % 6);
+        let grid = JsGrid::random(
+            80.0,
+            80.0,
+            rate,
+            JsValue::from(f64::from(i)),
+            0.0,
+            0.0,
+            79.0,
+            79.0,
+        )
+        .unwrap();
+        let options = format!(
+            r#"{{"algorithm":"{}","filter":"deferred"}}"#,
+            algorithms[i as usize % algorithms.len()]
+        );
+        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, js(&options)).unwrap();
+        // Use the whole API once per search, as the page would.
+        s.step(Some(10.0)).unwrap();
+        let _ = s.states();
+        let _ = s.inspect(1.0, 0.0).unwrap();
+        if get(&s.run(), "found") == JsValue::TRUE {
+            found += 1;
+        }
+        let _ = s.path();
+        if i == 99 {
+            after_warm_up = memory_bytes();
+        }
+        // `s` and `grid` drop here: the same as calling free() from JS.
+    }
+    assert!(found > 5_000, "only {found} maps had a path");
+    assert_eq!(
+        memory_bytes(),
+        after_warm_up,
+        "wasm memory grew after the first 100 searches"
+    );
+}
