@@ -3,6 +3,7 @@
 //!
 //! The record is checked in. If it is missing, or `GOLDEN_UPDATE=1` is set, this test
 //! writes it; otherwise any difference fails the test.
+#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 #[path = "common/golden.rs"]
 mod golden;

@@ -5,6 +5,7 @@
 #![cfg(target_arch = "wasm32")]
 
 #[path = "common/golden.rs"]
+#[allow(dead_code)] // the native test uses the rest
 mod golden;
 
 use cosine_astar::search::Event;
@@ -113,6 +114,18 @@ fn event_from_js(v: &JsValue) -> Event {
             cells: num(v, "cells") as u32,
         },
         "exhausted" => Event::Exhausted,
+        "ant-move" => Event::AntMove {
+            ant: num(v, "ant") as u32,
+            cell: cell(),
+        },
+        "ant-done" => Event::AntDone {
+            ant: num(v, "ant") as u32,
+            length: opt_num(v, "length"),
+        },
+        "iteration" => Event::Iteration {
+            index: num(v, "index") as u32,
+            best: opt_num(v, "best"),
+        },
         other => panic!("unknown event kind {other}"),
     }
 }
@@ -200,6 +213,11 @@ fn search_errors_are_clear_and_leave_everything_usable() {
     assert!(thrown(new(0.0, 3.0, "{}")).contains("goal (3, 3) is on a blocked cell"));
     assert!(thrown(new(-2.0, 7.0, "{}")).contains("start x must be an integer"));
     assert!(thrown(new(0.0, 7.0, r#"{"bogus":1}"#)).contains("unknown search option `bogus`"));
+    let nested = thrown(new(0.0, 7.0, r#"{"algorithm":"aco","aco":{"ant":3}}"#));
+    assert!(
+        nested.contains("unknown search option `aco.ant`"),
+        "{nested}"
+    );
     assert!(thrown(new(0.0, 7.0, r#"{"algorithm":"a*"}"#)).contains("unknown variant `a*`"));
     assert!(thrown(new(0.0, 7.0, r#"{"neighborhood":6}"#)).contains("must be 4 or 8"));
     assert!(thrown(new(0.0, 7.0, r#"{"minCos":2}"#)).contains("c_min"));
@@ -242,10 +260,11 @@ fn step_reports_what_changed() {
     assert_eq!(u32s(&get(&c, "closed")), vec![0]);
     assert_eq!(u32s(&get(&c, "opened")), vec![1, 5]);
     assert_eq!(num(&c, "current"), 0.0);
-    assert_eq!(get(&get(&c, "last"), "kind"), JsValue::from_str("expand"));
-    let snap = c
-        .unchecked_ref::<cosine_astar::wasm::StepChanges>()
-        .to_json();
+    assert_eq!(get(&get(&c, "last"), "kind"), JsValue::from_str("open"));
+    assert_eq!(num(&get(&c, "last"), "cell"), 5.0);
+    assert_eq!(num(&get(&c, "last"), "parent"), 0.0);
+    let to_json = get(&c, "toJSON").dyn_into::<js_sys::Function>().unwrap();
+    let snap = to_json.call0(&c).unwrap();
     assert!(Array::is_array(&get(&snap, "opened")));
     assert_eq!(s.event_index(), 4.0);
     assert_eq!(num(&s.step(Some(0.0)).unwrap(), "events"), 0.0);
@@ -439,6 +458,15 @@ fn memory_bytes() -> f64 {
 #[wasm_bindgen_test]
 fn ten_thousand_searches_do_not_grow_wasm_memory() {
     let algorithms = ["astar", "improved", "bfs", "dijkstra", "cp-astar"];
+    // Warm up with the largest searches an 80×80 map allows (every cell reached), so the
+    // allocator has seen the high-water mark of each buffer.
+    for algorithm in algorithms {
+        let grid = JsGrid::empty(80.0, 80.0).unwrap();
+        let options = format!(r#"{{"algorithm":"{algorithm}","filter":"deferred","tie":"low-g"}}"#);
+        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, js(&options)).unwrap();
+        s.step(Some(10.0)).unwrap();
+        s.run();
+    }
     let mut after_warm_up = 0.0;
     let mut found = 0;
     for i in 0..10_000u32 {
@@ -473,9 +501,13 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         // `s` and `grid` drop here: the same as calling free() from JS.
     }
     assert!(found > 5_000, "only {found} maps had a path");
-    assert_eq!(
-        memory_bytes(),
-        after_warm_up,
-        "wasm memory grew after the first 100 searches"
+    // A leak of even one allocation per search (dlmalloc's smallest chunk is 16 bytes)
+    // would add > 150 KiB over the 9,900 searches after the warm-up. One 64 KiB page is
+    // allowed for a new high-water mark of OPEN: on these maps that happens once, at
+    // search 2,814 (CP-A*, 13,339 events), and memory stays flat after it.
+    let grown = memory_bytes() - after_warm_up;
+    assert!(
+        grown <= 65_536.0,
+        "wasm memory grew by {grown} bytes over 9,900 searches after the first 100"
     );
 }

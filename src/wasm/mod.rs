@@ -29,7 +29,7 @@ use session::{Session, StepRecord};
 const TS_TYPES: &'static str = r#"
 /** Planner options: the core's PlannerOptions in camelCase; missing fields take defaults. */
 export interface SearchOptions {
-  algorithm?: 'bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved';
+  algorithm?: 'bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved' | 'aco';
   neighborhood?: 4 | 8;
   heuristic?: 'manhattan' | 'octile' | 'euclidean' | 'zero' | null;
   tie?: 'fifo' | 'lifo' | 'high-g' | 'low-g';
@@ -37,14 +37,22 @@ export interface SearchOptions {
   minCos?: number;
   cosine?: boolean;
   filter?: 'off' | 'strict' | 'deferred';
+  /** Ant colony parameters (algorithm 'aco' only). */
+  aco?: {
+    ants?: number; iterations?: number; alpha?: number; beta?: number;
+    rho?: number; q?: number; tau0?: number; seed?: number | bigint;
+  };
 }
 /** The name of a cell state; the byte in `states()` is its index in this list. */
 export type CellStateName = 'free' | 'blocked' | 'open' | 'closed' | 'filtered' | 'path';
 /** One event of a search; which fields are present depends on `kind`. */
 export interface SearchEvent {
-  kind: 'open' | 'expand' | 'update' | 'filter' | 'release' | 'found' | 'exhausted';
+  kind: 'open' | 'expand' | 'update' | 'filter' | 'release' | 'found' | 'exhausted'
+    | 'ant-move' | 'ant-done' | 'iteration';
   cell?: number; parent?: number | null; g?: number; h?: number; f?: number;
-  cos?: number; length?: number; cells?: number;
+  cos?: number; length?: number | null; cells?: number;
+  /** ACO: the ant (0-based within its iteration), the iteration, the best cost so far. */
+  ant?: number; index?: number; best?: number | null;
 }
 export interface SearchCounters {
   events: number; expanded: number; opened: number; updated: number; filtered: number;
@@ -249,20 +257,41 @@ fn options_arg(options: &JsValue) -> Result<PlannerOptions, Error> {
 }
 
 /// serde-wasm-bindgen reads only the fields it knows, so `deny_unknown_fields` never
-/// fires for JS objects: compare the keys with the fields of the options record.
+/// fires for JS objects: compare the keys, nested records included, with those of the
+/// default options.
 fn check_option_names(options: &JsValue) -> Result<(), Error> {
-    let known: Vec<String> = to_js(&PlannerOptions::default())
-        .ok()
-        .map(|v| Object::keys(v.unchecked_ref::<Object>()))
-        .map(|keys| keys.iter().filter_map(|k| k.as_string()).collect())
-        .unwrap_or_default();
-    for key in Object::keys(options.unchecked_ref::<Object>()).iter() {
+    let known = to_js(&PlannerOptions::default()).unwrap_or(JsValue::NULL);
+    check_keys(options, &known, "")
+}
+
+fn check_keys(given: &JsValue, known: &JsValue, prefix: &str) -> Result<(), Error> {
+    let names: Vec<String> = if known.is_object() {
+        Object::keys(known.unchecked_ref::<Object>())
+            .iter()
+            .filter_map(|k| k.as_string())
+            .collect()
+    } else {
+        Vec::new()
+    };
+    for key in Object::keys(given.unchecked_ref::<Object>()).iter() {
         let key = key.as_string().unwrap_or_default();
-        if !known.contains(&key) {
+        if !names.contains(&key) {
             return Err(Error::Parameter(format!(
-                "unknown search option `{key}`; the options are {}",
-                known.join(", ")
+                "unknown search option `{prefix}{key}`; the options{} are {}",
+                if prefix.is_empty() {
+                    String::new()
+                } else {
+                    format!(" of `{}`", prefix.trim_end_matches('.'))
+                },
+                names.join(", ")
             )));
+        }
+        let (sub_given, sub_known) = (
+            Reflect::get(given, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL),
+            Reflect::get(known, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL),
+        );
+        if sub_known.is_object() && sub_given.is_object() && !Array::is_array(&sub_given) {
+            check_keys(&sub_given, &sub_known, &format!("{prefix}{key}."))?;
         }
     }
     Ok(())

@@ -146,24 +146,27 @@ impl Session {
         self.finish_record(rec);
     }
 
-    /// Runs to the end and returns the result. `rec` keeps only the last event and the
-    /// current node; its change lists are left empty (the whole state is in `states`).
+    /// Runs to the end and returns the result, through the planner's own
+    /// [`StepSearch::run_to_end`] (the fast loop that hands no events out). `rec` then
+    /// holds the final event (`found` or `exhausted`, which every planner ends with), the
+    /// goal as the current node when found (null otherwise: the loop does not report
+    /// which cell it expanded last), and empty change lists.
     pub fn run(&mut self, rec: &mut StepRecord) -> Outcome {
+        let before = self.event_index();
+        let outcome = self.search.run_to_end();
         rec.clear_changes();
-        let mut last = None;
-        let mut current = rec.current;
-        for event in self.search.by_ref() {
-            if let Event::Expand { cell, .. } = event {
-                current = Some(cell);
-            }
-            last = Some(event);
+        if self.event_index() > before {
+            rec.last = Some(match outcome.length {
+                Some(length) => Event::Found {
+                    length,
+                    cells: outcome.path.len() as u32,
+                },
+                None => Event::Exhausted,
+            });
+            rec.current = outcome.found.then(|| self.grid.id(self.goal));
         }
-        if last.is_some() {
-            rec.last = last;
-        }
-        rec.current = current;
         self.finish_record(rec);
-        self.search.outcome()
+        outcome
     }
 
     /// Back to before the first event, same grid and options.
@@ -241,6 +244,7 @@ mod tests {
             Algorithm::Astar,
             Algorithm::CpAstar,
             Algorithm::Improved,
+            Algorithm::Aco,
         ] {
             let mut a = session(alg);
             let mut rec = StepRecord::default();
@@ -253,11 +257,21 @@ mod tests {
                 assert!(rec.events <= 1);
             }
             let mut b = session(alg);
-            let whole = b.run(&mut StepRecord::default());
+            let mut brec = StepRecord::default();
+            let whole = b.run(&mut brec);
+            assert_eq!(brec.last, rec.last, "{alg:?}: final event");
+            if whole.found && alg != Algorithm::Aco {
+                assert_eq!(
+                    brec.current, rec.current,
+                    "{alg:?}: the goal, expanded last"
+                );
+            }
             assert_eq!(a.search().outcome(), whole, "{alg:?}");
             assert_eq!(steps, whole.counters.events);
             // The start is opened without being counted in `opened` by the core.
-            assert_eq!(opened as u64, whole.counters.opened + 1);
+            if alg != Algorithm::Aco {
+                assert_eq!(opened as u64, whole.counters.opened + 1);
+            }
             assert_eq!(rec.found, Some(whole.found));
             assert_eq!(a.search().states(), b.search().states());
         }

@@ -34,6 +34,7 @@ pub const CASES: &[&str] = &[
     r#"{"algorithm":"improved"}"#,
     r#"{"algorithm":"improved","filter":"deferred","omega":2,"tie":"low-g"}"#,
     r#"{"algorithm":"improved","neighborhood":8,"heuristic":"euclidean","cosine":false,"minCos":0.2}"#,
+    r#"{"algorithm":"aco","aco":{"ants":3,"iterations":2,"seed":5}}"#,
 ];
 
 /// One event as a line of the record.
@@ -61,6 +62,9 @@ pub fn event_line(e: &Event) -> String {
         Event::Release { cell, g, f } => format!("release {cell} g={g} f={f}"),
         Event::Found { length, cells } => format!("found length={length} cells={cells}"),
         Event::Exhausted => "exhausted".to_string(),
+        Event::AntMove { ant, cell } => format!("ant-move {ant} {cell}"),
+        Event::AntDone { ant, length } => format!("ant-done {ant} length={length:?}"),
+        Event::Iteration { index, best } => format!("iteration {index} best={best:?}"),
     }
 }
 
