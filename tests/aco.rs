@@ -1,5 +1,4 @@
 //! ACO: every path it returns is a valid walk from start to goal, and a seed fixes the run.
-#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]

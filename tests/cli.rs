@@ -1,6 +1,5 @@
 //! The `cosine-astar` binary as a user runs it: JSON shape, scenarios, and exit status 2
 //! with a clear message for every bad input.
-#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]

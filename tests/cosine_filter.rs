@@ -1,5 +1,4 @@
 //! The paper's cosine term and filter on hand-made maps whose answers are known.
-#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]

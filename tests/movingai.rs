@@ -1,5 +1,4 @@
 //! Moving AI `.map` and `.scen` files, well-formed and malformed.
-#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]

@@ -1,6 +1,5 @@
 //! Property tests of every planner on random grids, with the `pathfinding` crate as an
 //! independent oracle.
-#![cfg(not(target_arch = "wasm32"))] // native only; tests/wasm.rs is the wasm suite
 
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]

@@ -29,7 +29,7 @@ use session::{Session, StepRecord};
 const TS_TYPES: &'static str = r#"
 /** Planner options: the core's PlannerOptions in camelCase; missing fields take defaults. */
 export interface SearchOptions {
-  algorithm?: 'bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved' | 'aco';
+  algorithm?: 'bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved' | 'aco' | 'milp';
   neighborhood?: 4 | 8;
   heuristic?: 'manhattan' | 'octile' | 'euclidean' | 'zero' | null;
   tie?: 'fifo' | 'lifo' | 'high-g' | 'low-g';
