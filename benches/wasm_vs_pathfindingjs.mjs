@@ -10,10 +10,15 @@
 // Maps: Grid.random (ChaCha8, identical natively and in wasm), start and goal in opposite
 // corners kept free. 80×80 at obstacle rates 10–35 % 4-connected, and 512×512 8-connected
 // (no corner cutting: PathFinding.js DiagonalMovement.OnlyWhenNoObstacles, octile H).
-// Timing: each search is repeated; per map the median time is taken, and a category's time
-// is the sum of its maps' medians. Ours = new Search + run() + free() as called from JS
-// (the JS ↔ wasm crossing and the result object included). PathFinding.js = grid.clone()
-// + findPath (it marks the grid, so a reused grid must be cloned; that is its documented use).
+// Timing: each search is repeated after a warm-up and the fastest repetition is kept (the
+// machine is shared, so slower repetitions measure other processes); a category's time is the
+// sum over its maps. Ours = new Search + run() + free() as called from JS (the JS ↔ wasm
+// crossing and the result object included). PathFinding.js = grid.clone() + findPath (it marks
+// the grid, so a reused grid must be cloned; that is its documented use).
+// Ours runs twice: with the default tie-break (fifo: the paper's stable OPEN, which on open
+// maps expands the whole plateau of equal F) and with lifo (the newest of equal F first, which
+// dives like PathFinding.js's heap does). Expansions are counted for every implementation
+// (PathFinding.js: nodes it marked closed), so throughput can be read next to work done.
 // Native = plan + run_to_end in Rust. Equal path lengths are checked for every map.
 
 import { execFileSync } from 'node:child_process';
@@ -44,6 +49,7 @@ globalThis.wasm_bindgen.initSync({ module: wasmBytes });
 const { Grid, Search } = globalThis.wasm_bindgen;
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+const min = (xs) => Math.min(...xs);
 const sum = (xs) => xs.reduce((a, b) => a + b, 0);
 const close = (a, b) => (a === null && b === null) || (a !== null && b !== null && Math.abs(a - b) < 1e-6);
 
@@ -55,23 +61,26 @@ function timeIt(reps, f) {
     f();
     t.push((performance.now() - t0) * 1000);
   }
-  return median(t);
+  return min(t);
 }
 
-// ---- the cases
-const cases = [];
+// ---- the cases: one per map and tie-break
+const variants = [['fifo', 'A* fifo (default)'], ['lifo', 'A* lifo']];
+const maps = [];
 const rates = [0.10, 0.15, 0.20, 0.25, 0.30, 0.35];
 const mapsPerRate = quick ? 4 : 20;
 for (const rate of rates) {
   for (let i = 0; i < mapsPerRate; i++) {
-    cases.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
-      start: [0, 0], goal: [79, 79], options: { algorithm: 'astar', neighborhood: 4 }, reps: quick ? 5 : 15 });
+    maps.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
+      start: [0, 0], goal: [79, 79], neighborhood: 4, reps: quick ? 5 : 15 });
   }
 }
 for (let i = 0; i < (quick ? 1 : 3); i++) {
-  cases.push({ group: '512×512 20 % 8-conn', width: 512, height: 512, rate: 0.2, seed: 7 + i,
-    start: [0, 0], goal: [511, 511], options: { algorithm: 'astar', neighborhood: 8 }, reps: quick ? 2 : 5 });
+  maps.push({ group: '512×512 20 % 8-conn', width: 512, height: 512, rate: 0.2, seed: 7 + i,
+    start: [0, 0], goal: [511, 511], neighborhood: 8, reps: quick ? 2 : 5 });
 }
+const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name,
+  options: { algorithm: 'astar', neighborhood: m.neighborhood, tie } })));
 
 // ---- native, same cases, same statistic
 const native = execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
@@ -90,68 +99,76 @@ function pfLength(path) {
 
 const rows = [];
 let mismatches = 0;
-cases.forEach((c, k) => {
-  const grid = Grid.random(c.width, c.height, c.rate, c.seed, c.start[0], c.start[1], c.goal[0], c.goal[1]);
+maps.forEach((m, k) => {
+  const grid = Grid.random(m.width, m.height, m.rate, m.seed, m.start[0], m.start[1], m.goal[0], m.goal[1]);
   const matrix = [];
-  for (let y = 0; y < c.height; y++) {
-    const row = new Array(c.width);
-    for (let x = 0; x < c.width; x++) row[x] = grid.isBlocked(x, y) ? 1 : 0;
+  for (let y = 0; y < m.height; y++) {
+    const row = new Array(m.width);
+    for (let x = 0; x < m.width; x++) row[x] = grid.isBlocked(x, y) ? 1 : 0;
     matrix.push(row);
   }
-  const pfGrid = new PF.Grid(c.width, c.height, matrix);
-  const finder = c.options.neighborhood === 8
+  const pfGrid = new PF.Grid(m.width, m.height, matrix);
+  const finder = m.neighborhood === 8
     ? new PF.AStarFinder({ diagonalMovement: PF.DiagonalMovement.OnlyWhenNoObstacles, heuristic: PF.Heuristic.octile })
     : new PF.AStarFinder({ heuristic: PF.Heuristic.manhattan });
-  let ours, pfPath, inside = [];
-  const wasmMicros = timeIt(c.reps, () => {
-    const s = new Search(grid, c.start[0], c.start[1], c.goal[0], c.goal[1], c.options);
-    ours = s.run();
-    inside.push(ours.micros);
-    s.free();
+  let pfPath, pfMarked;
+  const pf = timeIt(m.reps, () => {
+    pfMarked = pfGrid.clone();
+    pfPath = finder.findPath(m.start[0], m.start[1], m.goal[0], m.goal[1], pfMarked);
   });
-  const pfMicros = timeIt(c.reps, () => {
-    pfPath = finder.findPath(c.start[0], c.start[1], c.goal[0], c.goal[1], pfGrid.clone());
-  });
-  const row = { group: c.group, wasm: wasmMicros, inside: median(inside), pf: pfMicros, native: native[k].micros,
-    events: ours.counters.events };
-  if (c.width === 80) {
-    // Driving the same search with step() one event at a time, reading `finished` each time.
-    row.run = wasmMicros;
-    row.step = timeIt(c.reps, () => {
+  let pfExpanded = 0;
+  for (const row of pfMarked.nodes) for (const n of row) if (n.closed) pfExpanded++;
+  const pfLen = pfLength(pfPath);
+  variants.forEach((_, v) => {
+    const c = cases[k * variants.length + v];
+    const nat = native[k * variants.length + v];
+    let ours;
+    const inside = [];
+    const wasm = timeIt(m.reps, () => {
       const s = new Search(grid, c.start[0], c.start[1], c.goal[0], c.goal[1], c.options);
-      while (!s.step(1).finished) { /* one event */ }
+      ours = s.run();
+      inside.push(ours.micros);
       s.free();
     });
-  }
-  const lengths = [ours.length, pfLength(pfPath), native[k].length];
-  if (!close(lengths[0], lengths[1]) || !close(lengths[0], lengths[2])) {
-    mismatches++;
-    console.error(`path length mismatch on ${c.group} seed ${c.seed}: wasm ${lengths[0]}, PathFinding.js ${lengths[1]}, native ${lengths[2]}`);
-  }
+    const row = { group: m.group, variant: c.variant, small: m.width === 80, pf, wasm, inside: min(inside),
+      native: nat.micros, expanded: ours.counters.expanded, pfExpanded };
+    if (row.small) {
+      // The same search driven by step() one event at a time, reading `finished` each time.
+      row.step = timeIt(m.reps, () => {
+        const s = new Search(grid, c.start[0], c.start[1], c.goal[0], c.goal[1], c.options);
+        while (!s.step(1).finished) { /* one event */ }
+        s.free();
+      });
+    }
+    if (!close(ours.length, pfLen) || !close(ours.length, nat.length)) {
+      mismatches++;
+      console.error(`path length mismatch, ${m.group} seed ${m.seed} ${c.variant}: wasm ${ours.length}, PathFinding.js ${pfLen}, native ${nat.length}`);
+    }
+    rows.push(row);
+  });
   grid.free();
-  rows.push(row);
 });
 
 // ---- report
-const groups = [...new Set(rows.map((r) => r.group))];
 const f1 = (x) => x.toFixed(1), f2 = (x) => x.toFixed(2);
-console.log(`cosine-astar wasm (${wasmBytes.length} B .wasm from www/pkg) vs PathFinding.js ${require('pathfinding/package.json').version} vs native, node ${process.version}, load average ${loadavg().map(f1).join(' ')}`);
-console.log('time per search in µs (sum over maps of per-map medians / maps); ratios > 1 mean ours is faster / the goal is met');
-console.log(['category', 'maps', 'PF.js', 'wasm', 'native', 'PF/wasm (≥10)', 'wasm/native (≤1.5)', 'step/run (≤3)'].join(' | '));
-const all = { pf: 0, wasm: 0, native: 0, run: 0, step: 0 };
-for (const g of groups) {
-  const rs = rows.filter((r) => r.group === g);
-  const t = (k) => sum(rs.map((r) => r[k] ?? 0));
-  for (const k of Object.keys(all)) all[k] += t(k);
+const t = (rs, k) => sum(rs.map((r) => r[k]));
+console.log(`cosine-astar wasm (${wasmBytes.length} B .wasm from www/pkg, wasm-opt) vs PathFinding.js ${require('pathfinding/package.json').version} AStarFinder vs native (cargo --release), node ${process.version}, load average ${loadavg().map(f1).join(' ')}`);
+console.log('µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.5, step/run ≤ 3 are the goals');
+console.log(['category', 'ours', 'maps', 'PF µs', 'wasm µs', 'native µs', 'PF exp', 'our exp', 'PF/wasm', 'PF/wasm per exp', 'wasm/native', 'step/run'].join(' | '));
+const groups = [...new Set(rows.map((r) => r.group))];
+const line = (label, variant, rs) => {
   const n = rs.length;
-  console.log([g, n, f1(t('pf') / n), f1(t('wasm') / n), f1(t('native') / n), f2(t('pf') / t('wasm')),
-    f2(t('wasm') / t('native')), rs[0].step === undefined ? '-' : f2(t('step') / t('run'))].join(' | '));
+  console.log([label, variant, n, f1(t(rs, 'pf') / n), f1(t(rs, 'wasm') / n), f1(t(rs, 'native') / n),
+    Math.round(t(rs, 'pfExpanded') / n), Math.round(t(rs, 'expanded') / n),
+    f2(t(rs, 'pf') / t(rs, 'wasm')),
+    f2((t(rs, 'pf') / t(rs, 'pfExpanded')) / (t(rs, 'wasm') / t(rs, 'expanded'))),
+    f2(t(rs, 'wasm') / t(rs, 'native')), rs[0].small ? f2(t(rs, 'step') / t(rs, 'wasm')) : '-'].join(' | '));
+};
+for (const [, variant] of variants) {
+  for (const g of groups) line(g, variant, rows.filter((r) => r.group === g && r.variant === variant));
+  line('all 80×80', variant, rows.filter((r) => r.small && r.variant === variant));
 }
-const small = rows.filter((r) => r.width !== 512 && r.step !== undefined);
-console.log(['all 80×80 (4-conn)', small.length, '', '', '',
-  f2(sum(small.map((r) => r.pf)) / sum(small.map((r) => r.wasm))),
-  f2(sum(small.map((r) => r.wasm)) / sum(small.map((r) => r.native))),
-  f2(sum(small.map((r) => r.step)) / sum(small.map((r) => r.run)))].join(' | '));
-console.log(`path lengths: ${mismatches === 0 ? 'equal on every map' : `${mismatches} MISMATCHES`} (${rows.length} maps)`);
-console.log(`inside wasm (run().micros, no JS crossing) vs native on 80×80: ${f2(sum(small.map((r) => r.inside)) / sum(small.map((r) => r.native)))}×`);
+console.log(`path lengths: ${mismatches === 0 ? 'equal' : `${mismatches} MISMATCHES`} (wasm = PathFinding.js = native on ${rows.length} searches)`);
+const small = rows.filter((r) => r.small);
+console.log(`inside wasm (run().micros: no JS crossing, no result object) / native on 80×80: ${f2(t(small, 'inside') / t(small, 'native'))}`);
 process.exitCode = mismatches ? 1 : 0;

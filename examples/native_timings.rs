@@ -4,8 +4,8 @@
 //! Reads a JSON list of cases on stdin, each
 //! `{ "width", "height", "rate", "seed", "start": [x, y], "goal": [x, y], "options": {…}, "reps" }`,
 //! builds each map with `Grid::random` (the same cells as `Grid.random` in wasm), and
-//! prints one JSON line per case: the median time of plan + run-to-end over `reps`
-//! repetitions (after one warm-up), the path length and the event count.
+//! prints one JSON line per case: the fastest time of plan + run-to-end over `reps`
+//! repetitions (after one warm-up; the benchmark keeps the fastest on every side), the path length and the event count.
 //!
 //! `cargo run --release --example native_timings < cases.json`
 
@@ -29,9 +29,8 @@ struct Case {
     reps: usize,
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+fn fastest(v: &[f64]) -> f64 {
+    v.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -65,9 +64,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "{}",
             json!({
-                "micros": median(times),
+                "micros": fastest(&times),
                 "length": outcome.length,
                 "events": outcome.counters.events,
+                "expanded": outcome.counters.expanded,
             })
         );
     }
