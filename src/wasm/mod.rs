@@ -8,6 +8,7 @@
 //! which `cargo test` covers; the bindings below only convert values.
 
 pub mod args;
+pub mod json;
 pub mod paint;
 pub mod session;
 
@@ -23,6 +24,7 @@ use crate::grid::{Grid as CoreGrid, Point};
 use crate::movingai;
 use crate::planner::PlannerOptions;
 use crate::search::{CellInfo, CellState, Counters, Event, StepSearch};
+use json::JsonObject;
 use session::{Session, StepRecord};
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -139,10 +141,19 @@ fn state_name(s: CellState) -> &'static str {
     }
 }
 
-fn event_js(e: &Event) -> JsValue {
-    let o = Obj::new().set("kind", name(e.kind()));
+/// Parses JSON text that this module wrote (so always valid) into a JS value.
+fn parse(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap_or(JsValue::NULL)
+}
+
+fn event_json(e: &Event) -> String {
+    let mut o = JsonObject::new();
+    o.text("kind", e.kind());
+    let id = |c: u32| f64::from(c);
     match *e {
-        Event::Expand { cell, g, h, f } => o.set("cell", cell).set("g", g).set("h", h).set("f", f),
+        Event::Expand { cell, g, h, f } => {
+            o.num("cell", id(cell)).num("g", g).num("h", h).num("f", f)
+        }
         Event::Open {
             cell,
             parent,
@@ -150,11 +161,11 @@ fn event_js(e: &Event) -> JsValue {
             h,
             f,
         } => o
-            .set("cell", cell)
-            .set("parent", or_null(parent))
-            .set("g", g)
-            .set("h", h)
-            .set("f", f),
+            .num("cell", id(cell))
+            .opt_num("parent", parent.map(id))
+            .num("g", g)
+            .num("h", h)
+            .num("f", f),
         Event::Update {
             cell,
             parent,
@@ -162,54 +173,58 @@ fn event_js(e: &Event) -> JsValue {
             h,
             f,
         } => o
-            .set("cell", cell)
-            .set("parent", parent)
-            .set("g", g)
-            .set("h", h)
-            .set("f", f),
-        Event::Filter { cell, cos } => o.set("cell", cell).set("cos", cos),
-        Event::Release { cell, g, f } => o.set("cell", cell).set("g", g).set("f", f),
-        Event::Found { length, cells } => o.set("length", length).set("cells", cells),
-        Event::Exhausted => o,
-        Event::AntMove { ant, cell } => o.set("ant", ant).set("cell", cell),
-        Event::AntDone { ant, length } => o.set("ant", ant).set("length", or_null(length)),
-        Event::Iteration { index, best } => o.set("index", index).set("best", or_null(best)),
-    }
-    .done()
+            .num("cell", id(cell))
+            .num("parent", id(parent))
+            .num("g", g)
+            .num("h", h)
+            .num("f", f),
+        Event::Filter { cell, cos } => o.num("cell", id(cell)).num("cos", cos),
+        Event::Release { cell, g, f } => o.num("cell", id(cell)).num("g", g).num("f", f),
+        Event::Found { length, cells } => o.num("length", length).num("cells", id(cells)),
+        Event::Exhausted => &mut o,
+        Event::AntMove { ant, cell } => o.num("ant", id(ant)).num("cell", id(cell)),
+        Event::AntDone { ant, length } => o.num("ant", id(ant)).opt_num("length", length),
+        Event::Iteration { index, best } => o.num("index", id(index)).opt_num("best", best),
+    };
+    o.finish()
 }
 
-fn counters_js(c: &Counters, search: &dyn StepSearch) -> JsValue {
+fn counters_json(c: &Counters, search: &dyn StepSearch) -> String {
     let finished = search.is_finished();
-    Obj::new()
-        .set("events", c.events as f64)
-        .set("expanded", c.expanded as f64)
-        .set("opened", c.opened as f64)
-        .set("updated", c.updated as f64)
-        .set("filtered", c.filtered as f64)
-        .set("released", c.released as f64)
-        .set("openSize", c.open_size as f64)
-        .set("maxOpen", c.max_open as f64)
-        .set("pathLength", or_null(search.length()))
-        .set(
-            "found",
-            or_null(finished.then(|| search.length().is_some())),
-        )
-        .set("finished", finished)
-        .done()
+    let mut o = JsonObject::new();
+    o.num("events", c.events as f64)
+        .num("expanded", c.expanded as f64)
+        .num("opened", c.opened as f64)
+        .num("updated", c.updated as f64)
+        .num("filtered", c.filtered as f64)
+        .num("released", c.released as f64)
+        .num("openSize", c.open_size as f64)
+        .num("maxOpen", c.max_open as f64)
+        .opt_num("pathLength", search.length())
+        .flag("finished", finished);
+    if finished {
+        o.flag("found", search.length().is_some());
+    } else {
+        o.raw("found", "null");
+    }
+    o.finish()
 }
 
-fn cell_js(info: &CellInfo) -> JsValue {
-    Obj::new()
-        .set("x", info.point.x)
-        .set("y", info.point.y)
-        .set("state", name(state_name(info.state)))
-        .set("g", or_null(info.g))
-        .set("h", info.h)
-        .set("cos", info.cos)
-        .set("cosTerm", info.cos_term)
-        .set("f", or_null(info.f))
-        .set("parent", info.parent.map_or(JsValue::NULL, point_js))
-        .done()
+fn cell_json(info: &CellInfo) -> String {
+    let mut o = JsonObject::new();
+    o.num("x", f64::from(info.point.x))
+        .num("y", f64::from(info.point.y))
+        .text("state", state_name(info.state))
+        .opt_num("g", info.g)
+        .num("h", info.h)
+        .num("cos", info.cos)
+        .num("cosTerm", info.cos_term)
+        .opt_num("f", info.f);
+    match info.parent {
+        Some(p) => o.raw("parent", &format!("[{},{}]", p.x, p.y)),
+        None => o.raw("parent", "null"),
+    };
+    o.finish()
 }
 
 /// `performance.now()` in milliseconds, from the global object (a window, a worker or
@@ -258,43 +273,64 @@ fn options_arg(options: &JsValue) -> Result<PlannerOptions, Error> {
 
 /// serde-wasm-bindgen reads only the fields it knows, so `deny_unknown_fields` never
 /// fires for JS objects: compare the keys, nested records included, with those of the
-/// default options.
+/// default options (read once).
 fn check_option_names(options: &JsValue) -> Result<(), Error> {
-    let known = to_js(&PlannerOptions::default()).unwrap_or(JsValue::NULL);
-    check_keys(options, &known, "")
+    thread_local! {
+        static NAMES: OptionNames =
+            OptionNames::of(&to_js(&PlannerOptions::default()).unwrap_or(JsValue::NULL));
+    }
+    NAMES.with(|names| names.check(options, ""))
 }
 
-fn check_keys(given: &JsValue, known: &JsValue, prefix: &str) -> Result<(), Error> {
-    let names: Vec<String> = if known.is_object() {
-        Object::keys(known.unchecked_ref::<Object>())
-            .iter()
-            .filter_map(|k| k.as_string())
-            .collect()
-    } else {
-        Vec::new()
-    };
-    for key in Object::keys(given.unchecked_ref::<Object>()).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !names.contains(&key) {
-            return Err(Error::Parameter(format!(
-                "unknown search option `{prefix}{key}`; the options{} are {}",
-                if prefix.is_empty() {
+/// The field names of an options record and of the records nested in it.
+struct OptionNames {
+    names: Vec<String>,
+    nested: Vec<(String, OptionNames)>,
+}
+
+impl OptionNames {
+    fn of(known: &JsValue) -> OptionNames {
+        let mut out = OptionNames {
+            names: Vec::new(),
+            nested: Vec::new(),
+        };
+        if !known.is_object() {
+            return out;
+        }
+        for key in Object::keys(known.unchecked_ref::<Object>()).iter() {
+            let Some(key) = key.as_string() else { continue };
+            let value = Reflect::get(known, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL);
+            if value.is_object() && !Array::is_array(&value) {
+                out.nested.push((key.clone(), OptionNames::of(&value)));
+            }
+            out.names.push(key);
+        }
+        out
+    }
+
+    fn check(&self, given: &JsValue, prefix: &str) -> Result<(), Error> {
+        for key in Object::keys(given.unchecked_ref::<Object>()).iter() {
+            let key = key.as_string().unwrap_or_default();
+            if !self.names.contains(&key) {
+                let of = if prefix.is_empty() {
                     String::new()
                 } else {
                     format!(" of `{}`", prefix.trim_end_matches('.'))
-                },
-                names.join(", ")
-            )));
+                };
+                return Err(Error::Parameter(format!(
+                    "unknown search option `{prefix}{key}`; the options{of} are {}",
+                    self.names.join(", ")
+                )));
+            }
+            if let Some((_, sub)) = self.nested.iter().find(|(k, _)| *k == key) {
+                let value = Reflect::get(given, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL);
+                if value.is_object() && !Array::is_array(&value) {
+                    sub.check(&value, &format!("{prefix}{key}."))?;
+                }
+            }
         }
-        let (sub_given, sub_known) = (
-            Reflect::get(given, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL),
-            Reflect::get(known, &JsValue::from_str(&key)).unwrap_or(JsValue::NULL),
-        );
-        if sub_known.is_object() && sub_given.is_object() && !Array::is_array(&sub_given) {
-            check_keys(&sub_given, &sub_known, &format!("{prefix}{key}."))?;
-        }
+        Ok(())
     }
-    Ok(())
 }
 
 /// Serializes with `None` as `null` (not `undefined`).
@@ -481,11 +517,10 @@ impl StepChanges {
     /// The last event of the search so far (null before the first).
     #[wasm_bindgen(getter, unchecked_return_type = "SearchEvent | null")]
     pub fn last(&self) -> JsValue {
-        self.record
-            .borrow()
-            .last
-            .as_ref()
-            .map_or(JsValue::NULL, event_js)
+        match self.record.borrow().last.as_ref() {
+            Some(e) => parse(&event_json(e)),
+            None => JsValue::NULL,
+        }
     }
 
     /// Whether the search has ended.
@@ -569,20 +604,16 @@ impl Search {
         let t0 = now_ms();
         let outcome = self.session.run(&mut self.record.borrow_mut());
         let micros = (now_ms() - t0) * 1000.0;
-        let path = Array::new_with_length(outcome.path.len() as u32);
-        for (i, &p) in outcome.path.iter().enumerate() {
-            path.set(i as u32, point_js(p));
-        }
-        Obj::new()
-            .set("found", outcome.found)
-            .set("length", or_null(outcome.length))
-            .set("path", path)
-            .set(
+        let mut o = JsonObject::new();
+        o.flag("found", outcome.found)
+            .opt_num("length", outcome.length)
+            .raw("path", &json::points(&outcome.path))
+            .raw(
                 "counters",
-                counters_js(&outcome.counters, self.session.search()),
+                &counters_json(&outcome.counters, self.session.search()),
             )
-            .set("micros", micros)
-            .done()
+            .num("micros", micros);
+        parse(&o.finish())
     }
 
     /// A zero-copy view of the per-cell state bytes (0 free, 1 blocked, 2 open,
@@ -607,14 +638,14 @@ impl Search {
     pub fn inspect(&self, x: f64, y: f64) -> Result<JsValue, JsError> {
         let p = point_arg(x, y, "cell").map_err(js_err)?;
         let info = self.session.inspect(p.x, p.y).map_err(js_err)?;
-        Ok(cell_js(&info))
+        Ok(parse(&cell_json(&info)))
     }
 
     /// The counters now.
     #[wasm_bindgen(unchecked_return_type = "SearchCounters")]
     pub fn counters(&self) -> JsValue {
         let search = self.session.search();
-        counters_js(&search.counters(), search)
+        parse(&counters_json(&search.counters(), search))
     }
 
     /// The path found, as cell ids from start to goal (empty until found).
