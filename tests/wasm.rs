@@ -44,6 +44,10 @@ fn thrown<T>(r: Result<T, JsError>) -> String {
     String::from(e.message())
 }
 
+fn to_arg(v: JsValue) -> cosine_astar::wasm::OptionsArg {
+    v.unchecked_into()
+}
+
 fn js(json: &str) -> JsValue {
     js_sys::JSON::parse(json).unwrap()
 }
@@ -70,7 +74,7 @@ fn search(grid: &JsGrid, options: &str) -> Search {
         s.1 as f64,
         g.0 as f64,
         g.1 as f64,
-        js(options),
+        Some(to_arg(js(options))),
     )
     .unwrap()
 }
@@ -208,7 +212,8 @@ fn grid_errors_are_clear_and_leave_it_usable() {
 fn search_errors_are_clear_and_leave_everything_usable() {
     let mut grid = JsGrid::empty(8.0, 8.0).unwrap();
     grid.set_blocked(3.0, 3.0, true).unwrap();
-    let new = |sx: f64, gx: f64, opts: &str| Search::new(&grid, sx, 0.0, gx, 3.0, js(opts));
+    let new =
+        |sx: f64, gx: f64, opts: &str| Search::new(&grid, sx, 0.0, gx, 3.0, Some(to_arg(js(opts))));
     assert!(thrown(new(8.0, 7.0, "{}")).contains("start (8, 0) is outside the 8×8 grid"));
     assert!(thrown(new(0.0, 3.0, "{}")).contains("goal (3, 3) is on a blocked cell"));
     assert!(thrown(new(-2.0, 7.0, "{}")).contains("start x must be an integer"));
@@ -225,15 +230,23 @@ fn search_errors_are_clear_and_leave_everything_usable() {
     assert!(thrown(new(0.0, 7.0, r#"[1]"#)).contains("options must be an object"));
     let nan = Object::new();
     Reflect::set(&nan, &"omega".into(), &f64::NAN.into()).unwrap();
-    let msg = thrown(Search::new(&grid, 0.0, 0.0, 7.0, 7.0, nan.into()));
+    let msg = thrown(Search::new(
+        &grid,
+        0.0,
+        0.0,
+        7.0,
+        7.0,
+        Some(to_arg(nan.into())),
+    ));
     assert!(msg.contains("ω (omega) must be a finite number"), "{msg}");
     // Defaults for undefined options.
-    let mut s = Search::new(&grid, 0.0, 0.0, 7.0, 7.0, JsValue::UNDEFINED).unwrap();
+    let mut s = Search::new(&grid, 0.0, 0.0, 7.0, 7.0, None).unwrap();
     assert!(thrown(s.step(Some(-1.0))).contains("step count"));
     assert!(thrown(s.step(Some(0.5))).contains("step count"));
     assert!(thrown(s.seek(f64::NAN)).contains("event index"));
     assert!(thrown(s.inspect(9.0, 0.0)).contains("outside the 8×8 grid"));
-    assert!(thrown(s.paint(Object::new().into())).contains("ImageData of the grid's size"));
+    assert!(thrown(s.paint(Some(Object::new().unchecked_into())))
+        .contains("ImageData of the grid's size"));
     let msg = thrown(s.image());
     assert!(msg.contains("browser only"), "{msg}");
     // Still usable after every error above.
@@ -245,7 +258,15 @@ fn search_errors_are_clear_and_leave_everything_usable() {
 #[wasm_bindgen_test]
 fn step_reports_what_changed() {
     let grid = JsGrid::empty(5.0, 5.0).unwrap();
-    let mut s = Search::new(&grid, 0.0, 0.0, 4.0, 4.0, js(r#"{"algorithm":"astar"}"#)).unwrap();
+    let mut s = Search::new(
+        &grid,
+        0.0,
+        0.0,
+        4.0,
+        4.0,
+        Some(to_arg(js(r#"{"algorithm":"astar"}"#))),
+    )
+    .unwrap();
     let c = s.step(None).unwrap();
     assert_eq!(num(&c, "events"), 1.0);
     assert_eq!(u32s(&get(&c, "opened")), vec![0]);
@@ -352,14 +373,22 @@ fn reset_and_seek_replay_the_same_states() {
 #[wasm_bindgen_test]
 fn paint_options_describe_and_version() {
     let grid = JsGrid::empty(3.0, 2.0).unwrap();
-    let mut s = Search::new(&grid, 0.0, 0.0, 2.0, 1.0, js(r#"{"tie":"lifo"}"#)).unwrap();
+    let mut s = Search::new(
+        &grid,
+        0.0,
+        0.0,
+        2.0,
+        1.0,
+        Some(to_arg(js(r#"{"tie":"lifo"}"#))),
+    )
+    .unwrap();
     s.run();
     let image = Object::new();
     let data = Uint8ClampedArray::new_with_length(3 * 2 * 4);
     Reflect::set(&image, &"width".into(), &3.into()).unwrap();
     Reflect::set(&image, &"height".into(), &2.into()).unwrap();
     Reflect::set(&image, &"data".into(), &data).unwrap();
-    let back = s.paint(image.clone().into()).unwrap();
+    let back = s.paint(Some(image.clone().unchecked_into())).unwrap();
     assert!(Object::is(&back, &image));
     let px = data.to_vec();
     assert_eq!(&px[0..4], &cosine_astar::wasm::paint::START);
@@ -463,7 +492,7 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
     for algorithm in algorithms {
         let grid = JsGrid::empty(80.0, 80.0).unwrap();
         let options = format!(r#"{{"algorithm":"{algorithm}","filter":"deferred","tie":"low-g"}}"#);
-        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, js(&options)).unwrap();
+        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, Some(to_arg(js(&options)))).unwrap();
         s.step(Some(10.0)).unwrap();
         s.run();
     }
@@ -486,7 +515,7 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
             r#"{{"algorithm":"{}","filter":"deferred"}}"#,
             algorithms[i as usize % algorithms.len()]
         );
-        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, js(&options)).unwrap();
+        let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, Some(to_arg(js(&options)))).unwrap();
         // Use the whole API once per search, as the page would.
         s.step(Some(10.0)).unwrap();
         let _ = s.states();

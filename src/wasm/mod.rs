@@ -574,10 +574,11 @@ impl Search {
         sy: f64,
         gx: f64,
         gy: f64,
-        #[wasm_bindgen(unchecked_param_type = "SearchOptions")] options: JsValue,
+        options: Option<OptionsArg>,
     ) -> Result<Search, JsError> {
         let start = point_arg(sx, sy, "start").map_err(js_err)?;
         let goal = point_arg(gx, gy, "goal").map_err(js_err)?;
+        let options = options.map_or(JsValue::UNDEFINED, Into::into);
         let options = options_arg(&options).map_err(js_err)?;
         let session = Session::new(&grid.inner, start, goal, options).map_err(js_err)?;
         Ok(Search {
@@ -681,13 +682,10 @@ impl Search {
     /// `{ width, height, data: Uint8ClampedArray }`) and returns it; with no argument,
     /// returns `image()`.
     #[wasm_bindgen(unchecked_return_type = "ImageData")]
-    pub fn paint(
-        &mut self,
-        #[wasm_bindgen(unchecked_param_type = "ImageData | undefined")] image: JsValue,
-    ) -> Result<JsValue, JsError> {
-        if image.is_undefined() || image.is_null() {
+    pub fn paint(&mut self, image: Option<ImageArg>) -> Result<JsValue, JsError> {
+        let Some(image) = image.map(JsValue::from) else {
             return self.image().map(Into::into);
-        }
+        };
         let (w, h) = (self.session.grid().width(), self.session.grid().height());
         let get = |k: &str| Reflect::get(&image, &JsValue::from_str(k)).ok();
         let size = (
@@ -776,6 +774,14 @@ impl Drop for Search {
 
 #[wasm_bindgen]
 extern "C" {
+    /// The options argument, typed `SearchOptions` in the `.d.ts` (checked by hand).
+    #[wasm_bindgen(typescript_type = "SearchOptions")]
+    pub type OptionsArg;
+    /// An ImageData or look-alike, typed for the `.d.ts` (checked by hand).
+    #[wasm_bindgen(
+        typescript_type = "ImageData | { width: number; height: number; data: Uint8ClampedArray }"
+    )]
+    pub type ImageArg;
     /// Any wasm-bindgen object, seen through its `free()` method.
     type Freeable;
     #[wasm_bindgen(method, catch)]

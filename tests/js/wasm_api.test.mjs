@@ -1,0 +1,114 @@
+// The wasm façade through its real JS glue (www/pkg, the page's no-modules build) in Node:
+// thrown Errors, instances usable after them, the zero-copy view and when it must be re-taken,
+// the StepChanges object, free(), and the typed .d.ts. The façade's logic is covered by
+// tests/wasm.rs (wasm-pack test --node); this file covers what only the generated glue does.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import vm from "node:vm";
+import { PKG_DIR } from "./helpers/browser.mjs";
+
+// The page's classic script, run in this realm (node --test gives each file its own process).
+function load() {
+  vm.runInThisContext(`${readFileSync(join(PKG_DIR, "cosine_astar.js"), "utf8")}\n;globalThis.wasm_bindgen = wasm_bindgen;`,
+    { filename: "cosine_astar.js" });
+  globalThis.wasm_bindgen.initSync({ module: readFileSync(join(PKG_DIR, "cosine_astar_bg.wasm")) });
+  return globalThis.wasm_bindgen;
+}
+const w = load();
+const { Grid, Search } = w;
+
+function throwsError(f, pattern) {
+  assert.throws(f, (e) => e instanceof Error && pattern.test(e.message));
+}
+
+test("bad input throws a clear Error and leaves every instance usable", () => {
+  const grid = Grid.random(20, 20, 0.2, 3, 0, 0, 19, 19);
+  const s = new Search(grid, 0, 0, 19, 19);
+  throwsError(() => Grid.empty(0, 4), /width must be an integer in 1\.\.=4096, got 0/);
+  throwsError(() => Grid.empty("ten", 4), /width must be an integer.*NaN/);
+  throwsError(() => Grid.fromMap("type octile\nheight 1\nwidth 2\nmap\n.x\n"), /^line 5: /);
+  throwsError(() => new Search({}, 0, 0, 1, 1), /Grid/);
+  throwsError(() => new Search(grid, 0, 0, 19, 19, { omega: NaN, algorithm: "improved" }), /ω \(omega\) must be a finite number/);
+  throwsError(() => new Search(grid, 0, 0, 19, 19, { tieBreak: "lifo" }), /unknown search option `tieBreak`/);
+  throwsError(() => new Search(grid, 20, 0, 19, 19), /start \(20, 0\) is outside the 20×20 grid/);
+  throwsError(() => s.step("many"), /step count must be an integer/);
+  throwsError(() => s.step(-3), /step count/);
+  throwsError(() => s.inspect(0, 20), /outside the 20×20 grid/);
+  throwsError(() => s.image(), /browser only/);
+  // Nothing above broke the instances.
+  assert.equal(s.step().events, 1);
+  assert.equal(s.run().found, true);
+  assert.equal(grid.width, 20);
+  s.free();
+});
+
+test("a BigInt seed and the equal number give the same map", () => {
+  assert.equal(Grid.random(30, 30, 0.3, 12n, 0, 0, 29, 29).toMap(), Grid.random(30, 30, 0.3, 12, 0, 0, 29, 29).toMap());
+  throwsError(() => Grid.random(30, 30, 0.3, -1n, 0, 0, 29, 29), /seed/);
+});
+
+test("step() hands back one StepChanges object; JSON gives plain arrays", () => {
+  const s = new Search(Grid.empty(6, 6), 0, 0, 5, 5, { algorithm: "astar", tie: "lifo" });
+  const a = s.step();
+  const b = s.step(2);
+  assert.equal(a, b);
+  assert.equal(b.events, 2);
+  assert.deepEqual([...b.closed], [0]);
+  const snap = JSON.parse(JSON.stringify(b));
+  assert.ok(Array.isArray(snap.opened));
+  assert.equal(snap.last.kind, "open");
+  assert.equal(typeof s.describe(), "string");
+  assert.match(s.describe(), /tie-break lifo/);
+  s.free();
+});
+
+test("the states view is live, and must be re-taken after memory growth and reset", () => {
+  const s = new Search(Grid.empty(64, 64), 0, 0, 63, 63, { algorithm: "bfs" });
+  const view = s.states();
+  assert.equal(view.length, 64 * 64);
+  s.step(50);
+  assert.equal(view[0], 3, "the start shows as closed without re-taking the view");
+  // Allocating 16 MB in wasm grows its memory: the old view is detached (length 0).
+  const big = Grid.empty(4096, 4096);
+  assert.equal(view.length, 0);
+  const again = s.states();
+  assert.equal(again.length, 64 * 64);
+  assert.equal(again[0], 3);
+  const at50 = [...again];
+  big.free();
+  s.reset(); // rebuilds the planner: views taken before now point at freed memory
+  const fresh = s.states();
+  assert.equal(fresh[0], 0, "after reset() a re-taken view shows the start free again");
+  assert.equal(s.seek(50), 50);
+  assert.deepEqual([...s.states()], at50);
+  s.free();
+});
+
+test("a freed object throws instead of crashing", () => {
+  const grid = Grid.empty(4, 4);
+  const s = new Search(grid, 0, 0, 3, 3);
+  s.free();
+  assert.throws(() => s.step());
+  grid.free();
+  assert.throws(() => new Search(grid, 0, 0, 3, 3));
+  // The module still works.
+  assert.equal(new Search(Grid.empty(4, 4), 0, 0, 3, 3).run().length, 6);
+});
+
+test("the .d.ts is typed", () => {
+  const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
+  for (const sig of [
+    "step(n?: number | null): StepChanges;",
+    "run(): RunResult;",
+    "inspect(x: number, y: number): CellInspection;",
+    "counters(): SearchCounters;",
+    "states(): Uint8Array;",
+    "options?: SearchOptions | null",
+    "export interface SearchOptions",
+    "readonly last: SearchEvent | null;",
+  ]) {
+    assert.ok(dts.includes(sig), `missing in the .d.ts: ${sig}`);
+  }
+});
