@@ -4,10 +4,11 @@
 // tests/wasm.rs (wasm-pack test --node); this file covers what only the generated glue does.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { readFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import vm from "node:vm";
-import { PKG_DIR } from "./helpers/browser.mjs";
+import { fileUrl, launchBrowser, PKG_DIR } from "./helpers/browser.mjs";
 
 // The page's classic script, run in this realm (node --test gives each file its own process).
 function load() {
@@ -110,5 +111,52 @@ test("the .d.ts is typed", () => {
     "readonly last: SearchEvent | null;",
   ]) {
     assert.ok(dts.includes(sig), `missing in the .d.ts: ${sig}`);
+  }
+});
+
+test("in a browser, image() and paint() give the Okabe-Ito pixels that putImageData draws", async () => {
+  const tmp = mkdtempSync(join(tmpdir(), "cosine-astar-wasm-api-"));
+  const browser = await launchBrowser();
+  try {
+    const html = join(tmp, "image.html");
+    writeFileSync(html, `<!doctype html><canvas id="c" width="3" height="2"></canvas>
+      <script src="${fileUrl(join(PKG_DIR, "cosine_astar.js"))}"></script>
+      <script src="${fileUrl(join(PKG_DIR, "cosine_astar_wasm.js"))}"></script>
+      <script>
+        wasm_bindgen.initSync({ module: cosineAstarWasmBytes() });
+        const { Grid, Search } = wasm_bindgen;
+        const grid = Grid.empty(3, 2);
+        grid.setBlocked(1, 1, true);
+        const s = new Search(grid, 0, 0, 2, 1, { algorithm: "bfs" });
+        s.run();
+        const img = s.image();
+        const ctx = document.getElementById("c").getContext("2d");
+        ctx.putImageData(img, 0, 0);
+        const own = new ImageData(3, 2);
+        s.paint(own);
+        window.result = {
+          isImageData: img instanceof ImageData, width: img.width, height: img.height,
+          drawn: Array.from(ctx.getImageData(0, 0, 3, 2).data),
+          own: Array.from(own.data),
+        };
+      </script>`);
+    const page = await browser.newPage();
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    await page.goto(fileUrl(html));
+    const r = await page.evaluate(() => window.result);
+    assert.deepEqual(errors, []);
+    assert.ok(r.isImageData);
+    assert.deepEqual([r.width, r.height], [3, 2]);
+    const px = (data, i) => data.slice(i * 4, i * 4 + 4);
+    assert.deepEqual(px(r.drawn, 0), [0x00, 0x72, 0xb2, 0xff], "start: blue");
+    assert.deepEqual(px(r.drawn, 5), [0x00, 0x9e, 0x73, 0xff], "goal: bluish green");
+    assert.deepEqual(px(r.drawn, 4), [0x33, 0x33, 0x33, 0xff], "blocked: dark grey");
+    assert.deepEqual(px(r.drawn, 1), [0xd5, 0x5e, 0x00, 0xff], "path: vermillion");
+    assert.deepEqual(r.own, r.drawn, "paint(imageData) fills the caller's ImageData with the same pixels");
+    await page.close();
+  } finally {
+    await browser.close();
+    rmSync(tmp, { recursive: true, force: true });
   }
 });
