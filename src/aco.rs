@@ -44,7 +44,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::{cos_theta, Heuristic};
-use crate::search::{CellInfo, CellState, Counters, Event, StepSearch};
+use crate::search::{CellInfo, CellState, Event, Frame, StepSearch};
 
 /// The parameters of the colony. The paper gives none; these defaults find a path on
 /// most 80×80 maps in a few milliseconds.
@@ -153,12 +153,10 @@ enum Phase {
 /// the best path is [`CellState::Path`].
 #[derive(Debug, Clone)]
 pub struct Aco {
-    grid: Grid,
+    frame: Frame,
     neighborhood: Neighborhood,
     heuristic: Heuristic,
     opts: AcoOptions,
-    start: Point,
-    goal: Point,
     rng: ChaCha8Rng,
     tau: Vec<f64>,
     /// H per cell, computed once.
@@ -174,11 +172,9 @@ pub struct Aco {
     deposit_marks: Vec<(usize, f64)>,
     best: Vec<u32>,
     best_length: Option<f64>,
-    state: Vec<u8>,
     iteration: u32,
     ant: u32,
     phase: Phase,
-    counters: Counters,
 }
 
 impl Aco {
@@ -191,31 +187,17 @@ impl Aco {
         opts: AcoOptions,
     ) -> Result<Self> {
         opts.validate()?;
-        grid.check_endpoint(start, "start")?;
-        grid.check_endpoint(goal, "goal")?;
+        let frame = Frame::new(grid, start, goal)?;
         let heuristic = Heuristic::default_for(neighborhood);
         let n = grid.len();
         let h = (0..n as u32)
             .map(|c| heuristic.estimate(grid.point(c), goal))
             .collect();
-        let state = grid
-            .cells()
-            .iter()
-            .map(|&b| {
-                if b {
-                    CellState::Blocked as u8
-                } else {
-                    CellState::Free as u8
-                }
-            })
-            .collect();
         Ok(Aco {
-            grid: grid.clone(),
+            frame,
             neighborhood,
             heuristic,
             opts,
-            start,
-            goal,
             rng: ChaCha8Rng::seed_from_u64(opts.seed),
             tau: vec![opts.tau0; n],
             h,
@@ -227,11 +209,9 @@ impl Aco {
             deposit_marks: Vec::new(),
             best: Vec::new(),
             best_length: None,
-            state,
             iteration: 0,
             ant: 0,
             phase: Phase::Place,
-            counters: Counters::default(),
         })
     }
 
@@ -261,7 +241,7 @@ impl Aco {
     }
 
     fn set_state(&mut self, cell: u32, s: CellState) {
-        self.state[cell as usize] = s as u8;
+        self.frame.state[cell as usize] = s as u8;
     }
 
     /// A uniform number in [0, 1) from one `u32` draw.
@@ -275,7 +255,7 @@ impl Aco {
         let mut len = 0;
         let mut total = 0.0;
         let h_from = self.h[from as usize];
-        for (c, cost) in self.grid.neighbors(from, self.neighborhood) {
+        for (c, cost) in self.frame.grid.neighbors(from, self.neighborhood) {
             if self.visited_by[c as usize] != self.serial {
                 let reduced = (cost + self.h[c as usize] - h_from).max(0.0);
                 let eta = power(1.0 / (1.0 + reduced), self.opts.beta);
@@ -308,8 +288,8 @@ impl Aco {
     }
 
     fn visit(&mut self, cell: u32) {
-        if self.state[cell as usize] == CellState::Free as u8 {
-            self.counters.opened += 1;
+        if self.frame.state[cell as usize] == CellState::Free as u8 {
+            self.frame.counters.opened += 1;
         }
         self.visited_by[cell as usize] = self.serial;
         self.set_state(cell, CellState::Open);
@@ -365,7 +345,7 @@ impl Aco {
             Phase::Done => None,
             Phase::Place => {
                 self.serial += 1;
-                let s = self.grid.id(self.start);
+                let s = self.frame.grid.id(self.frame.start);
                 self.walk.push(s);
                 self.walk_g.push(0.0);
                 self.visit(s);
@@ -377,10 +357,10 @@ impl Aco {
             }
             Phase::Walk => {
                 let here = *self.walk.last()?;
-                if here == self.grid.id(self.goal) {
+                if here == self.frame.grid.id(self.frame.goal) {
                     return Some(self.finish_ant(true));
                 }
-                self.counters.expanded += 1;
+                self.frame.counters.expanded += 1;
                 let cell = if let Some((next, cost)) = self.choose(here) {
                     let g = self.walk_g.last().copied().unwrap_or(0.0) + cost;
                     self.walk.push(next);
@@ -395,7 +375,7 @@ impl Aco {
                     match self.walk.last() {
                         Some(&back) => back,
                         None => {
-                            self.counters.expanded -= 1;
+                            self.frame.counters.expanded -= 1;
                             return Some(self.finish_ant(false));
                         }
                     }
@@ -444,41 +424,26 @@ impl Iterator for Aco {
     type Item = Event;
     fn next(&mut self) -> Option<Event> {
         let ev = self.step();
-        if ev.is_some() {
-            self.counters.events += 1;
-        }
-        ev
+        self.frame.counted(ev)
     }
 }
 
 impl StepSearch for Aco {
-    fn grid(&self) -> &Grid {
-        &self.grid
-    }
-    fn start(&self) -> Point {
-        self.start
-    }
-    fn goal(&self) -> Point {
-        self.goal
-    }
-    fn states(&self) -> &[u8] {
-        &self.state
+    fn frame(&self) -> &Frame {
+        &self.frame
     }
     fn cell_info(&self, id: u32) -> CellInfo {
-        let p = self.grid.point(id);
+        let p = self.frame.grid.point(id);
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.state[id as usize]).unwrap_or(CellState::Free),
+            state: CellState::from_byte(self.frame.state[id as usize]).unwrap_or(CellState::Free),
             g: None,
-            h: self.heuristic.estimate(p, self.goal),
-            cos: cos_theta(p, self.start, self.goal),
+            h: self.heuristic.estimate(p, self.frame.goal),
+            cos: cos_theta(p, self.frame.start, self.frame.goal),
             cos_term: 0.0,
             f: None,
             parent: None,
         }
-    }
-    fn counters(&self) -> Counters {
-        self.counters
     }
     fn is_finished(&self) -> bool {
         self.phase == Phase::Done

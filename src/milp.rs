@@ -74,7 +74,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::cos_theta;
-use crate::search::{CellInfo, CellState, Counters, Event, StepSearch};
+use crate::search::{CellInfo, CellState, Event, Frame, StepSearch};
 
 /// The largest grid (in cells) the MILP planner accepts: 80 × 80.
 pub const MAX_CELLS: usize = 80 * 80;
@@ -262,11 +262,8 @@ enum Phase {
 /// cells become [`CellState::Path`]) or [`Event::Exhausted`]. For a page that must not
 /// freeze, call [`Milp::advance`] with a small time budget until it returns an event.
 pub struct Milp {
-    grid: Grid,
-    start: Point,
-    goal: Point,
+    frame: Frame,
     model: Model,
-    state: Vec<u8>,
     g: Vec<f64>,
     parent: Vec<u32>,
     path: Vec<u32>,
@@ -274,14 +271,13 @@ pub struct Milp {
     phase: Phase,
     status: Status,
     stats: SolverStats,
-    counters: Counters,
 }
 
 impl std::fmt::Debug for Milp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Milp")
-            .field("start", &self.start)
-            .field("goal", &self.goal)
+            .field("start", &self.frame.start)
+            .field("goal", &self.frame.goal)
             .field("variables", &self.model.variables())
             .field("constraints", &self.model.constraints())
             .field("status", &self.status)
@@ -294,21 +290,8 @@ impl Milp {
     pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
         let model = Model::new(grid, start, goal, neighborhood)?;
         Ok(Milp {
-            grid: grid.clone(),
-            start,
-            goal,
+            frame: Frame::new(grid, start, goal)?,
             model,
-            state: grid
-                .cells()
-                .iter()
-                .map(|&b| {
-                    if b {
-                        CellState::Blocked as u8
-                    } else {
-                        CellState::Free as u8
-                    }
-                })
-                .collect(),
             g: vec![f64::INFINITY; grid.len()],
             parent: vec![NONE; grid.len()],
             path: Vec::new(),
@@ -316,7 +299,6 @@ impl Milp {
             phase: Phase::Pending,
             status: Status::Solving,
             stats: SolverStats::default(),
-            counters: Counters::default(),
         })
     }
 
@@ -368,7 +350,7 @@ impl Milp {
             Phase::Pending => {
                 let mut options = SolveOptions::default();
                 options.time_limit = budget;
-                self.model.solve(self.grid.len(), options)
+                self.model.solve(self.frame.grid.len(), options)
             }
             Phase::Running(outcome) => {
                 let mut options = ResumeOptions::default();
@@ -403,24 +385,24 @@ impl Milp {
                 Event::Exhausted
             }
         };
-        self.counters.events += 1;
+        self.frame.counters.events += 1;
         Some(event)
     }
 
     /// Reads the path off an optimal solution and marks it.
     fn finish(&mut self, values: &[f64]) -> Event {
-        match extract_path(&self.model, values, self.grid.len()) {
+        match extract_path(&self.model, values, self.frame.grid.len()) {
             Ok((path, off_path)) => {
                 self.stats.off_path_moves = off_path as u64;
                 let mut g = 0.0;
                 let mut prev = NONE;
                 for &c in &path {
                     if prev != NONE {
-                        g += step_cost(&self.grid, prev, c);
+                        g += step_cost(&self.frame.grid, prev, c);
                     }
                     self.g[c as usize] = g;
                     self.parent[c as usize] = prev;
-                    self.state[c as usize] = CellState::Path as u8;
+                    self.frame.state[c as usize] = CellState::Path as u8;
                     prev = c;
                 }
                 self.status = Status::Optimal;
@@ -523,35 +505,23 @@ impl Iterator for Milp {
 }
 
 impl StepSearch for Milp {
-    fn grid(&self) -> &Grid {
-        &self.grid
-    }
-    fn start(&self) -> Point {
-        self.start
-    }
-    fn goal(&self) -> Point {
-        self.goal
-    }
-    fn states(&self) -> &[u8] {
-        &self.state
+    fn frame(&self) -> &Frame {
+        &self.frame
     }
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
-        let p = self.grid.point(id);
+        let p = self.frame.grid.point(id);
         let on_path = self.g[i].is_finite();
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.state[i]).unwrap_or(CellState::Free),
+            state: CellState::from_byte(self.frame.state[i]).unwrap_or(CellState::Free),
             g: on_path.then_some(self.g[i]),
             h: 0.0,
-            cos: cos_theta(p, self.start, self.goal),
+            cos: cos_theta(p, self.frame.start, self.frame.goal),
             cos_term: 0.0,
             f: on_path.then_some(self.g[i]),
-            parent: (self.parent[i] != NONE).then(|| self.grid.point(self.parent[i])),
+            parent: (self.parent[i] != NONE).then(|| self.frame.grid.point(self.parent[i])),
         }
-    }
-    fn counters(&self) -> Counters {
-        self.counters
     }
     fn is_finished(&self) -> bool {
         self.status != Status::Solving

@@ -177,18 +177,7 @@ impl PlannerOptions {
 
     /// Checks every parameter, whichever planner reads it.
     pub fn validate(&self) -> Result<()> {
-        if !self.omega.is_finite() || self.omega < 0.0 {
-            return Err(Error::Parameter(format!(
-                "ω (omega) must be a finite number ≥ 0, got {}",
-                self.omega
-            )));
-        }
-        if !self.min_cos.is_finite() || !(-1.0..=1.0).contains(&self.min_cos) {
-            return Err(Error::Parameter(format!(
-                "c_min (min-cos) must be a finite number in [-1, 1], got {}",
-                self.min_cos
-            )));
-        }
+        crate::search::best_first::check_cosine_parameters(self.omega, self.min_cos)?;
         self.aco.validate()
     }
 

@@ -10,7 +10,7 @@ use std::collections::BinaryHeap;
 
 use serde::{Deserialize, Serialize};
 
-use super::{trace_path, CellInfo, CellState, Counters, Event, Outcome, StepSearch, NO_PARENT};
+use super::{trace_path, CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cos_theta, cross_term, Heuristic};
@@ -130,20 +130,23 @@ impl BestFirstConfig {
 
     /// Checks ω and c_min.
     pub fn validate(&self) -> Result<()> {
-        if !self.omega.is_finite() || self.omega < 0.0 {
-            return Err(Error::Parameter(format!(
-                "ω (omega) must be a finite number ≥ 0, got {}",
-                self.omega
-            )));
-        }
-        if !self.min_cos.is_finite() || !(-1.0..=1.0).contains(&self.min_cos) {
-            return Err(Error::Parameter(format!(
-                "c_min (min-cos) must be a finite number in [-1, 1], got {}",
-                self.min_cos
-            )));
-        }
-        Ok(())
+        check_cosine_parameters(self.omega, self.min_cos)
     }
+}
+
+/// Checks ω (finite, ≥ 0) and c_min (finite, in [−1, 1]).
+pub fn check_cosine_parameters(omega: f64, min_cos: f64) -> Result<()> {
+    if !omega.is_finite() || omega < 0.0 {
+        return Err(Error::Parameter(format!(
+            "ω (omega) must be a finite number ≥ 0, got {omega}"
+        )));
+    }
+    if !min_cos.is_finite() || !(-1.0..=1.0).contains(&min_cos) {
+        return Err(Error::Parameter(format!(
+            "c_min (min-cos) must be a finite number in [-1, 1], got {min_cos}"
+        )));
+    }
+    Ok(())
 }
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
@@ -211,11 +214,8 @@ enum Phase {
 /// ```
 #[derive(Debug, Clone)]
 pub struct BestFirst {
-    grid: Grid,
+    frame: Frame,
     cfg: BestFirstConfig,
-    start: Point,
-    goal: Point,
-    state: Vec<u8>,
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
@@ -225,19 +225,16 @@ pub struct BestFirst {
     phase: Phase,
     current: u32,
     around: Neighbors,
-    counters: Counters,
     path: Vec<u32>,
 }
 
 impl BestFirst {
     /// A search from `start` to `goal`; both must be free cells of `grid`.
     pub fn new(grid: &Grid, start: Point, goal: Point, cfg: BestFirstConfig) -> Result<Self> {
+        cfg.validate()?;
         let mut search = BestFirst {
-            grid: grid.clone(),
+            frame: Frame::new(grid, start, goal)?,
             cfg,
-            start,
-            goal,
-            state: Vec::new(),
             g: Vec::new(),
             h: Vec::new(),
             parent: Vec::new(),
@@ -247,7 +244,6 @@ impl BestFirst {
             phase: Phase::Start,
             current: 0,
             around: Neighbors::default(),
-            counters: Counters::default(),
             path: Vec::new(),
         };
         search.restart(grid, start, goal)?;
@@ -257,17 +253,8 @@ impl BestFirst {
     /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
     pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
         self.cfg.validate()?;
-        grid.check_endpoint(start, "start")?;
-        grid.check_endpoint(goal, "goal")?;
-        self.grid.clone_from(grid);
-        self.start = start;
-        self.goal = goal;
+        self.frame.reset(grid, start, goal)?;
         let n = grid.len();
-        // Blocked is 1 and Free 0, so the flags are the initial states.
-        self.state.resize(n, 0);
-        for (s, &b) in self.state.iter_mut().zip(grid.cells()) {
-            *s = b as u8;
-        }
         reset(&mut self.g, n, f64::INFINITY);
         reset(&mut self.h, n, f64::NAN);
         reset(&mut self.parent, n, NO_PARENT);
@@ -275,7 +262,6 @@ impl BestFirst {
         self.deferred.clear();
         self.seq = 0;
         self.phase = Phase::Start;
-        self.counters = Counters::default();
         self.path.clear();
         Ok(())
     }
@@ -287,12 +273,12 @@ impl BestFirst {
 
     #[inline]
     fn heuristic(&self, p: Point) -> f64 {
-        let mut h = self.cfg.heuristic.estimate(p, self.goal);
+        let mut h = self.cfg.heuristic.estimate(p, self.frame.goal);
         if self.cfg.cross {
-            h += cross_term(p, self.start, self.goal);
+            h += cross_term(p, self.frame.start, self.frame.goal);
         }
         if self.cfg.omega != 0.0 {
-            h -= self.cfg.omega * cos_theta(p, self.start, self.goal);
+            h -= self.cfg.omega * cos_theta(p, self.frame.start, self.frame.goal);
         }
         h
     }
@@ -323,17 +309,7 @@ impl BestFirst {
     #[inline]
     fn is_live(&self, e: &Entry, wanted: CellState) -> bool {
         let c = e.cell as usize;
-        self.state[c] == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
-    }
-
-    #[inline]
-    fn set_state(&mut self, cell: u32, s: CellState) {
-        self.state[cell as usize] = s as u8;
-    }
-
-    #[inline]
-    fn state_of(&self, cell: u32) -> CellState {
-        CellState::from_byte(self.state[cell as usize]).unwrap_or(CellState::Free)
+        self.frame.state[c] == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
     }
 
     fn pop_open(&mut self) -> Option<Entry> {
@@ -362,16 +338,20 @@ impl BestFirst {
 
     #[inline(always)]
     fn enter_open(&mut self, cell: u32) {
-        self.set_state(cell, CellState::Open);
-        self.counters.open_size += 1;
-        self.counters.max_open = self.counters.max_open.max(self.counters.open_size);
+        self.frame.set(cell, CellState::Open);
+        self.frame.counters.open_size += 1;
+        self.frame.counters.max_open = self
+            .frame
+            .counters
+            .max_open
+            .max(self.frame.counters.open_size);
         self.push_open(cell);
     }
 
     /// Looks at one neighbour of `q`; returns the event it causes, if any.
     #[inline(always)]
     fn relax(&mut self, q: u32, n: u32, cost: f64) -> Option<Event> {
-        let state = self.state_of(n);
+        let state = self.frame.get(n);
         if state == CellState::Closed {
             return None;
         }
@@ -381,13 +361,13 @@ impl BestFirst {
             CellState::Free => {
                 self.g[n as usize] = ng;
                 self.parent[n as usize] = q;
-                let p = self.grid.point(n);
+                let p = self.frame.grid.point(n);
                 self.h[n as usize] = self.heuristic(p);
-                if self.cfg.filter != FilterMode::Off && p != self.goal {
-                    let cos = cos_theta(p, self.start, self.goal);
+                if self.cfg.filter != FilterMode::Off && p != self.frame.goal {
+                    let cos = cos_theta(p, self.frame.start, self.frame.goal);
                     if cos < self.cfg.min_cos {
-                        self.set_state(n, CellState::Filtered);
-                        self.counters.filtered += 1;
+                        self.frame.set(n, CellState::Filtered);
+                        self.frame.counters.filtered += 1;
                         if self.cfg.filter == FilterMode::Deferred {
                             let e = self.entry(n);
                             self.deferred.push(e);
@@ -396,7 +376,7 @@ impl BestFirst {
                     }
                 }
                 self.enter_open(n);
-                self.counters.opened += 1;
+                self.frame.counters.opened += 1;
                 let h = self.h[n as usize];
                 Some(Event::Open {
                     cell: n,
@@ -421,7 +401,7 @@ impl BestFirst {
                 } else {
                     self.deferred.push(e);
                 }
-                self.counters.updated += 1;
+                self.frame.counters.updated += 1;
                 let h = self.h[n as usize];
                 Some(Event::Update {
                     cell: n,
@@ -439,9 +419,9 @@ impl BestFirst {
             match self.phase {
                 Phase::Done => return None,
                 Phase::Start => {
-                    let s = self.grid.id(self.start);
+                    let s = self.frame.grid.id(self.frame.start);
                     self.g[s as usize] = 0.0;
-                    self.h[s as usize] = self.heuristic(self.start);
+                    self.h[s as usize] = self.heuristic(self.frame.start);
                     self.enter_open(s);
                     self.phase = Phase::Pop;
                     let h = self.h[s as usize];
@@ -457,7 +437,7 @@ impl BestFirst {
                     let Some(e) = self.pop_open() else {
                         if let Some(d) = self.pop_deferred() {
                             self.enter_open(d.cell);
-                            self.counters.released += 1;
+                            self.frame.counters.released += 1;
                             return Some(Event::Release {
                                 cell: d.cell,
                                 g: self.g[d.cell as usize],
@@ -468,15 +448,15 @@ impl BestFirst {
                         return Some(Event::Exhausted);
                     };
                     let q = e.cell;
-                    self.set_state(q, CellState::Closed);
-                    self.counters.open_size -= 1;
-                    self.counters.expanded += 1;
-                    if self.grid.point(q) == self.goal {
+                    self.frame.set(q, CellState::Closed);
+                    self.frame.counters.open_size -= 1;
+                    self.frame.counters.expanded += 1;
+                    if self.frame.grid.point(q) == self.frame.goal {
                         self.phase = Phase::Found;
                     } else {
                         self.phase = Phase::Neighbors;
                         self.current = q;
-                        self.around = self.grid.neighbors(q, self.cfg.neighborhood);
+                        self.around = self.frame.grid.neighbors(q, self.cfg.neighborhood);
                     }
                     return Some(Event::Expand {
                         cell: q,
@@ -495,11 +475,11 @@ impl BestFirst {
                 }
                 Phase::Found => {
                     self.phase = Phase::Done;
-                    let goal = self.grid.id(self.goal);
+                    let goal = self.frame.grid.id(self.frame.goal);
                     let mut path = std::mem::take(&mut self.path);
                     trace_path(&self.parent, goal, &mut path);
                     for &c in &path {
-                        self.set_state(c, CellState::Path);
+                        self.frame.set(c, CellState::Path);
                     }
                     self.path = path;
                     return Some(Event::Found {
@@ -521,10 +501,7 @@ impl Iterator for BestFirst {
     type Item = Event;
     fn next(&mut self) -> Option<Event> {
         let ev = self.step();
-        if ev.is_some() {
-            self.counters.events += 1;
-        }
-        ev
+        self.frame.counted(ev)
     }
 }
 
@@ -537,14 +514,14 @@ impl StepSearch for BestFirst {
                 Phase::Neighbors => {
                     while let Some((n, cost)) = self.around.next() {
                         if self.relax(self.current, n, cost).is_some() {
-                            self.counters.events += 1;
+                            self.frame.counters.events += 1;
                         }
                     }
                     self.phase = Phase::Pop;
                 }
                 _ => {
                     if self.step().is_some() {
-                        self.counters.events += 1;
+                        self.frame.counters.events += 1;
                     }
                 }
             }
@@ -552,42 +529,30 @@ impl StepSearch for BestFirst {
         self.outcome()
     }
 
-    fn grid(&self) -> &Grid {
-        &self.grid
-    }
-    fn start(&self) -> Point {
-        self.start
-    }
-    fn goal(&self) -> Point {
-        self.goal
-    }
-    fn states(&self) -> &[u8] {
-        &self.state
+    fn frame(&self) -> &Frame {
+        &self.frame
     }
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
-        let p = self.grid.point(id);
-        let cos = cos_theta(p, self.start, self.goal);
+        let p = self.frame.grid.point(id);
+        let cos = cos_theta(p, self.frame.start, self.frame.goal);
         let reached = self.g[i].is_finite();
         let parent = self.parent[i];
         CellInfo {
             point: p,
-            state: self.state_of(id),
+            state: self.frame.get(id),
             g: reached.then_some(self.g[i]),
-            h: self.cfg.heuristic.estimate(p, self.goal)
+            h: self.cfg.heuristic.estimate(p, self.frame.goal)
                 + if self.cfg.cross {
-                    cross_term(p, self.start, self.goal)
+                    cross_term(p, self.frame.start, self.frame.goal)
                 } else {
                     0.0
                 },
             cos,
             cos_term: self.cfg.omega * cos,
             f: reached.then(|| self.g[i] + self.heuristic(p)),
-            parent: (parent != NO_PARENT).then(|| self.grid.point(parent)),
+            parent: (parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
         }
-    }
-    fn counters(&self) -> Counters {
-        self.counters
     }
     fn is_finished(&self) -> bool {
         self.phase == Phase::Done
@@ -599,7 +564,7 @@ impl StepSearch for BestFirst {
         if self.path.is_empty() {
             None
         } else {
-            Some(self.g[self.grid.id(self.goal) as usize])
+            Some(self.g[self.frame.grid.id(self.frame.goal) as usize])
         }
     }
 }

@@ -4,7 +4,7 @@
 //! costs 1 it returns a shortest path. On 8-connected grids it minimises the number of
 //! moves, not their cost; use Dijkstra there.
 
-use super::{trace_path, CellInfo, CellState, Counters, Event, StepSearch, NO_PARENT};
+use super::{trace_path, CellInfo, CellState, Event, Frame, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cos_theta, Heuristic};
@@ -29,17 +29,13 @@ enum Phase {
 /// ```
 #[derive(Debug, Clone)]
 pub struct Bfs {
-    grid: Grid,
+    frame: Frame,
     neighborhood: Neighborhood,
-    start: Point,
-    goal: Point,
-    state: Vec<u8>,
     g: Vec<f64>,
     parent: Vec<u32>,
     queue: Vec<u32>,
     head: usize,
     phase: Phase,
-    counters: Counters,
     path: Vec<u32>,
 }
 
@@ -47,17 +43,13 @@ impl Bfs {
     /// A search from `start` to `goal`; both must be free cells of `grid`.
     pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
         let mut bfs = Bfs {
-            grid: grid.clone(),
+            frame: Frame::new(grid, start, goal)?,
             neighborhood,
-            start,
-            goal,
-            state: Vec::new(),
             g: Vec::new(),
             parent: Vec::new(),
             queue: Vec::new(),
             head: 0,
             phase: Phase::Start,
-            counters: Counters::default(),
             path: Vec::new(),
         };
         bfs.restart(grid, start, goal)?;
@@ -66,21 +58,7 @@ impl Bfs {
 
     /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
     pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
-        grid.check_endpoint(start, "start")?;
-        grid.check_endpoint(goal, "goal")?;
-        if &self.grid != grid {
-            self.grid.clone_from(grid);
-        }
-        self.start = start;
-        self.goal = goal;
-        self.state.clear();
-        self.state.extend(grid.cells().iter().map(|&b| {
-            if b {
-                CellState::Blocked as u8
-            } else {
-                CellState::Free as u8
-            }
-        }));
+        self.frame.reset(grid, start, goal)?;
         self.g.clear();
         self.g.resize(grid.len(), f64::INFINITY);
         self.parent.clear();
@@ -88,18 +66,21 @@ impl Bfs {
         self.queue.clear();
         self.head = 0;
         self.phase = Phase::Start;
-        self.counters = Counters::default();
         self.path.clear();
         Ok(())
     }
 
     fn enqueue(&mut self, cell: u32, parent: u32, g: f64) {
-        self.state[cell as usize] = CellState::Open as u8;
+        self.frame.state[cell as usize] = CellState::Open as u8;
         self.g[cell as usize] = g;
         self.parent[cell as usize] = parent;
         self.queue.push(cell);
-        self.counters.open_size += 1;
-        self.counters.max_open = self.counters.max_open.max(self.counters.open_size);
+        self.frame.counters.open_size += 1;
+        self.frame.counters.max_open = self
+            .frame
+            .counters
+            .max_open
+            .max(self.frame.counters.open_size);
     }
 
     fn step(&mut self) -> Option<Event> {
@@ -107,7 +88,7 @@ impl Bfs {
             match std::mem::replace(&mut self.phase, Phase::Done) {
                 Phase::Done => return None,
                 Phase::Start => {
-                    let s = self.grid.id(self.start);
+                    let s = self.frame.grid.id(self.frame.start);
                     self.enqueue(s, NO_PARENT, 0.0);
                     self.phase = Phase::Pop;
                     return Some(Event::Open {
@@ -123,13 +104,13 @@ impl Bfs {
                         return Some(Event::Exhausted);
                     };
                     self.head += 1;
-                    self.state[q as usize] = CellState::Closed as u8;
-                    self.counters.open_size -= 1;
-                    self.counters.expanded += 1;
-                    self.phase = if self.grid.point(q) == self.goal {
+                    self.frame.state[q as usize] = CellState::Closed as u8;
+                    self.frame.counters.open_size -= 1;
+                    self.frame.counters.expanded += 1;
+                    self.phase = if self.frame.grid.point(q) == self.frame.goal {
                         Phase::Found
                     } else {
-                        Phase::Neighbors(q, self.grid.neighbors(q, self.neighborhood))
+                        Phase::Neighbors(q, self.frame.grid.neighbors(q, self.neighborhood))
                     };
                     let g = self.g[q as usize];
                     return Some(Event::Expand {
@@ -141,10 +122,10 @@ impl Bfs {
                 }
                 Phase::Neighbors(q, mut around) => {
                     for (n, cost) in around.by_ref() {
-                        if self.state[n as usize] == CellState::Free as u8 {
+                        if self.frame.state[n as usize] == CellState::Free as u8 {
                             let g = self.g[q as usize] + cost;
                             self.enqueue(n, q, g);
-                            self.counters.opened += 1;
+                            self.frame.counters.opened += 1;
                             self.phase = Phase::Neighbors(q, around);
                             return Some(Event::Open {
                                 cell: n,
@@ -158,11 +139,11 @@ impl Bfs {
                     self.phase = Phase::Pop;
                 }
                 Phase::Found => {
-                    let goal = self.grid.id(self.goal);
+                    let goal = self.frame.grid.id(self.frame.goal);
                     let mut path = std::mem::take(&mut self.path);
                     trace_path(&self.parent, goal, &mut path);
                     for &c in &path {
-                        self.state[c as usize] = CellState::Path as u8;
+                        self.frame.state[c as usize] = CellState::Path as u8;
                     }
                     self.path = path;
                     return Some(Event::Found {
@@ -179,44 +160,29 @@ impl Iterator for Bfs {
     type Item = Event;
     fn next(&mut self) -> Option<Event> {
         let ev = self.step();
-        if ev.is_some() {
-            self.counters.events += 1;
-        }
-        ev
+        self.frame.counted(ev)
     }
 }
 
 impl StepSearch for Bfs {
-    fn grid(&self) -> &Grid {
-        &self.grid
-    }
-    fn start(&self) -> Point {
-        self.start
-    }
-    fn goal(&self) -> Point {
-        self.goal
-    }
-    fn states(&self) -> &[u8] {
-        &self.state
+    fn frame(&self) -> &Frame {
+        &self.frame
     }
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
-        let p = self.grid.point(id);
+        let p = self.frame.grid.point(id);
         let reached = self.g[i].is_finite();
         let parent = self.parent[i];
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.state[i]).unwrap_or(CellState::Free),
+            state: CellState::from_byte(self.frame.state[i]).unwrap_or(CellState::Free),
             g: reached.then_some(self.g[i]),
-            h: Heuristic::Zero.estimate(p, self.goal),
-            cos: cos_theta(p, self.start, self.goal),
+            h: Heuristic::Zero.estimate(p, self.frame.goal),
+            cos: cos_theta(p, self.frame.start, self.frame.goal),
             cos_term: 0.0,
             f: reached.then_some(self.g[i]),
-            parent: (parent != NO_PARENT).then(|| self.grid.point(parent)),
+            parent: (parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
         }
-    }
-    fn counters(&self) -> Counters {
-        self.counters
     }
     fn is_finished(&self) -> bool {
         matches!(self.phase, Phase::Done)
@@ -228,7 +194,7 @@ impl StepSearch for Bfs {
         if self.path.is_empty() {
             None
         } else {
-            Some(self.g[self.grid.id(self.goal) as usize])
+            Some(self.g[self.frame.grid.id(self.frame.goal) as usize])
         }
     }
 }

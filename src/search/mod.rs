@@ -10,6 +10,7 @@ pub mod bfs;
 
 use serde::Serialize;
 
+use crate::error::Result;
 use crate::grid::{Grid, Point};
 
 pub use best_first::{BestFirst, BestFirstConfig, FilterMode, TieBreak};
@@ -233,18 +234,30 @@ pub struct Outcome {
 
 /// A search that can be stepped event by event and inspected between steps.
 pub trait StepSearch: Iterator<Item = Event> {
+    /// The problem and the per-cell states every search holds.
+    fn frame(&self) -> &Frame;
     /// The grid searched.
-    fn grid(&self) -> &Grid;
+    fn grid(&self) -> &Grid {
+        &self.frame().grid
+    }
     /// The start cell.
-    fn start(&self) -> Point;
+    fn start(&self) -> Point {
+        self.frame().start
+    }
     /// The goal cell.
-    fn goal(&self) -> Point;
+    fn goal(&self) -> Point {
+        self.frame().goal
+    }
     /// One [`CellState`] byte per cell, row by row.
-    fn states(&self) -> &[u8];
+    fn states(&self) -> &[u8] {
+        &self.frame().state
+    }
     /// Everything known about cell `id` now.
     fn cell_info(&self, id: u32) -> CellInfo;
     /// The counters now.
-    fn counters(&self) -> Counters;
+    fn counters(&self) -> Counters {
+        self.frame().counters
+    }
     /// Whether the search has ended (found or exhausted).
     fn is_finished(&self) -> bool;
     /// The path found so far: empty until the search found one.
@@ -284,6 +297,75 @@ pub trait StepSearch: Iterator<Item = Event> {
             path: self.path().iter().map(|&c| grid.point(c)).collect(),
             counters: self.counters(),
         }
+    }
+}
+
+/// What every step-wise search holds: the problem, one [`CellState`] byte per cell (what
+/// the page draws) and the counters.
+#[derive(Debug, Clone)]
+pub struct Frame {
+    /// The grid searched.
+    pub grid: Grid,
+    /// The start cell.
+    pub start: Point,
+    /// The goal cell.
+    pub goal: Point,
+    /// One [`CellState`] byte per cell, row by row.
+    pub state: Vec<u8>,
+    /// Running totals.
+    pub counters: Counters,
+}
+
+impl Frame {
+    /// A frame for a search from `start` to `goal`, both free cells of `grid`.
+    pub fn new(grid: &Grid, start: Point, goal: Point) -> Result<Frame> {
+        let mut frame = Frame {
+            grid: grid.clone(),
+            start,
+            goal,
+            state: Vec::new(),
+            counters: Counters::default(),
+        };
+        frame.reset(grid, start, goal)?;
+        Ok(frame)
+    }
+
+    /// Starts over: checks the endpoints, copies the grid, marks every cell free or
+    /// blocked and zeroes the counters, reusing the buffers.
+    pub fn reset(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        self.grid.clone_from(grid);
+        self.start = start;
+        self.goal = goal;
+        // Blocked is 1 and Free 0, so the flags are the initial states.
+        self.state.resize(grid.len(), 0);
+        for (s, &b) in self.state.iter_mut().zip(grid.cells()) {
+            *s = b as u8;
+        }
+        self.counters = Counters::default();
+        Ok(())
+    }
+
+    /// The state of `cell`.
+    #[inline]
+    pub fn get(&self, cell: u32) -> CellState {
+        CellState::from_byte(self.state[cell as usize]).unwrap_or(CellState::Free)
+    }
+
+    /// Sets the state of `cell`.
+    #[inline]
+    pub fn set(&mut self, cell: u32, state: CellState) {
+        self.state[cell as usize] = state as u8;
+    }
+
+    /// Counts `event` (if any) and hands it on: every `Iterator::next` ends here.
+    #[inline]
+    pub fn counted(&mut self, event: Option<Event>) -> Option<Event> {
+        if event.is_some() {
+            self.counters.events += 1;
+        }
+        event
     }
 }
 
