@@ -110,16 +110,54 @@ pub fn cross_term(p: Point, start: Point, goal: Point) -> f64 {
 /// ```
 #[inline]
 pub fn cos_theta(p: Point, start: Point, goal: Point) -> f64 {
-    let (ax, ay) = (goal.x as f64 - p.x as f64, goal.y as f64 - p.y as f64);
-    let (sx, sy) = (
-        goal.x as f64 - start.x as f64,
-        goal.y as f64 - start.y as f64,
-    );
-    let norms = (ax * ax + ay * ay).sqrt() * (sx * sx + sy * sy).sqrt();
-    if norms == 0.0 {
-        1.0
-    } else {
-        ((ax * sx + ay * sy) / norms).clamp(-1.0, 1.0)
+    Cosine::new(start, goal).at(p)
+}
+
+/// cos θ for the cells of one search, with SE and its length worked out once (the search
+/// asks for it at every opened cell).
+///
+/// ```
+/// use cosine_astar::{grid::Point, heuristic::{cos_theta, Cosine}};
+/// let (s, e) = (Point::new(0, 0), Point::new(9, 4));
+/// let cone = Cosine::new(s, e);
+/// assert_eq!(cone.at(Point::new(3, 3)), cos_theta(Point::new(3, 3), s, e));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cosine {
+    goal: Point,
+    sx: f64,
+    sy: f64,
+    se_norm: f64,
+}
+
+impl Cosine {
+    /// The cone of the search from `start` to `goal`.
+    pub fn new(start: Point, goal: Point) -> Cosine {
+        let (sx, sy) = (
+            goal.x as f64 - start.x as f64,
+            goal.y as f64 - start.y as f64,
+        );
+        Cosine {
+            goal,
+            sx,
+            sy,
+            se_norm: (sx * sx + sy * sy).sqrt(),
+        }
+    }
+
+    /// cos θ at `p` (1 where the angle is undefined).
+    #[inline]
+    pub fn at(&self, p: Point) -> f64 {
+        let (ax, ay) = (
+            self.goal.x as f64 - p.x as f64,
+            self.goal.y as f64 - p.y as f64,
+        );
+        let norms = (ax * ax + ay * ay).sqrt() * self.se_norm;
+        if norms == 0.0 {
+            1.0
+        } else {
+            ((ax * self.sx + ay * self.sy) / norms).clamp(-1.0, 1.0)
+        }
     }
 }
 

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use super::{trace_path, CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
-use crate::heuristic::{cos_theta, cross_term, Heuristic};
+use crate::heuristic::{cross_term, Cosine, Heuristic};
 
 /// What the cosine filter does with a neighbour whose cos θ is below c_min.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -216,6 +216,7 @@ enum Phase {
 pub struct BestFirst {
     frame: Frame,
     cfg: BestFirstConfig,
+    cosine: Cosine,
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
@@ -235,6 +236,7 @@ impl BestFirst {
         let mut search = BestFirst {
             frame: Frame::new(grid, start, goal)?,
             cfg,
+            cosine: Cosine::new(start, goal),
             g: Vec::new(),
             h: Vec::new(),
             parent: Vec::new(),
@@ -254,6 +256,7 @@ impl BestFirst {
     pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
         self.cfg.validate()?;
         self.frame.reset(grid, start, goal)?;
+        self.cosine = Cosine::new(start, goal);
         let n = grid.len();
         reset(&mut self.g, n, f64::INFINITY);
         reset(&mut self.h, n, f64::NAN);
@@ -271,14 +274,21 @@ impl BestFirst {
         &self.cfg
     }
 
+    /// Whether this search needs cos θ at all (for H₁ or for the filter).
     #[inline]
-    fn heuristic(&self, p: Point) -> f64 {
+    fn uses_cosine(&self) -> bool {
+        self.cfg.omega != 0.0 || self.cfg.filter != FilterMode::Off
+    }
+
+    /// H (or H₁) at `p`, given its cos θ (ignored unless ω ≠ 0).
+    #[inline]
+    fn heuristic(&self, p: Point, cos: f64) -> f64 {
         let mut h = self.cfg.heuristic.estimate(p, self.frame.goal);
         if self.cfg.cross {
             h += cross_term(p, self.frame.start, self.frame.goal);
         }
         if self.cfg.omega != 0.0 {
-            h -= self.cfg.omega * cos_theta(p, self.frame.start, self.frame.goal);
+            h -= self.cfg.omega * cos;
         }
         h
     }
@@ -362,18 +372,23 @@ impl BestFirst {
                 self.g[n as usize] = ng;
                 self.parent[n as usize] = q;
                 let p = self.frame.grid.point(n);
-                self.h[n as usize] = self.heuristic(p);
-                if self.cfg.filter != FilterMode::Off && p != self.frame.goal {
-                    let cos = cos_theta(p, self.frame.start, self.frame.goal);
-                    if cos < self.cfg.min_cos {
-                        self.frame.set(n, CellState::Filtered);
-                        self.frame.counters.filtered += 1;
-                        if self.cfg.filter == FilterMode::Deferred {
-                            let e = self.entry(n);
-                            self.deferred.push(e);
-                        }
-                        return Some(Event::Filter { cell: n, cos });
+                let cos = if self.uses_cosine() {
+                    self.cosine.at(p)
+                } else {
+                    1.0
+                };
+                self.h[n as usize] = self.heuristic(p, cos);
+                if self.cfg.filter != FilterMode::Off
+                    && p != self.frame.goal
+                    && cos < self.cfg.min_cos
+                {
+                    self.frame.set(n, CellState::Filtered);
+                    self.frame.counters.filtered += 1;
+                    if self.cfg.filter == FilterMode::Deferred {
+                        let e = self.entry(n);
+                        self.deferred.push(e);
                     }
+                    return Some(Event::Filter { cell: n, cos });
                 }
                 self.enter_open(n);
                 self.frame.counters.opened += 1;
@@ -421,7 +436,7 @@ impl BestFirst {
                 Phase::Start => {
                     let s = self.frame.grid.id(self.frame.start);
                     self.g[s as usize] = 0.0;
-                    self.h[s as usize] = self.heuristic(self.frame.start);
+                    self.h[s as usize] = self.heuristic(self.frame.start, 1.0);
                     self.enter_open(s);
                     self.phase = Phase::Pop;
                     let h = self.h[s as usize];
@@ -535,7 +550,7 @@ impl StepSearch for BestFirst {
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
         let p = self.frame.grid.point(id);
-        let cos = cos_theta(p, self.frame.start, self.frame.goal);
+        let cos = self.cosine.at(p);
         let reached = self.g[i].is_finite();
         let parent = self.parent[i];
         CellInfo {
@@ -550,7 +565,7 @@ impl StepSearch for BestFirst {
                 },
             cos,
             cos_term: self.cfg.omega * cos,
-            f: reached.then(|| self.g[i] + self.heuristic(p)),
+            f: reached.then(|| self.g[i] + self.heuristic(p, cos)),
             parent: (parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
         }
     }
