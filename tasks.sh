@@ -256,6 +256,8 @@ cmd_test() {
   stage setup cmd_setup
   stage fmt cargo fmt --all -- --check
   stage clippy cargo clippy --all-targets -- -D warnings
+  # The wasm32-only code of the façade (cfg(target_arch = "wasm32")) is linted only here.
+  stage clippy-wasm cargo clippy --target "$WASM_TARGET" --lib --tests -- -D warnings
   stage cargo-test cargo test --all-targets
   stage doc-test cargo test --doc
   stage wasm-test wasm-pack test --node
