@@ -10,6 +10,14 @@ fn main() -> std::process::ExitCode {
     use clap::Parser;
     use std::process::ExitCode;
 
+    // Die quietly when the reader of stdout goes away (`| head`), as Unix tools do,
+    // instead of panicking inside println!.
+    #[cfg(unix)]
+    // SAFETY: called first thing, before any other thread exists; SIG_DFL is always valid.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+
     let args = cli::Cli::parse();
     match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
