@@ -8,7 +8,9 @@
 //! which `cargo test` covers; the bindings below only convert values.
 
 pub mod args;
+pub mod experiment;
 pub mod json;
+pub mod milp;
 pub mod paint;
 pub mod session;
 

@@ -1,0 +1,173 @@
+//! The paper's experiment (§V) for JavaScript: JS class `Experiment`.
+//!
+//! A thin layer over [`crate::experiment::Experiment`]: `new Experiment(config)` takes
+//! the core's [`ExperimentConfig`] in camelCase (missing fields take the paper's
+//! defaults, unknown ones throw), `step()` runs one map, timing each search with
+//! `performance.now()`, and `report()` gives the rows with the CLI's JSON keys. The
+//! configuration and the report cross the boundary as JSON text: serde_json honours
+//! `deny_unknown_fields` (serde-wasm-bindgen does not), and one `JSON.parse` is cheaper
+//! than building the objects field by field.
+
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::experiment::{Experiment, ExperimentConfig};
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** The core's ExperimentConfig in camelCase; missing fields take the paper's defaults. */
+export interface ExperimentConfig {
+  size?: number; rates?: number[]; maps?: number; seed?: number;
+  pairs?: 'corners' | 'random';
+  algorithms?: ('bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved-strict' | 'improved-deferred' | 'improved-off' | 'aco')[];
+  options?: SearchOptions; sweep?: { param: 'omega' | 'min-cos'; values: number[] } | null;
+  minBatchUs?: number; maxRepeats?: number; clock?: string; batches?: number;
+}
+/** One row, with the keys of the CLI's `experiment --format json`. */
+export interface ExperimentRow {
+  rate: number; algorithm: string; maps: number; success_rate: number;
+  mean_expanded: number; max_expanded: number; mean_time_us: number | null;
+  mean_deviation: number | null; max_deviation: number | null;
+  time_ratio_vs_astar: number | null; mean_filtered: number; omega?: number; min_cos?: number;
+}
+export interface ExperimentReport {
+  description: string; rows: ExperimentRow[];
+  details: { filterFiredMaps: number; found: number }[];
+  rates: { rate: number; maps: number; redraws: number }[];
+}
+"#;
+
+/// What the page's clock is, named in every report made in a browser.
+pub const BROWSER_CLOCK: &str = "wall clock, performance.now()";
+
+/// Parses an experiment configuration from JSON text. A missing `clock` names the
+/// browser's ([`BROWSER_CLOCK`]); the whole configuration is validated.
+///
+/// ```
+/// use cosine_astar::wasm::experiment::{parse_config, BROWSER_CLOCK};
+/// let c = parse_config(r#"{"size": 20, "rates": [0.2], "maps": 3, "pairs": "random"}"#).unwrap();
+/// assert_eq!((c.size, c.maps, c.clock.as_str()), (20, 3, BROWSER_CLOCK));
+/// let e = parse_config(r#"{"sise": 20}"#).unwrap_err().to_string();
+/// assert!(e.contains("unknown field `sise`"), "{e}");
+/// assert!(parse_config(r#"{"rates": [1.5]}"#).unwrap_err().to_string().contains("[0, 1)"));
+/// ```
+pub fn parse_config(json: &str) -> Result<ExperimentConfig> {
+    let bad = |e: serde_json::Error| {
+        let msg = e.to_string();
+        // serde_json adds "at line 1 column N", which means nothing for a JS object.
+        let msg = msg.split(" at line ").next().unwrap_or(&msg).to_string();
+        Error::Parameter(format!("bad experiment config: {msg}"))
+    };
+    let mut value: Value = serde_json::from_str(json).map_err(bad)?;
+    let Some(object) = value.as_object_mut() else {
+        return Err(Error::Parameter(
+            "the experiment config must be an object such as { size: 80, rates: [0.1, 0.2], maps: 100 }"
+                .into(),
+        ));
+    };
+    if !object.contains_key("clock") {
+        object.insert("clock".into(), Value::String(BROWSER_CLOCK.into()));
+    }
+    let config: ExperimentConfig = serde_json::from_value(value).map_err(bad)?;
+    config.validate()?;
+    Ok(config)
+}
+
+/// A running experiment (JS class `Experiment`): call `step()` until `finished`.
+#[wasm_bindgen(js_name = Experiment)]
+#[derive(Debug)]
+pub struct JsExperiment {
+    inner: Experiment,
+}
+
+#[wasm_bindgen(js_class = Experiment)]
+impl JsExperiment {
+    /// An experiment from a configuration object (the core's ExperimentConfig in
+    /// camelCase, e.g. `{ size: 30, rates: [0.2, 0.3], maps: 5, seed: 1, pairs:
+    /// 'random', algorithms: ['bfs', 'astar'], options: { omega: 1, minCos: 0.5 } }`).
+    /// Throws on an unknown field or a bad value.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "ExperimentConfig")] config: JsValue,
+    ) -> std::result::Result<JsExperiment, JsError> {
+        let config = config_arg(&config).map_err(super::js_err)?;
+        let inner = Experiment::new(config).map_err(super::js_err)?;
+        Ok(JsExperiment { inner })
+    }
+
+    /// Runs the next map (every algorithm on it, each timed with `performance.now()`);
+    /// returns false, doing nothing, once every map is done.
+    pub fn step(&mut self) -> std::result::Result<bool, JsError> {
+        let mut clock = || super::now_ms() * 1000.0;
+        self.inner
+            .step(Some(&mut clock))
+            .map(|unit| unit.is_some())
+            .map_err(super::js_err)
+    }
+
+    /// Maps done so far.
+    #[wasm_bindgen(getter)]
+    pub fn done(&self) -> u32 {
+        self.inner.done() as u32
+    }
+
+    /// Maps in all (rates × maps per rate).
+    #[wasm_bindgen(getter)]
+    pub fn total(&self) -> u32 {
+        self.inner.total() as u32
+    }
+
+    /// Whether every map is done.
+    #[wasm_bindgen(getter)]
+    pub fn finished(&self) -> bool {
+        self.inner.is_finished()
+    }
+
+    /// The report so far: `{ description, rows, details, rates }`; `rows` have the CLI's
+    /// JSON keys (`rate`, `algorithm`, `success_rate`, `mean_expanded`, …).
+    #[wasm_bindgen(unchecked_return_type = "ExperimentReport")]
+    pub fn report(&self) -> std::result::Result<JsValue, JsError> {
+        let text = serde_json::to_string(&self.inner.report())
+            .map_err(|e| JsError::new(&format!("cannot write the report: {e}")))?;
+        js_sys::JSON::parse(&text).map_err(|_| JsError::new("cannot read the report back"))
+    }
+
+    /// The report so far as CSV (the CLI's `--format csv`).
+    pub fn csv(&self) -> String {
+        self.inner.report().to_csv()
+    }
+
+    /// One line naming the tie-break, the maps, the options and the clock.
+    pub fn describe(&self) -> String {
+        self.inner.config().describe()
+    }
+
+    /// The configuration in effect, defaults filled in.
+    #[wasm_bindgen(unchecked_return_type = "ExperimentConfig")]
+    pub fn config(&self) -> std::result::Result<JsValue, JsError> {
+        let text = serde_json::to_string(self.inner.config())
+            .map_err(|e| JsError::new(&format!("cannot write the config: {e}")))?;
+        js_sys::JSON::parse(&text).map_err(|_| JsError::new("cannot read the config back"))
+    }
+}
+
+/// A JS configuration object as JSON text, then parsed and checked.
+fn config_arg(config: &JsValue) -> Result<ExperimentConfig> {
+    if config.is_undefined() || config.is_null() {
+        return parse_config("{}");
+    }
+    if !config.is_object() || js_sys::Array::is_array(config) {
+        return parse_config("[]");
+    }
+    let text = js_sys::JSON::stringify(config)
+        .ok()
+        .and_then(|s| s.as_string())
+        .ok_or_else(|| {
+            Error::Parameter(
+                "the experiment config must hold only numbers, strings, booleans, arrays and objects (no BigInt)"
+                    .into(),
+            )
+        })?;
+    parse_config(&text)
+}
