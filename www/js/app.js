@@ -45,6 +45,8 @@
       CA.buildLessons($("lessons-panel"), (l) => this.applyLesson(l));
       $("version").textContent = "v" + CA.wasm.version();
 
+      this.exact = new CA.ExactPanel($("exact"), this);
+      this.experiment = new CA.ExperimentPanel($("experiment"));
       this.model.onChange((kind) => this.mapChanged(kind));
       this.wireMapPanel();
       this.wirePlayback();
@@ -124,6 +126,7 @@
 
     // --- the map ---------------------------------------------------------------------------
     mapChanged(kind) {
+      this.exact.mapChanged();
       this.requestRebuild();
       this.fillEndpointFields();
       this.showMapInfo();
@@ -355,7 +358,7 @@
       this.drawPending = false;
       const m = this.model;
       if (!m.grid) return;
-      const view = { model: m, showCone: this.showCone, hover: this.hover };
+      const view = { model: m, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath() };
       for (const p of this.activePanes()) {
         p.draw(view);
         p.updateCounters(this.refs[Number(p.opts.neighborhood)]);

@@ -102,6 +102,34 @@
     ctx.restore();
   };
 
+  /**
+   * The exact (MILP) path as a dashed line with a white halo, drawn over the pane's own path
+   * so both can be compared on one map.
+   */
+  CA.overlay.exactPath = function (r, path, width) {
+    if (!path || path.length < 2) return;
+    const ctx = r.ctx;
+    ctx.save();
+    ctx.beginPath();
+    for (let i = 0; i < path.length; i++) {
+      const id = path[i];
+      const [x, y] = r.center(id % width, Math.floor(id / width));
+      if (i === 0) ctx.moveTo(x, y);
+      else ctx.lineTo(x, y);
+    }
+    ctx.lineJoin = "round";
+    ctx.lineCap = "round";
+    const w = Math.max(1.5 * r.dpr, r.cell * 0.14);
+    ctx.strokeStyle = "rgba(255,255,255,0.9)";
+    ctx.lineWidth = w + 2 * r.dpr;
+    ctx.stroke();
+    ctx.setLineDash([Math.max(4 * r.dpr, r.cell * 0.5), Math.max(3 * r.dpr, r.cell * 0.35)]);
+    ctx.strokeStyle = C.exact;
+    ctx.lineWidth = w;
+    ctx.stroke();
+    ctx.restore();
+  };
+
   /** A round marker with a letter: visible even when cells are 1 pixel wide. */
   CA.overlay.endpoint = function (r, p, color, letter) {
     const ctx = r.ctx;

@@ -18,6 +18,7 @@
     start: "#009E73", // bluish green
     goal: "#D55E00", // vermillion
     current: "#000000",
+    exact: "#000000", // the MILP path: black dashes on a white halo
     cone: "#5b5b5b",
     grid: "rgba(0,0,0,0.08)",
   };
@@ -33,6 +34,7 @@
     ["start", "start S"],
     ["goal", "goal G"],
     ["current", "current node"],
+    ["exact", "exact path (MILP), dashed"],
   ];
 
   function rgba32(hex) {

@@ -186,6 +186,7 @@
         CA.overlay.vector(r, m.start, m.goal);
       }
       if (this.finished && this.finalFound) CA.overlay.path(r, this.search.path(), m.width);
+      if (view.exact) CA.overlay.exactPath(r, view.exact, m.width);
       const cur = this.finished ? null : this.currentCell();
       if (cur !== null && cur !== undefined) {
         CA.overlay.ring(r, { x: cur % m.width, y: Math.floor(cur / m.width) }, CA.COLORS.current, 8);
