@@ -29,10 +29,12 @@ export interface MilpInfo {
 /// use cosine_astar::wasm::milp::milp_json;
 /// let grid = Grid::new(3, 1).unwrap();
 /// let mut milp = Milp::new(&grid, Point::new(0, 0), Point::new(2, 0), Neighborhood::Four).unwrap();
-/// assert!(milp_json(&milp).starts_with(r#"{"variables":4,"constraints":3,"status":"solving","message":null"#));
+/// let before: serde_json::Value = serde_json::from_str(&milp_json(&milp)).unwrap();
+/// assert_eq!((before["variables"].as_u64(), before["constraints"].as_u64()), (Some(4), Some(3)));
+/// assert_eq!((before["status"].as_str(), before["objective"].is_null()), (Some("solving"), true));
 /// milp.run_to_end();
-/// assert!(milp_json(&milp).contains(r#""status":"optimal""#));
-/// assert!(milp_json(&milp).contains(r#""objective":2.0"#));
+/// let after: serde_json::Value = serde_json::from_str(&milp_json(&milp)).unwrap();
+/// assert_eq!((after["status"].as_str(), after["objective"].as_f64()), (Some("optimal"), Some(2.0)));
 /// ```
 pub fn milp_json(milp: &Milp) -> String {
     let status = milp.status();
