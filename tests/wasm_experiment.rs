@@ -12,6 +12,10 @@ fn js(text: &str) -> JsValue {
     js_sys::JSON::parse(text).unwrap()
 }
 
+fn opts(text: &str) -> Option<cosine_astar::wasm::OptionsArg> {
+    Some(js(text).unchecked_into())
+}
+
 fn get(v: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(v, &JsValue::from_str(key)).unwrap()
 }
@@ -131,7 +135,7 @@ fn experiment_config_defaults_and_errors() {
 #[test]
 fn milp_model_size_before_and_status_after_solving() {
     let grid = JsGrid::empty(4.0, 3.0).unwrap();
-    let mut s = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, js(r#"{"algorithm": "milp"}"#)).unwrap();
+    let mut s = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, opts(r#"{"algorithm": "milp"}"#)).unwrap();
     let before = s.milp();
     assert_eq!(get(&before, "variables").as_f64(), Some(34.0));
     assert_eq!(get(&before, "constraints").as_f64(), Some(12.0));
@@ -151,7 +155,7 @@ fn milp_model_size_before_and_status_after_solving() {
     assert_eq!(get(&after, "nodes").as_f64(), Some(0.0));
     assert!(get(&after, "solveMs").as_f64().unwrap() >= 0.0);
 
-    let astar = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, js(r#"{"algorithm": "astar"}"#)).unwrap();
+    let astar = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, opts(r#"{"algorithm": "astar"}"#)).unwrap();
     assert!(astar.milp().is_null());
 
     // A wall with no gap: infeasible, "no path".
@@ -159,7 +163,15 @@ fn milp_model_size_before_and_status_after_solving() {
     for y in 0..3 {
         walled.set_blocked(1.0, f64::from(y), true).unwrap();
     }
-    let mut s = Search::new(&walled, 0.0, 0.0, 2.0, 2.0, js(r#"{"algorithm": "milp"}"#)).unwrap();
+    let mut s = Search::new(
+        &walled,
+        0.0,
+        0.0,
+        2.0,
+        2.0,
+        opts(r#"{"algorithm": "milp"}"#),
+    )
+    .unwrap();
     assert_eq!(get(&s.run(), "found").as_bool(), Some(false));
     assert_eq!(
         get(&s.milp(), "status").as_string().as_deref(),
@@ -168,7 +180,7 @@ fn milp_model_size_before_and_status_after_solving() {
 
     // Beyond 80×80: a clear error, no panic.
     let big = JsGrid::empty(81.0, 80.0).unwrap();
-    let e = match Search::new(&big, 0.0, 0.0, 80.0, 79.0, js(r#"{"algorithm": "milp"}"#)) {
+    let e = match Search::new(&big, 0.0, 0.0, 80.0, 79.0, opts(r#"{"algorithm": "milp"}"#)) {
         Ok(_) => panic!("81×80 must be refused"),
         Err(e) => message(e),
     };
