@@ -5,20 +5,21 @@
 
 use crate::search::CellState;
 
-/// RGBA of each [`CellState`] byte (index = the byte).
+/// RGBA of each [`CellState`] byte (index = the byte): the page's legend (`www/js/palette.js`),
+/// OPEN and CLOSED told apart by lightness as well as hue.
 pub const PALETTE: [[u8; 4]; 6] = [
     [0xff, 0xff, 0xff, 0xff], // free: white
-    [0x33, 0x33, 0x33, 0xff], // blocked: dark grey
-    [0x56, 0xb4, 0xe9, 0xff], // open: sky blue
-    [0xf0, 0xe4, 0x42, 0xff], // closed: yellow
+    [0x3a, 0x3a, 0x3a, 0xff], // blocked: dark grey
+    [0x00, 0x72, 0xb2, 0xff], // open: blue (the frontier, dark)
+    [0xa9, 0xd4, 0xef, 0xff], // closed: sky blue, lightened (the explored area)
     [0xcc, 0x79, 0xa7, 0xff], // filtered: reddish purple
-    [0xd5, 0x5e, 0x00, 0xff], // path: vermillion
+    [0xe6, 0x9f, 0x00, 0xff], // path: orange
 ];
 
-/// The start cell: blue.
-pub const START: [u8; 4] = [0x00, 0x72, 0xb2, 0xff];
-/// The goal cell: bluish green.
-pub const GOAL: [u8; 4] = [0x00, 0x9e, 0x73, 0xff];
+/// The start cell: bluish green.
+pub const START: [u8; 4] = [0x00, 0x9e, 0x73, 0xff];
+/// The goal cell: vermillion.
+pub const GOAL: [u8; 4] = [0xd5, 0x5e, 0x00, 0xff];
 
 /// The colour of one state byte (bytes that are no state paint as free).
 pub fn color(state: u8) -> [u8; 4] {

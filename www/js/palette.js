@@ -44,7 +44,11 @@
     return ((255 << 24) | (b << 16) | (g << 8) | r) >>> 0;
   }
 
-  /** Uint32 colour per state byte (index = state), for filling ImageData 4 bytes at a time. */
+  /**
+   * Uint32 colour per state byte (index = state), for filling ImageData 4 bytes at a time. The
+   * panes' pixels come from Rust (src/wasm/paint.rs), whose palette is the same; a page test
+   * checks that they agree.
+   */
   CA.STATE_LUT = new Uint32Array(256);
   CA.STATE_LUT.fill(rgba32("#ff00ff")); // an unknown byte shows up loudly
   CA.STATE_LUT[0] = rgba32(CA.COLORS.free);

@@ -180,7 +180,7 @@
         this.drawMs = 0;
         return;
       }
-      this.drawMs = r.drawStates(this.search.states());
+      this.drawMs = r.drawSearch(this.search);
       if (view.showCone) {
         if (CA.filters(this.opts)) CA.overlay.cone(r, m.start, m.goal, this.opts.minCos);
         CA.overlay.vector(r, m.start, m.goal);

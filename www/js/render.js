@@ -1,6 +1,7 @@
-// Drawing the cell states: one byte a cell from the wasm states() view, turned into pixels
-// four bytes at a time through a colour table, put into a 1-pixel-per-cell canvas, and
-// scaled up without smoothing. Nothing here allocates per frame once the sizes are known.
+// Drawing the cell states: the panes' pixels are made in Rust (search.paint into this
+// renderer's ImageData, one pixel a cell), put into a 1-pixel-per-cell canvas and scaled up
+// without smoothing. drawStates does the same from a states() view through the JS colour
+// table (for comparison in benches/page_redraw.mjs). Nothing allocates per frame.
 (function () {
   "use strict";
   const CA = window.CA;
@@ -88,6 +89,22 @@
       const t0 = performance.now();
       const lut = CA.STATE_LUT, px = this.pixels, n = this.w * this.h;
       for (let i = 0; i < n; i++) px[i] = lut[states[i]];
+      return this.blit(t0);
+    }
+
+    /**
+     * Draws a wasm Search's cells as the base layer, the pixels made in Rust
+     * (`search.paint(imageData)`, the same palette as CA.STATE_LUT; S and G are painted too,
+     * under their markers). Returns the time taken in ms, as drawStates.
+     */
+    drawSearch(search) {
+      const t0 = performance.now();
+      search.paint(this.image);
+      return this.blit(t0);
+    }
+
+    /** The ImageData to the 1-px canvas, scaled onto the visible one; ms since t0. */
+    blit(t0) {
       this.cellsCtx.putImageData(this.image, 0, 0);
       const ctx = this.ctx;
       ctx.fillStyle = "#e8e8e8";
@@ -141,16 +158,22 @@
     canvas.height = size;
     const r = new CA.Renderer(canvas);
     r.setMapSize(w, h);
-    const states = new Uint8Array(w * h);
-    for (let i = 0; i < states.length; i++) states[i] = (i * 2654435761) % 6;
+    // A search half-way through on a random map: every state is on the map, painted in Rust
+    // as the panes are; one more event per frame, as in playback.
+    const grid = CA.wasm.Grid.random(w, h, 0.2, 1, 0, 0, w - 1, h - 1);
+    const search = new CA.wasm.Search(grid, 0, 0, w - 1, h - 1, { algorithm: "astar" });
+    const total = search.run().counters.events;
+    search.seek(Math.floor(total / 2));
     const times = [];
     for (let k = 0; k < runs; k++) {
-      states[k % states.length] = k % 6; // a change per frame, as in playback
+      search.step(1);
       const t0 = performance.now();
-      r.drawStates(states);
+      r.drawSearch(search);
       r.ctx.getImageData(0, 0, 1, 1); // a read-back makes chromium finish rasterising
       times.push(performance.now() - t0);
     }
+    search.free();
+    grid.free();
     times.sort((a, b) => a - b);
     return { median: times[times.length >> 1], max: times[times.length - 1], runs };
   };
