@@ -149,10 +149,11 @@ test("in a browser, image() and paint() give the Okabe-Ito pixels that putImageD
     assert.ok(r.isImageData);
     assert.deepEqual([r.width, r.height], [3, 2]);
     const px = (data, i) => data.slice(i * 4, i * 4 + 4);
-    assert.deepEqual(px(r.drawn, 0), [0x00, 0x72, 0xb2, 0xff], "start: blue");
-    assert.deepEqual(px(r.drawn, 5), [0x00, 0x9e, 0x73, 0xff], "goal: bluish green");
-    assert.deepEqual(px(r.drawn, 4), [0x33, 0x33, 0x33, 0xff], "blocked: dark grey");
-    assert.deepEqual(px(r.drawn, 1), [0xd5, 0x5e, 0x00, 0xff], "path: vermillion");
+    // The page's legend (www/js/palette.js): start bluish green, goal vermillion.
+    assert.deepEqual(px(r.drawn, 0), [0x00, 0x9e, 0x73, 0xff], "start: bluish green");
+    assert.deepEqual(px(r.drawn, 5), [0xd5, 0x5e, 0x00, 0xff], "goal: vermillion");
+    assert.deepEqual(px(r.drawn, 4), [0x3a, 0x3a, 0x3a, 0xff], "blocked: dark grey");
+    assert.deepEqual(px(r.drawn, 1), [0xe6, 0x9f, 0x00, 0xff], "path: orange");
     assert.deepEqual(r.own, r.drawn, "paint(imageData) fills the caller's ImageData with the same pixels");
     await page.close();
   } finally {
