@@ -1,15 +1,18 @@
 //! Best-first search on F = G + H: Dijkstra, A\*, CP-A\* and the paper's improved A\*.
 //!
 //! One engine serves them all; a [`BestFirstConfig`] says which heuristic terms are on.
-//! OPEN is a binary heap with lazy deletion (an improved cell is pushed again and the
-//! stale entry skipped when popped), and every per-cell quantity is a flat array, so the
-//! loop allocates nothing once the buffers have grown to the grid.
+//! OPEN uses lazy deletion (an improved cell is pushed again and the stale entry skipped
+//! when popped), and every per-cell quantity is a flat array, so the loop allocates
+//! nothing once the buffers have grown to the grid. OPEN is a binary heap in general and
+//! a [`BucketQueue`] when every F is an integer (see [`Open`]); both pop in exactly the
+//! same order, so the choice never changes an event.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use serde::{Deserialize, Serialize};
 
+use super::bucket::BucketQueue;
 use super::{trace_path, CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -190,6 +193,45 @@ fn from_order_bits(b: u64) -> f64 {
     f64::from_bits(if b >> 63 == 1 { b & !(1 << 63) } else { !b })
 }
 
+/// OPEN, chosen once per configuration. Both pop the smallest (F, tie, insertion
+/// number); stale entries are skipped by the caller.
+#[derive(Debug, Clone)]
+enum Open {
+    /// Any F: a binary heap of [`Entry`].
+    Heap(BinaryHeap<Entry>),
+    /// Integer F and H (4-connected, Manhattan or zero heuristic, no cross-product or
+    /// cosine term): a bucket per F, a sub-bucket per integer tie key. `top` bounds H
+    /// on the grid, for the low-G key.
+    Buckets { queue: BucketQueue, top: u32 },
+}
+
+impl Open {
+    fn for_config(cfg: &BestFirstConfig) -> Open {
+        let integer_f = cfg.neighborhood == Neighborhood::Four
+            && matches!(cfg.heuristic, Heuristic::Manhattan | Heuristic::Zero)
+            && !cfg.cross
+            && cfg.omega == 0.0;
+        if integer_f {
+            Open::Buckets {
+                queue: BucketQueue::new(cfg.tie == TieBreak::Lifo),
+                top: 0,
+            }
+        } else {
+            Open::Heap(BinaryHeap::new())
+        }
+    }
+
+    fn clear(&mut self, grid: &Grid) {
+        match self {
+            Open::Heap(heap) => heap.clear(),
+            Open::Buckets { queue, top } => {
+                queue.clear();
+                *top = grid.width() + grid.height();
+            }
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
     Start,
@@ -220,7 +262,7 @@ pub struct BestFirst {
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
-    open: BinaryHeap<Entry>,
+    open: Open,
     deferred: BinaryHeap<Entry>,
     seq: u32,
     phase: Phase,
@@ -240,7 +282,7 @@ impl BestFirst {
             g: Vec::new(),
             h: Vec::new(),
             parent: Vec::new(),
-            open: BinaryHeap::new(),
+            open: Open::for_config(&cfg),
             deferred: BinaryHeap::new(),
             seq: 0,
             phase: Phase::Start,
@@ -261,7 +303,7 @@ impl BestFirst {
         reset(&mut self.g, n, f64::INFINITY);
         reset(&mut self.h, n, f64::NAN);
         reset(&mut self.parent, n, NO_PARENT);
-        self.open.clear();
+        self.open.clear(grid);
         self.deferred.clear();
         self.seq = 0;
         self.phase = Phase::Start;
@@ -322,13 +364,31 @@ impl BestFirst {
         self.frame.state[c] == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
     }
 
-    fn pop_open(&mut self) -> Option<Entry> {
-        while let Some(e) = self.open.pop() {
-            if self.is_live(&e, CellState::Open) {
-                return Some(e);
+    /// The best live cell of OPEN and its F.
+    fn pop_open(&mut self) -> Option<(u32, f64)> {
+        match &mut self.open {
+            Open::Heap(heap) => {
+                while let Some(e) = heap.pop() {
+                    let c = e.cell as usize;
+                    if self.frame.state[c] == CellState::Open as u8
+                        && e.f == order_bits(self.g[c] + self.h[c])
+                    {
+                        return Some((e.cell, from_order_bits(e.f)));
+                    }
+                }
+                None
+            }
+            Open::Buckets { queue, .. } => {
+                while let Some((f, cell)) = queue.pop() {
+                    let c = cell as usize;
+                    let f = f as f64;
+                    if self.frame.state[c] == CellState::Open as u8 && f == self.g[c] + self.h[c] {
+                        return Some((cell, f));
+                    }
+                }
+                None
             }
         }
-        None
     }
 
     fn pop_deferred(&mut self) -> Option<Entry> {
@@ -342,8 +402,23 @@ impl BestFirst {
 
     #[inline]
     fn push_open(&mut self, cell: u32) {
-        let e = self.entry(cell);
-        self.open.push(e);
+        if let Open::Buckets { queue, top } = &mut self.open {
+            // The insertion number is implicit in the bucket order, but the counter
+            // still advances: the deferred heap shares it.
+            self.seq += 1;
+            let (g, h) = (self.g[cell as usize], self.h[cell as usize]);
+            let sub = match self.cfg.tie {
+                TieBreak::HighG => h as u32,
+                TieBreak::LowG => *top - h as u32,
+                TieBreak::Fifo | TieBreak::Lifo => 0,
+            };
+            queue.push((g + h) as u32, sub, cell);
+        } else {
+            let e = self.entry(cell);
+            if let Open::Heap(heap) = &mut self.open {
+                heap.push(e);
+            }
+        }
     }
 
     #[inline(always)]
@@ -410,10 +485,10 @@ impl BestFirst {
                 }
                 self.g[n as usize] = ng;
                 self.parent[n as usize] = q;
-                let e = self.entry(n);
                 if state == CellState::Open {
-                    self.open.push(e);
+                    self.push_open(n);
                 } else {
+                    let e = self.entry(n);
                     self.deferred.push(e);
                 }
                 self.frame.counters.updated += 1;
@@ -449,7 +524,7 @@ impl BestFirst {
                     });
                 }
                 Phase::Pop => {
-                    let Some(e) = self.pop_open() else {
+                    let Some((q, f)) = self.pop_open() else {
                         if let Some(d) = self.pop_deferred() {
                             self.enter_open(d.cell);
                             self.frame.counters.released += 1;
@@ -462,7 +537,6 @@ impl BestFirst {
                         self.phase = Phase::Done;
                         return Some(Event::Exhausted);
                     };
-                    let q = e.cell;
                     self.frame.set(q, CellState::Closed);
                     self.frame.counters.open_size -= 1;
                     self.frame.counters.expanded += 1;
@@ -477,7 +551,7 @@ impl BestFirst {
                         cell: q,
                         g: self.g[q as usize],
                         h: self.h[q as usize],
-                        f: from_order_bits(e.f),
+                        f,
                     });
                 }
                 Phase::Neighbors => {

@@ -7,6 +7,7 @@
 
 pub mod best_first;
 pub mod bfs;
+pub mod bucket;
 
 use serde::Serialize;
 

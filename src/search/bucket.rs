@@ -1,0 +1,206 @@
+//! A bucket queue for OPEN when every F is a small non-negative integer.
+//!
+//! On a 4-connected grid with unit steps and the Manhattan or zero heuristic (no
+//! cross-product or cosine term), F = G + H is an integer, and so is H. Cells are then
+//! filed in a bucket per F and, inside it, a sub-bucket per integer tie key; each
+//! sub-bucket keeps its cells in insertion order. Pushing and popping cost O(1)
+//! (amortised) instead of the binary heap's O(log n) with 24-byte entries, and the pop
+//! order is exactly the heap's order on (F, tie key, insertion number).
+
+/// A monotone-friendly bucket queue of cell ids keyed by `(f, sub)`, ties in insertion
+/// order (first in first out, or last in first out).
+///
+/// ```
+/// use cosine_astar::search::bucket::BucketQueue;
+/// let mut q = BucketQueue::new(false);
+/// q.push(3, 0, 10);
+/// q.push(2, 1, 11);
+/// q.push(2, 0, 12);
+/// q.push(2, 0, 13);
+/// assert_eq!(q.pop(), Some((2, 12)));
+/// assert_eq!(q.pop(), Some((2, 13)));
+/// assert_eq!(q.pop(), Some((2, 11)));
+/// assert_eq!(q.pop(), Some((3, 10)));
+/// assert_eq!(q.pop(), None);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct BucketQueue {
+    lifo: bool,
+    buckets: Vec<Bucket>,
+    /// No non-empty bucket lies below this F.
+    cursor: usize,
+    /// One past the largest F pushed since the last clear.
+    end: usize,
+    len: usize,
+    /// Sub-bucket arrays of drained buckets, kept for reuse so that memory follows the
+    /// number of F values alive at once, not the number seen.
+    pool: Vec<Vec<Sub>>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Bucket {
+    subs: Vec<Sub>,
+    /// No non-empty sub-bucket lies below this key.
+    min_sub: usize,
+    len: usize,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Sub {
+    cells: Vec<u32>,
+    /// Next cell to pop (first in first out); unused when last in first out.
+    head: usize,
+}
+
+impl BucketQueue {
+    /// An empty queue; `lifo` makes equal keys pop newest first.
+    pub fn new(lifo: bool) -> Self {
+        BucketQueue {
+            lifo,
+            ..BucketQueue::default()
+        }
+    }
+
+    /// Number of cells queued.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Empties the queue, keeping its memory.
+    pub fn clear(&mut self) {
+        for f in self.cursor..self.end {
+            let b = &mut self.buckets[f];
+            if b.len > 0 {
+                for s in &mut b.subs {
+                    s.cells.clear();
+                    s.head = 0;
+                }
+                b.len = 0;
+                self.pool.push(std::mem::take(&mut b.subs));
+            }
+        }
+        self.cursor = 0;
+        self.end = 0;
+        self.len = 0;
+    }
+
+    /// Queues `cell` under key `(f, sub)`.
+    #[inline]
+    pub fn push(&mut self, f: u32, sub: u32, cell: u32) {
+        let (f, sub) = (f as usize, sub as usize);
+        if f >= self.buckets.len() {
+            self.buckets.resize_with(f + 1, Bucket::default);
+        }
+        let b = &mut self.buckets[f];
+        if b.len == 0 {
+            if b.subs.is_empty() {
+                b.subs = self.pool.pop().unwrap_or_default();
+            }
+            b.min_sub = sub;
+        } else if sub < b.min_sub {
+            b.min_sub = sub;
+        }
+        if sub >= b.subs.len() {
+            b.subs.resize_with(sub + 1, Sub::default);
+        }
+        b.subs[sub].cells.push(cell);
+        b.len += 1;
+        self.len += 1;
+        if self.len == 1 || f < self.cursor {
+            self.cursor = f;
+        }
+        self.end = self.end.max(f + 1);
+    }
+
+    /// Removes the cell with the smallest `(f, sub)`, first or last in among equals;
+    /// returns its `f` and the cell.
+    #[inline]
+    pub fn pop(&mut self) -> Option<(u32, u32)> {
+        if self.len == 0 {
+            return None;
+        }
+        while self.buckets[self.cursor].len == 0 {
+            self.cursor += 1;
+        }
+        let f = self.cursor;
+        let b = &mut self.buckets[f];
+        let cell = loop {
+            let s = &mut b.subs[b.min_sub];
+            if self.lifo {
+                if let Some(c) = s.cells.pop() {
+                    break c;
+                }
+            } else if s.head < s.cells.len() {
+                let c = s.cells[s.head];
+                s.head += 1;
+                if s.head == s.cells.len() {
+                    s.cells.clear();
+                    s.head = 0;
+                }
+                break c;
+            }
+            b.min_sub += 1;
+        };
+        b.len -= 1;
+        self.len -= 1;
+        if b.len == 0 {
+            self.pool.push(std::mem::take(&mut b.subs));
+        }
+        Some((f as u32, cell))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::BinaryHeap;
+
+    /// Pops match a binary heap on (f, sub, insertion number) for random operations.
+    #[test]
+    fn pops_in_heap_order() {
+        for lifo in [false, true] {
+            let mut q = BucketQueue::new(lifo);
+            let mut heap = BinaryHeap::new();
+            let mut x: u64 = 12345;
+            let mut rnd = |m: u64| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                x % m
+            };
+            for round in 0..3 {
+                for i in 0..2000u32 {
+                    let seq = round * 2000 + i;
+                    if rnd(3) == 0 {
+                        let a = q.pop();
+                        let b = heap.pop().map(|std::cmp::Reverse((f, s, _, c))| {
+                            let _: u32 = s;
+                            (f, c)
+                        });
+                        assert_eq!(a, b, "round {round} seq {seq}");
+                    } else {
+                        let (f, s) = (rnd(20) as u32 + 5, rnd(6) as u32);
+                        let order = if lifo { u32::MAX - seq } else { seq };
+                        q.push(f, s, seq);
+                        heap.push(std::cmp::Reverse((f, s, order, seq)));
+                    }
+                    assert_eq!(q.len(), heap.len());
+                }
+                if round == 1 {
+                    q.clear();
+                    heap.clear();
+                    assert!(q.is_empty());
+                }
+            }
+            while let Some(std::cmp::Reverse((f, _, _, c))) = heap.pop() {
+                assert_eq!(q.pop(), Some((f, c)));
+            }
+            assert_eq!(q.pop(), None);
+        }
+    }
+}
