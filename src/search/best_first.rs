@@ -657,3 +657,60 @@ impl StepSearch for BestFirst {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bucket queue pops exactly like the heap: for every tie-break, filter mode and
+    /// integer-F heuristic, the two OPENs give the same event sequence.
+    #[test]
+    fn bucket_open_gives_the_heap_events() {
+        let (s, g) = (Point::new(0, 0), Point::new(29, 21));
+        for seed in 0..6 {
+            let grid = Grid::random(30, 22, 0.1 * seed as f64, seed, &[s, g]).unwrap();
+            for &tie in TieBreak::ALL {
+                for &filter in FilterMode::ALL {
+                    for heuristic in [Heuristic::Manhattan, Heuristic::Zero] {
+                        let cfg = BestFirstConfig {
+                            heuristic,
+                            filter,
+                            tie,
+                            min_cos: 0.3,
+                            ..BestFirstConfig::astar(Neighborhood::Four)
+                        };
+                        let buckets = BestFirst::new(&grid, s, g, cfg).unwrap();
+                        assert!(matches!(buckets.open, Open::Buckets { .. }));
+                        let mut heap = buckets.clone();
+                        heap.open = Open::Heap(BinaryHeap::new());
+                        let (a, b): (Vec<Event>, Vec<Event>) = (buckets.collect(), heap.collect());
+                        assert!(a.len() > 2, "{cfg:?}");
+                        assert_eq!(a, b, "seed {seed}, {cfg:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// A restart on another grid empties the bucket queue and resizes its key range.
+    #[test]
+    fn bucket_open_survives_restarts() {
+        let cfg = BestFirstConfig {
+            tie: TieBreak::LowG,
+            ..BestFirstConfig::astar(Neighborhood::Four)
+        };
+        let small = Grid::random(12, 9, 0.2, 3, &[Point::new(0, 0), Point::new(11, 8)]).unwrap();
+        let big = Grid::random(40, 33, 0.25, 4, &[Point::new(0, 0), Point::new(39, 32)]).unwrap();
+        let mut search = BestFirst::new(&small, Point::new(0, 0), Point::new(11, 8), cfg).unwrap();
+        search.next();
+        search.next();
+        for (grid, goal) in [(&big, Point::new(39, 32)), (&small, Point::new(11, 8))] {
+            search.restart(grid, Point::new(0, 0), goal).unwrap();
+            let mut heap = search.clone();
+            heap.open = Open::Heap(BinaryHeap::new());
+            let a: Vec<Event> = search.by_ref().collect();
+            let b: Vec<Event> = heap.collect();
+            assert_eq!(a, b);
+        }
+    }
+}
