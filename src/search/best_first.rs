@@ -400,7 +400,8 @@ impl BestFirst {
         None
     }
 
-    #[inline]
+    // Always inlined: an outlined call costs the heap path a few percent.
+    #[inline(always)]
     fn push_open(&mut self, cell: u32) {
         if let Open::Buckets { queue, top } = &mut self.open {
             // The insertion number is implicit in the bucket order, but the counter
