@@ -29,8 +29,6 @@ pub struct BucketQueue {
     buckets: Vec<Bucket>,
     /// No non-empty bucket lies below this F.
     cursor: usize,
-    /// One past the largest F pushed since the last clear.
-    end: usize,
     len: usize,
     /// Sub-bucket arrays of drained buckets, kept for reuse so that memory follows the
     /// number of F values alive at once, not the number seen.
@@ -73,8 +71,7 @@ impl BucketQueue {
 
     /// Empties the queue, keeping its memory.
     pub fn clear(&mut self) {
-        for f in self.cursor..self.end {
-            let b = &mut self.buckets[f];
+        for b in &mut self.buckets[self.cursor..] {
             if b.len > 0 {
                 for s in &mut b.subs {
                     s.cells.clear();
@@ -85,7 +82,6 @@ impl BucketQueue {
             }
         }
         self.cursor = 0;
-        self.end = 0;
         self.len = 0;
     }
 
@@ -110,11 +106,11 @@ impl BucketQueue {
         }
         b.subs[sub].cells.push(cell);
         b.len += 1;
-        self.len += 1;
-        if self.len == 1 || f < self.cursor {
+        // An empty queue may have a stale cursor above `f`, so this also covers it.
+        if f < self.cursor || self.len == 0 {
             self.cursor = f;
         }
-        self.end = self.end.max(f + 1);
+        self.len += 1;
     }
 
     /// Removes the cell with the smallest `(f, sub)`, first or last in among equals;
