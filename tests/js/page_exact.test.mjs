@@ -116,3 +116,27 @@ test("a map beyond 80×80 gets a clear message from the MILP pane", async () => 
   assert.equal(r.result, null);
   await context.close();
 });
+
+test("without workers the MILP pane solves on the page's thread after painting its state, and says so", async () => {
+  const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+  await context.addInitScript(() => { window.Worker = undefined; });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await loadMapText(page, mapText(ROWS));
+  await setEndpoints(page, { x: 0, y: 0 }, { x: 6, y: 4 });
+  // The "solving" state is on screen before the blocking solve starts.
+  const painted = await page.evaluate(() => new Promise((ok) => {
+    document.getElementById("exact-solve").click();
+    const shown = { state: CA.app.exact.state, text: document.getElementById("exact-status").textContent };
+    requestAnimationFrame(() => ok({ ...shown, stillSolving: CA.app.exact.state === "solving" }));
+  }));
+  assert.equal(painted.state, "solving");
+  assert.match(painted.text, /^Solving…/);
+  assert.equal(painted.stillSolving, true, "the first frame after the click shows the solving state");
+  await page.waitForFunction(() => CA.app.exact.state === "done", null, { timeout: 60000 });
+  const r = await page.evaluate(() => ({ mode: CA.app.exact.mode, length: CA.app.exact.result.length, note: document.getElementById("exact-mode").textContent, ref: CA.app.refs[4].length }));
+  assert.equal(r.mode, "main thread");
+  assert.equal(r.length, r.ref);
+  assert.match(r.note, /runs on the page's thread, so the page pauses until it ends/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
