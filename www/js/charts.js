@@ -69,7 +69,9 @@
     const positive = values.filter((v) => v > 0);
     const log = !!spec.log && positive.length > 0;
     let lo = spec.yMin !== undefined ? spec.yMin : 0;
-    let hi = spec.yMax !== undefined ? spec.yMax : Math.max(...values, lo + 1e-9);
+    // All values equal to the floor (e.g. every deviation 0): a unit range, not a sliver.
+    let hi = spec.yMax !== undefined ? spec.yMax : Math.max(...values, lo);
+    if (spec.yMax === undefined && !(hi > lo)) hi = lo + 1 / 1.08;
     let ticks;
     if (log) {
       lo = Math.pow(10, Math.floor(Math.log10(Math.min(...positive))));

@@ -274,7 +274,7 @@
         const maps = filterRows.reduce((s, [r]) => s + r.maps, 0);
         const fired = filterRows.reduce((s, [, i]) => s + report.details[i].filterFiredMaps, 0);
         const name = CA.SERIES[filterRows[0][0].algorithm].label;
-        const perRate = filterRows.map(([r, i]) => `${Math.round(r.rate * 100)} %: ${report.details[i].filterFiredMaps}/${r.maps}`).join(", ");
+        const perRate = filterRows.filter(([r]) => r.maps > 0).map(([r, i]) => `${Math.round(r.rate * 100)} %: ${report.details[i].filterFiredMaps}/${r.maps}`).join(", ");
         items.push(CA.el("p", { class: "exp-fired", "data-fired": fired, "data-maps": maps }, [
           CA.el("strong", { text: `The cosine filter fired on ${CA.int(fired)} of ${CA.int(maps)} maps (${maps ? Math.round((100 * fired) / maps) : 0} %)` }),
           ` for ${name} (${perRate}).` + (fired === 0 ? " It never rejected a cell: here improved A* differs from A* only through H₁ and its tie-breaking." : ""),
