@@ -299,10 +299,13 @@ impl BestFirst {
         self.cfg.validate()?;
         self.frame.reset(grid, start, goal)?;
         self.cosine = Cosine::new(start, goal);
+        // g, h and parent are read only for cells this search reached (state open,
+        // closed, filtered or path; the frame reset marks every cell free or blocked),
+        // so they keep the previous search's values: no 20 bytes a cell to rewrite.
         let n = grid.len();
-        reset(&mut self.g, n, f64::INFINITY);
-        reset(&mut self.h, n, f64::NAN);
-        reset(&mut self.parent, n, NO_PARENT);
+        self.g.resize(n, f64::INFINITY);
+        self.h.resize(n, f64::NAN);
+        self.parent.resize(n, NO_PARENT);
         self.open.clear(grid);
         self.deferred.clear();
         self.seq = 0;
@@ -512,6 +515,7 @@ impl BestFirst {
                 Phase::Start => {
                     let s = self.frame.grid.id(self.frame.start);
                     self.g[s as usize] = 0.0;
+                    self.parent[s as usize] = NO_PARENT;
                     self.h[s as usize] = self.heuristic(self.frame.start, 1.0);
                     self.enter_open(s);
                     self.phase = Phase::Pop;
@@ -582,11 +586,6 @@ impl BestFirst {
     }
 }
 
-fn reset<T: Copy>(v: &mut Vec<T>, n: usize, value: T) {
-    v.clear();
-    v.resize(n, value);
-}
-
 impl Iterator for BestFirst {
     type Item = Event;
     fn next(&mut self) -> Option<Event> {
@@ -626,11 +625,13 @@ impl StepSearch for BestFirst {
         let i = id as usize;
         let p = self.frame.grid.point(id);
         let cos = self.cosine.at(p);
-        let reached = self.g[i].is_finite();
+        // g and parent are stale for cells not reached (see `restart`).
+        let state = self.frame.get(id);
+        let reached = !matches!(state, CellState::Free | CellState::Blocked);
         let parent = self.parent[i];
         CellInfo {
             point: p,
-            state: self.frame.get(id),
+            state,
             g: reached.then_some(self.g[i]),
             h: self.cfg.heuristic.estimate(p, self.frame.goal)
                 + if self.cfg.cross {
@@ -641,7 +642,7 @@ impl StepSearch for BestFirst {
             cos,
             cos_term: self.cfg.omega * cos,
             f: reached.then(|| self.g[i] + self.heuristic(p, cos)),
-            parent: (parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
+            parent: (reached && parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
         }
     }
     fn is_finished(&self) -> bool {
@@ -690,6 +691,51 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// A restarted search, whose g, h and parent still hold the last search's values,
+    /// reports the same events and cell information as a fresh one.
+    #[test]
+    fn restart_matches_a_fresh_search() {
+        // The second start was reached (with a parent) by the first search.
+        let (s, s2, g) = (Point::new(2, 1), Point::new(6, 4), Point::new(20, 17));
+        let first = Grid::random(24, 19, 0.15, 8, &[s, s2, g]).unwrap();
+        let second = Grid::random(24, 19, 0.3, 9, &[s, s2, g]).unwrap();
+        for cfg in [
+            BestFirstConfig::astar(Neighborhood::Four),
+            BestFirstConfig {
+                omega: 1.0,
+                filter: FilterMode::Deferred,
+                tie: TieBreak::HighG,
+                ..BestFirstConfig::astar(Neighborhood::Eight)
+            },
+        ] {
+            let mut reused = BestFirst::new(&first, s, g, cfg).unwrap();
+            reused.run_to_end();
+            assert!(reused.cell_info(second.id(s2)).parent.is_some());
+            reused.restart(&second, s2, g).unwrap();
+            let mut fresh = BestFirst::new(&second, s2, g, cfg).unwrap();
+            let all = |b: &BestFirst| {
+                (0..second.len() as u32)
+                    .map(|c| b.cell_info(c))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(all(&reused), all(&fresh));
+            let mut steps = 0;
+            loop {
+                let (a, b) = (reused.next(), fresh.next());
+                assert_eq!(a, b, "{cfg:?}");
+                if steps % 7 == 0 || a.is_none() {
+                    assert_eq!(all(&reused), all(&fresh), "{cfg:?}, step {steps}");
+                }
+                if a.is_none() {
+                    break;
+                }
+                steps += 1;
+            }
+            assert!(steps > 10);
+            assert_eq!(reused.outcome(), fresh.outcome());
         }
     }
 
