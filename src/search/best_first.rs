@@ -13,7 +13,7 @@ use std::collections::BinaryHeap;
 use serde::{Deserialize, Serialize};
 
 use super::bucket::BucketQueue;
-use super::{trace_path, CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
+use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cross_term, Cosine, Heuristic};
@@ -570,12 +570,7 @@ impl BestFirst {
                 Phase::Found => {
                     self.phase = Phase::Done;
                     let goal = self.frame.grid.id(self.frame.goal);
-                    let mut path = std::mem::take(&mut self.path);
-                    trace_path(&self.parent, goal, &mut path);
-                    for &c in &path {
-                        self.frame.set(c, CellState::Path);
-                    }
-                    self.path = path;
+                    self.frame.mark_path(&self.parent, &mut self.path);
                     return Some(Event::Found {
                         length: self.g[goal as usize],
                         cells: self.path.len() as u32,

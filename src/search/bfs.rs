@@ -4,7 +4,7 @@
 //! costs 1 it returns a shortest path. On 8-connected grids it minimises the number of
 //! moves, not their cost; use Dijkstra there.
 
-use super::{trace_path, CellInfo, CellState, Event, Frame, StepSearch, NO_PARENT};
+use super::{CellInfo, CellState, Event, Frame, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cos_theta, Heuristic};
@@ -140,12 +140,7 @@ impl Bfs {
                 }
                 Phase::Found => {
                     let goal = self.frame.grid.id(self.frame.goal);
-                    let mut path = std::mem::take(&mut self.path);
-                    trace_path(&self.parent, goal, &mut path);
-                    for &c in &path {
-                        self.frame.state[c as usize] = CellState::Path as u8;
-                    }
-                    self.path = path;
+                    self.frame.mark_path(&self.parent, &mut self.path);
                     return Some(Event::Found {
                         length: self.g[goal as usize],
                         cells: self.path.len() as u32,

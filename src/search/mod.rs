@@ -360,6 +360,15 @@ impl Frame {
         self.state[cell as usize] = state as u8;
     }
 
+    /// Traces the path from the goal back through `parent` into `path` (start first)
+    /// and marks its cells [`CellState::Path`].
+    pub fn mark_path(&mut self, parent: &[u32], path: &mut Vec<u32>) {
+        trace_path(parent, self.grid.id(self.goal), path);
+        for &c in path.iter() {
+            self.set(c, CellState::Path);
+        }
+    }
+
     /// Counts `event` (if any) and hands it on: every `Iterator::next` ends here.
     #[inline]
     pub fn counted(&mut self, event: Option<Event>) -> Option<Event> {
@@ -371,7 +380,7 @@ impl Frame {
 }
 
 /// Walks parent pointers from `goal` back to the start and returns start → goal.
-pub(crate) fn trace_path(parent: &[u32], goal: u32, out: &mut Vec<u32>) {
+fn trace_path(parent: &[u32], goal: u32, out: &mut Vec<u32>) {
     out.clear();
     let mut c = goal;
     while c != NO_PARENT {

@@ -82,11 +82,9 @@
     ctx.restore();
   };
 
-  /** The found path as a line through cell centres (the cells are coloured already). */
-  CA.overlay.path = function (r, path, width) {
-    if (!path || path.length < 2) return;
+  /** Starts a canvas path through the centres of the cells `path` (cell ids). */
+  function tracePath(r, path, width) {
     const ctx = r.ctx;
-    ctx.save();
     ctx.beginPath();
     for (let i = 0; i < path.length; i++) {
       const id = path[i];
@@ -94,6 +92,14 @@
       if (i === 0) ctx.moveTo(x, y);
       else ctx.lineTo(x, y);
     }
+  }
+
+  /** The found path as a line through cell centres (the cells are coloured already). */
+  CA.overlay.path = function (r, path, width) {
+    if (!path || path.length < 2) return;
+    const ctx = r.ctx;
+    ctx.save();
+    tracePath(r, path, width);
     ctx.lineJoin = "round";
     ctx.lineCap = "round";
     ctx.strokeStyle = "#5a3b00";
@@ -110,13 +116,7 @@
     if (!path || path.length < 2) return;
     const ctx = r.ctx;
     ctx.save();
-    ctx.beginPath();
-    for (let i = 0; i < path.length; i++) {
-      const id = path[i];
-      const [x, y] = r.center(id % width, Math.floor(id / width));
-      if (i === 0) ctx.moveTo(x, y);
-      else ctx.lineTo(x, y);
-    }
+    tracePath(r, path, width);
     ctx.lineJoin = "round";
     ctx.lineCap = "round";
     const w = Math.max(1.5 * r.dpr, r.cell * 0.14);
