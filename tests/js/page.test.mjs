@@ -223,6 +223,42 @@ test("drawing a wall with the mouse changes the search", async () => {
   await context.close();
 });
 
+test("walls, start and goal can be edited from the keyboard on a focused map", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  const before = await pageState(page);
+  const c0 = await shownCounters(page, 0);
+  const s = before.start;
+  const [w, h] = await page.evaluate(() => [CA.app.model.width, CA.app.model.height]);
+  // The cursor starts on S; → → then Enter walls the cell two to the right of it.
+  await page.focus('canvas[data-pane="0"]');
+  await page.keyboard.press("ArrowRight");
+  await page.keyboard.press("ArrowRight");
+  await page.keyboard.press("Enter");
+  await settle(page);
+  const wx = Math.min(s.x + 2, w - 1);
+  assert.equal(await page.evaluate(([x, y]) => CA.app.model.grid.isBlocked(x, y), [wx, s.y]), true);
+  // The arrows moved the cursor, not the timeline; Enter again clears the wall.
+  await page.keyboard.press("Enter");
+  await settle(page);
+  assert.equal(await page.evaluate(([x, y]) => CA.app.model.grid.isBlocked(x, y), [wx, s.y]), false);
+  // G moves the goal to the cursor: a much shorter search.
+  await page.keyboard.press("ArrowDown");
+  await page.keyboard.press("g");
+  await settle(page);
+  const after = await pageState(page);
+  assert.deepEqual(after.goal, { x: wx, y: Math.min(s.y + 1, h - 1) });
+  const c1 = await shownCounters(page, 0);
+  assert.ok(num(c1.expanded) < num(c0.expanded), `${c1.expanded} < ${c0.expanded}`);
+  // Enter on an endpoint is refused with a message, and the map is unchanged.
+  await page.keyboard.press("Enter");
+  assert.match(await page.textContent("#messages"), /cannot become walls/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("a tap on a touch screen toggles a wall", async () => {
   const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, hasTouch: true });
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });

@@ -457,7 +457,7 @@
         const pane = this.panes[Number(e.currentTarget && e.currentTarget.dataset ? e.currentTarget.dataset.pane : 0)] || this.panes[0];
         const wrap = pane.canvasWrap.getBoundingClientRect();
         this.tipAt = { pane: pane.index, x: e.clientX - wrap.left, y: e.clientY - wrap.top, w: wrap.width };
-      } else if (!c) this.tipAt = null;
+      } else if (!c || !e) this.tipAt = null; // no pointer (keyboard cursor): no card by the pointer
       const same = (a, b) => (a === b) || (a && b && a.x === b.x && a.y === b.y);
       if (same(c, this.hover)) {
         this.placeTips();

@@ -1,6 +1,8 @@
 // Editing the map with mouse, pen or touch (pointer events): drag on free cells to draw
 // walls, on walls to erase (or a fixed tool), drag S and G to move them. A fast drag is
 // filled in with a line so it leaves no gaps. Hover reports the cell for the inspector.
+// With the keyboard, on a focused map: arrows move a cursor cell (Shift: 5 cells), Enter
+// toggles a wall there, S and G move the start or the goal to it.
 (function () {
   "use strict";
   const CA = window.CA;
@@ -25,6 +27,38 @@
       canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
       canvas.addEventListener("pointercancel", () => { this.drag = null; });
       canvas.addEventListener("pointerleave", () => { if (!this.drag) this.onHover(null); });
+      canvas.addEventListener("keydown", (e) => this.key(e));
+      canvas.addEventListener("blur", () => { if (!this.drag) this.onHover(null); });
+    }
+
+    /** Keyboard editing; keys it does not use (Space, Home, End) keep their playback meaning. */
+    key(e) {
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      const m = this.model;
+      const at = this.cursor && m.contains(this.cursor.x, this.cursor.y) ? this.cursor : { x: m.start.x, y: m.start.y };
+      const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+      const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+      if (moves[key]) {
+        const [dx, dy] = moves[key], n = e.shiftKey ? 5 : 1;
+        const clamp = (v, hi) => Math.max(0, Math.min(hi, v));
+        this.cursor = { x: clamp(at.x + dx * n, m.width - 1), y: clamp(at.y + dy * n, m.height - 1) };
+      } else if (key === "Enter") {
+        this.cursor = at;
+        if (m.isStart(at.x, at.y) || m.isGoal(at.x, at.y)) {
+          CA.message("Start and goal cells cannot become walls; press S or G on another cell to move them.", "warning", "endpoint");
+        } else m.setWall(at.x, at.y, !m.grid.isBlocked(at.x, at.y));
+      } else if (key === "s" || key === "g") {
+        this.cursor = at;
+        try {
+          m.moveEndpoint(key === "s" ? "start" : "goal", at.x, at.y);
+          CA.clearMessage("endpoint");
+        } catch (err) {
+          CA.message(`${CA.errText(err)}; it stays where it was.`, "warning", "endpoint");
+        }
+      } else return;
+      e.preventDefault();
+      e.stopPropagation();
+      this.onHover(this.cursor);
     }
 
     down(e, canvas, r) {

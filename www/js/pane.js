@@ -35,6 +35,7 @@
         tabindex: "0",
         role: "img",
         "aria-label": `Map of pane ${this.letter}`,
+        "aria-keyshortcuts": "ArrowLeft ArrowRight ArrowUp ArrowDown Enter S G",
         "data-pane": this.index,
       });
       // The verdict sits over the map, so a failure is seen at a glance without moving anything.
