@@ -102,6 +102,18 @@ pub enum ExpAlgorithm {
 }
 
 impl ExpAlgorithm {
+    /// Every algorithm the experiment knows.
+    pub const ALL: &'static [ExpAlgorithm] = &[
+        ExpAlgorithm::Bfs,
+        ExpAlgorithm::Dijkstra,
+        ExpAlgorithm::Astar,
+        ExpAlgorithm::CpAstar,
+        ExpAlgorithm::ImprovedStrict,
+        ExpAlgorithm::ImprovedDeferred,
+        ExpAlgorithm::ImprovedOff,
+        ExpAlgorithm::Aco,
+    ];
+
     /// The paper's line-up, in the order of the tables.
     pub const DEFAULT: [ExpAlgorithm; 6] = [
         ExpAlgorithm::Bfs,
@@ -161,27 +173,10 @@ impl FromStr for ExpAlgorithm {
     type Err = Error;
     /// Parses a name; `improved` means `improved-strict`, the paper's.
     fn from_str(s: &str) -> Result<ExpAlgorithm> {
-        use ExpAlgorithm::*;
-        let all = [
-            Bfs,
-            Dijkstra,
-            Astar,
-            CpAstar,
-            ImprovedStrict,
-            ImprovedDeferred,
-            ImprovedOff,
-            Aco,
-        ];
         if s == "improved" {
-            return Ok(ImprovedStrict);
+            return Ok(ExpAlgorithm::ImprovedStrict);
         }
-        all.into_iter().find(|a| a.name() == s).ok_or_else(|| {
-            let names: Vec<&str> = all.iter().map(|a| a.name()).collect();
-            Error::Parameter(format!(
-                "unknown algorithm {s:?}; expected one of {}",
-                names.join(", ")
-            ))
-        })
+        crate::planner::parse_name(s, "algorithm", ExpAlgorithm::ALL, |a| a.name())
     }
 }
 

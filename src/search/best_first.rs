@@ -569,12 +569,7 @@ impl BestFirst {
                 }
                 Phase::Found => {
                     self.phase = Phase::Done;
-                    let goal = self.frame.grid.id(self.frame.goal);
-                    self.frame.mark_path(&self.parent, &mut self.path);
-                    return Some(Event::Found {
-                        length: self.g[goal as usize],
-                        cells: self.path.len() as u32,
-                    });
+                    return Some(self.frame.found(&self.parent, &self.g, &mut self.path));
                 }
             }
         }

@@ -139,12 +139,7 @@ impl Bfs {
                     self.phase = Phase::Pop;
                 }
                 Phase::Found => {
-                    let goal = self.frame.grid.id(self.frame.goal);
-                    self.frame.mark_path(&self.parent, &mut self.path);
-                    return Some(Event::Found {
-                        length: self.g[goal as usize],
-                        cells: self.path.len() as u32,
-                    });
+                    return Some(self.frame.found(&self.parent, &self.g, &mut self.path));
                 }
             }
         }

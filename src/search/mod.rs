@@ -360,12 +360,18 @@ impl Frame {
         self.state[cell as usize] = state as u8;
     }
 
-    /// Traces the path from the goal back through `parent` into `path` (start first)
-    /// and marks its cells [`CellState::Path`].
-    pub fn mark_path(&mut self, parent: &[u32], path: &mut Vec<u32>) {
-        trace_path(parent, self.grid.id(self.goal), path);
+    /// The goal was reached: traces the path back through `parent` into `path` (start
+    /// first), marks its cells [`CellState::Path`] and returns the [`Event::Found`] with
+    /// the goal's cost from `g`.
+    pub fn found(&mut self, parent: &[u32], g: &[f64], path: &mut Vec<u32>) -> Event {
+        let goal = self.grid.id(self.goal);
+        trace_path(parent, goal, path);
         for &c in path.iter() {
             self.set(c, CellState::Path);
+        }
+        Event::Found {
+            length: g[goal as usize],
+            cells: path.len() as u32,
         }
     }
 
