@@ -5,6 +5,10 @@
 //! Prints wall time and, because the build machine is shared, the CPU time of this
 //! thread (Linux: /proc/thread-self/schedstat) next to BFS/Dijkstra on the same map.
 //! `cargo bench --bench milp`
+//!
+//! Under `cargo test` (no `--bench` argument) it runs a quick mode instead: one 24×24
+//! map per neighbourhood, checked against BFS/Dijkstra, so the bench is built and its
+//! checks run without the 80×80 solves' half a minute.
 use std::time::Instant;
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};
@@ -44,7 +48,11 @@ fn sliced(start: Point, goal: Point) {
 
 fn main() {
     const GOAL_S: f64 = 3.0;
-    let (start, goal) = (Point::new(0, 0), Point::new(79, 79));
+    // `cargo bench` passes --bench; `cargo test` runs bench targets without it.
+    let quick = !std::env::args().any(|a| a == "--bench");
+    let side = if quick { 24 } else { 80 };
+    let (start, goal) = (Point::new(0, 0), Point::new(side - 1, side - 1));
+    let seeds: &[u64] = if quick { &[1] } else { &[1, 3, 4] };
     let mut worst = 0.0f64;
     for nb in [Neighborhood::Four, Neighborhood::Eight] {
         let reference = if nb == Neighborhood::Four {
@@ -53,8 +61,8 @@ fn main() {
             Algorithm::Dijkstra
         };
         // Seeds 1, 3, 4 have a path corner to corner (seed 2 walls the start in).
-        for seed in [1u64, 3, 4] {
-            let grid = Grid::random(80, 80, 0.2, seed, &[start, goal]).unwrap();
+        for &seed in seeds {
+            let grid = Grid::random(side, side, 0.2, seed, &[start, goal]).unwrap();
             let (wall, cpu) = (Instant::now(), cpu_seconds());
             let mut milp = Milp::new(&grid, start, goal, nb).unwrap();
             let out = milp.run_to_end();
@@ -87,7 +95,15 @@ fn main() {
                 wall / ref_s
             );
             assert_eq!(out.found, exact.found);
+            assert_eq!(
+                out.length.map(|l| (l * 1e6).round()),
+                exact.length.map(|l| (l * 1e6).round())
+            );
         }
+    }
+    if quick {
+        println!("quick mode (cargo test): run `cargo bench --bench milp` for the 80×80 timings");
+        return;
     }
     sliced(start, goal);
     println!(

@@ -18,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod aco;
+pub mod admissible;
 pub mod error;
 pub mod experiment;
 pub mod grid;

@@ -1,6 +1,7 @@
 //! The `cosine-astar` command-line interface: plan on a map, run a Moving AI scenario.
 //!
-//! Every bad input is reported on stderr with exit status 2, never a panic.
+//! Every bad input is reported on stderr in one line with exit status 2, never a panic;
+//! so is a failure to write the output (a full disk or /dev/full).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
@@ -18,13 +19,13 @@ fn main() -> std::process::ExitCode {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 
-    let args = cli::Cli::parse();
+    let args = match cli::Cli::try_parse() {
+        Ok(args) => args,
+        Err(e) => return cli::clap_failure(&e),
+    };
     match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::from(2)
-        }
+        Err(e) => cli::fail(&e.to_string()),
     }
 }
 

@@ -7,9 +7,54 @@
 //! length (8-connected, diagonals √2, no corner cutting).
 
 use crate::error::{Error, Result};
-use crate::grid::{Grid, Point};
+use crate::grid::{Grid, Point, MAX_SIDE};
 
-/// Parses the text of a Moving AI `.map` file.
+/// The largest `.map` text worth reading: a 4096×4096 map with CRLF line ends
+/// (4096 × 4098 bytes, about 16.8 MB) and 64 KiB for its header and blank lines.
+/// Readers should refuse a larger input before reading it whole.
+pub const MAX_MAP_BYTES: u64 = MAX_SIDE as u64 * (MAX_SIDE as u64 + 2) + 65_536;
+
+/// The largest `.scen` text worth reading: 16 MiB, about 250 000 problems (the Moving AI
+/// scenarios hold a few thousand each); every problem is a search.
+pub const MAX_SCEN_BYTES: u64 = 16 * 1024 * 1024;
+
+/// `s` fit for a one-line message: control characters (and other characters that do
+/// not print, such as a byte-order mark) escaped as `\u{..}`, and cut after `max`
+/// characters with "…".
+///
+/// ```
+/// use cosine_astar::movingai::excerpt;
+/// assert_eq!(excerpt("a\tb\u{1b}[2J", 60), "a\\tb\\u{1b}[2J");
+/// assert_eq!(excerpt(&"x".repeat(100), 5), "xxxxx…");
+/// ```
+pub fn excerpt(s: &str, max: usize) -> String {
+    let mut out = String::new();
+    for (i, c) in s.chars().enumerate() {
+        if i == max {
+            out.push('…');
+            break;
+        }
+        if c.is_control()
+            || matches!(c, '\u{feff}' | '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}')
+        {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// How much of an input line an error message repeats.
+const ECHO: usize = 60;
+
+/// `text` without a leading UTF-8 byte-order mark.
+fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// Parses the text of a Moving AI `.map` file. A leading UTF-8 byte-order mark is
+/// skipped; what a message repeats of the input is escaped and cut (see [`excerpt`]).
 ///
 /// ```
 /// use cosine_astar::movingai::{parse_map, write_map};
@@ -19,6 +64,7 @@ use crate::grid::{Grid, Point};
 /// assert_eq!(write_map(&grid), "type octile\nheight 2\nwidth 3\nmap\n.@.\n@..\n");
 /// ```
 pub fn parse_map(text: &str) -> Result<Grid> {
+    let text = strip_bom(text);
     let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
     let (mut height, mut width) = (None, None);
     let mut typed = false;
@@ -37,7 +83,10 @@ pub fn parse_map(text: &str) -> Result<Grid> {
             (Some(key @ ("height" | "width")), Some(value), None) => {
                 let v: u32 = value.parse().map_err(|_| Error::Parse {
                     line: n,
-                    message: format!("expected a whole number after `{key}`, got `{value}`"),
+                    message: format!(
+                        "expected a whole number after `{key}`, got `{}`",
+                        excerpt(value, ECHO)
+                    ),
                 })?;
                 if key == "height" {
                     height = Some(v)
@@ -49,7 +98,8 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                 return Err(Error::Parse {
                     line: n,
                     message: format!(
-                        "expected `type octile`, `height N`, `width N` or `map`, got `{line}`"
+                        "expected `type octile`, `height N`, `width N` or `map`, got `{}`",
+                        excerpt(line, ECHO)
                     ),
                 })
             }
@@ -92,7 +142,8 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                     return Err(Error::Parse {
                         line: n,
                         message: format!(
-                            "unknown terrain `{other}` in column {}: expected one of . G S @ O T W",
+                            "unknown terrain `{}` in column {}: expected one of . G S @ O T W",
+                            excerpt(other.encode_utf8(&mut [0; 4]), ECHO),
                             col + 1
                         ),
                     })
@@ -143,12 +194,13 @@ pub struct Problem {
 }
 
 impl Problem {
-    /// Checks that the problem fits `grid`: same size, endpoints inside.
+    /// Checks that the problem's map size is `grid`'s. (Its endpoints were checked
+    /// against that size by [`parse_scen`]; whether they are free is the planner's check.)
     pub fn check_map(&self, grid: &Grid) -> Result<()> {
         if (grid.width(), grid.height()) != (self.width, self.height) {
             return Err(Error::Size(format!(
                 "the scenario gives {} as {}×{}, but the map is {}×{}",
-                self.map,
+                excerpt(&self.map, ECHO),
                 self.width,
                 self.height,
                 grid.width(),
@@ -159,7 +211,7 @@ impl Problem {
     }
 }
 
-/// Parses the text of a Moving AI `.scen` file.
+/// Parses the text of a Moving AI `.scen` file (a leading byte-order mark is skipped).
 ///
 /// ```
 /// use cosine_astar::movingai::parse_scen;
@@ -167,6 +219,7 @@ impl Problem {
 /// assert_eq!(problems[0].goal.x, 3);
 /// ```
 pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
+    let text = strip_bom(text);
     let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
     match lines.next() {
         Some((_, l))
@@ -177,7 +230,7 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
                 line: 1,
                 message: format!(
                     "expected `version 1`, got `{}`",
-                    other.map(|(_, l)| l).unwrap_or("")
+                    excerpt(other.map(|(_, l)| l).unwrap_or(""), ECHO)
                 ),
             })
         }
@@ -200,7 +253,10 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
         let int = |i: usize, what: &str| -> Result<u32> {
             fields[i].trim().parse().map_err(|_| Error::Parse {
                 line: n,
-                message: format!("expected a whole number for {what}, got `{}`", fields[i]),
+                message: format!(
+                    "expected a whole number for {what}, got `{}`",
+                    excerpt(fields[i], ECHO)
+                ),
             })
         };
         let problem = Problem {
@@ -217,7 +273,7 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
                         line: n,
                         message: format!(
                             "expected a length ≥ 0 for the optimal length, got `{}`",
-                            fields[8]
+                            excerpt(fields[8], ECHO)
                         ),
                     })
                 }

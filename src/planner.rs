@@ -83,8 +83,10 @@ pub(crate) fn parse_name<T: Copy>(
 /// The default ω. With ω = 1 the cosine term moves H by at most one step. On a
 /// 4-connected grid every A\* value F = G + H of one search has the same parity, so two
 /// different F are at least 2 apart, while ω·cos θ varies by at most 0.5 inside the
-/// 60° cone: the term then only reorders ties (towards the line SE) and the path stays
-/// optimal. Larger ω trades optimality for fewer expansions (see the ω sweep).
+/// 60° cone: the term then only reorders ties (towards the line SE). The path stays
+/// optimal when, in addition, the filter cannot drop a cell of the grid (corner to
+/// corner on a square, for instance); [`crate::admissible`] decides it for each input.
+/// Larger ω trades optimality for fewer expansions (see the ω sweep).
 pub const DEFAULT_OMEGA: f64 = 1.0;
 
 /// The default c_min: cos 60° = 0.5, the paper's filter.

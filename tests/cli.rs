@@ -126,7 +126,9 @@ fn scen_runs_every_problem() {
         .collect();
     assert_eq!(lines.len(), 2);
     for (i, v) in lines.iter().enumerate() {
-        assert_eq!(v["line"], i);
+        assert_eq!(v["problem"], i);
+        assert!(v.get("line").is_none(), "the key is `problem` now");
+        assert_eq!(v["admissible"], true, "A* with octile on 8 is optimal");
         for key in [
             "start",
             "goal",

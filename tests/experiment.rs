@@ -105,13 +105,6 @@ fn invariants_of_the_reference_and_the_complete_searches() {
             let deferred = row(&r, rate, "improved-deferred");
             assert_eq!(deferred.success_rate, bfs.success_rate);
             assert!(deferred.mean_deviation.unwrap() >= 0.0);
-            for algo in ["cp-astar", "improved-strict", "aco"] {
-                let x = row(&r, rate, algo);
-                assert!(x.success_rate <= 1.0);
-                if let Some(d) = x.min_deviation() {
-                    assert!(d >= 0.0, "{algo} shorter than BFS");
-                }
-            }
             let strict = row(&r, rate, "improved-strict");
             assert_eq!(
                 strict.mean_filtered,
@@ -121,13 +114,65 @@ fn invariants_of_the_reference_and_the_complete_searches() {
     }
 }
 
-/// Deviation can never be negative: a test helper on rows.
-trait MinDev {
-    fn min_deviation(&self) -> Option<f64>;
-}
-impl MinDev for cosine_astar::experiment::Row {
-    fn min_deviation(&self) -> Option<f64> {
-        self.mean_deviation
+/// Map by map: no planner is ever shorter than BFS (each deviation ≥ 0, not only their
+/// mean), and each row's success rate and deviations are what the maps add up to.
+#[test]
+fn every_map_agrees_with_its_row() {
+    for pairs in [Pairs::Corners, Pairs::Random] {
+        let mut exp = Experiment::new(small(pairs)).unwrap();
+        let nv = exp.variants().len();
+        let rates = exp.config().rates.len();
+        let mut found = vec![0u32; rates * nv];
+        let mut devs: Vec<Vec<f64>> = vec![Vec::new(); rates * nv];
+        while let Some(unit) = exp.step(None).unwrap() {
+            for (v, result) in unit.results.iter().enumerate() {
+                let name = exp.variants()[v].algorithm.name();
+                if let Some(l) = result.length {
+                    assert!(
+                        l >= unit.bfs_length - 1e-9,
+                        "{name} found {l} < BFS {} on map {} at {}",
+                        unit.bfs_length,
+                        unit.map_index,
+                        unit.rate
+                    );
+                    found[unit.rate_index * nv + v] += 1;
+                    devs[unit.rate_index * nv + v].push((l - unit.bfs_length) / unit.bfs_length);
+                }
+            }
+        }
+        let report = exp.report();
+        for (i, row) in report.rows.iter().enumerate() {
+            assert_eq!(
+                row.success_rate,
+                found[i] as f64 / row.maps as f64,
+                "{} {}",
+                row.rate,
+                row.algorithm
+            );
+            let d = &devs[i];
+            let max = d
+                .iter()
+                .cloned()
+                .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+            assert_eq!(row.max_deviation, max, "{} {}", row.rate, row.algorithm);
+            if let Some(mean) = row.mean_deviation {
+                let want = d.iter().sum::<f64>() / d.len() as f64;
+                assert!(
+                    (mean - want).abs() < 1e-12,
+                    "{} {}",
+                    row.rate,
+                    row.algorithm
+                );
+            }
+        }
+        // Not every planner is optimal everywhere: on these maps someone deviates.
+        assert!(
+            report
+                .rows
+                .iter()
+                .any(|r| r.max_deviation.is_some_and(|d| d > 0.0)),
+            "no row deviates: the check above would pass vacuously"
+        );
     }
 }
 

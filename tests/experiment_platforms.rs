@@ -42,8 +42,24 @@ fn csv(pairs: Pairs) -> String {
 fn same_numbers_on_every_platform() {
     let corners = csv(Pairs::Corners);
     let random = csv(Pairs::Random);
-    // The runs are not trivial: ACO deviates somewhere and the strict filter fails somewhere.
-    assert!(random.contains("improved-strict"));
+    // The runs are not trivial: ACO deviates somewhere and the strict filter fails
+    // somewhere, so the fingerprint covers those paths of the code too.
+    let rows = |text: &str, algorithm: &str| -> Vec<Vec<String>> {
+        text.lines()
+            .map(|l| l.split(',').map(str::to_string).collect::<Vec<_>>())
+            .filter(|f| f[1] == algorithm)
+            .collect()
+    };
+    // CSV columns: rate, algorithm, maps, success_rate, …, max_deviation (8), ….
+    let aco_deviates = [&corners, &random]
+        .iter()
+        .flat_map(|t| rows(t, "aco"))
+        .any(|f| f[8].parse::<f64>().is_ok_and(|d| d > 0.0));
+    assert!(aco_deviates, "ACO never deviates:\n{corners}\n{random}");
+    let strict_fails = rows(&random, "improved-strict")
+        .iter()
+        .any(|f| f[3].parse::<f64>().is_ok_and(|s| s < 1.0));
+    assert!(strict_fails, "the strict filter never fails:\n{random}");
     let got = (fnv1a(corners.as_bytes()), fnv1a(random.as_bytes()));
     assert_eq!(
         got,

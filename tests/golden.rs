@@ -63,11 +63,17 @@ fn record() -> Value {
 fn native_events_match_the_golden_record() {
     let text = serde_json::to_string_pretty(&record()).unwrap() + "\n";
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(golden::PATH);
-    if std::env::var_os("GOLDEN_UPDATE").is_some() || !path.exists() {
+    // Writing the record is an explicit command; a missing record fails.
+    if std::env::var_os("GOLDEN_UPDATE").is_some() {
         std::fs::write(&path, &text).unwrap();
         eprintln!("wrote {}", path.display());
     }
-    let on_disk = std::fs::read_to_string(&path).unwrap();
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "cannot read {} ({e}); write it with GOLDEN_UPDATE=1 cargo test --test golden",
+            golden::PATH
+        )
+    });
     assert!(
         on_disk == text,
         "{} differs from what the planners do now; if the change is intended, rerun with GOLDEN_UPDATE=1",

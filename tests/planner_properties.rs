@@ -47,6 +47,28 @@ fn case() -> impl Strategy<Value = Case> {
         })
 }
 
+/// [`case`] on grids of at most 12×12.
+fn small_case() -> impl Strategy<Value = Case> {
+    case().prop_map(|c| {
+        let (w, h) = (c.grid.width().min(12), c.grid.height().min(12));
+        let start = Point::new(c.start.x % w, c.start.y % h);
+        let goal = Point::new(c.goal.x % w, c.goal.y % h);
+        let mut cells = Vec::with_capacity((w * h) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let p = Point::new(x, y);
+                cells.push(p != start && p != goal && c.grid.is_blocked(c.grid.id(p)));
+            }
+        }
+        Case {
+            grid: Grid::from_cells(w, h, cells).unwrap(),
+            start,
+            goal,
+            neighborhood: c.neighborhood,
+        }
+    })
+}
+
 fn options(algorithm: Algorithm, neighborhood: Neighborhood) -> PlannerOptions {
     PlannerOptions {
         neighborhood,
@@ -157,6 +179,7 @@ proptest! {
         }
     }
 
+    /// Every planner but ACO and MILP (which have their own, on smaller grids, below).
     #[test]
     fn stepping_equals_solving_and_is_deterministic(c in case(), algo in 0usize..5) {
         let algo = Algorithm::ALL[algo];
@@ -169,6 +192,40 @@ proptest! {
         let ended = matches!(events_a.last(), Some(Event::Found { .. } | Event::Exhausted));
         prop_assert!(ended, "the last event must be found or exhausted");
         prop_assert_eq!(a.counters().events, events_a.len() as u64);
+    }
+
+    /// ACO (a small colony) and MILP (grids of at most 12×12, where a solve takes
+    /// milliseconds): the same property.
+    #[test]
+    fn aco_and_milp_stepping_equals_solving(c in small_case(), milp in any::<bool>()) {
+        let o = if milp {
+            options(Algorithm::Milp, c.neighborhood)
+        } else {
+            PlannerOptions {
+                aco: cosine_astar::aco::AcoOptions {
+                    ants: 4,
+                    iterations: 3,
+                    ..Default::default()
+                },
+                ..options(Algorithm::Aco, c.neighborhood)
+            }
+        };
+        let mut a = plan(&c.grid, c.start, c.goal, &o).unwrap();
+        let events_a: Vec<Event> = a.by_ref().collect();
+        let events_b: Vec<Event> = plan(&c.grid, c.start, c.goal, &o).unwrap().collect();
+        prop_assert_eq!(&events_a, &events_b);
+        prop_assert_eq!(a.outcome(), solve(&c.grid, c.start, c.goal, &o).unwrap());
+        prop_assert_eq!(a.counters().events, events_a.len() as u64);
+        let t = truth(&c);
+        if milp {
+            // The exact model: the optimum, found exactly when a path exists.
+            prop_assert_eq!(a.outcome().found, t.found);
+            if let (Some(x), Some(y)) = (a.outcome().length, t.length) {
+                prop_assert!((x - y).abs() < 1e-6, "MILP {x} vs {y}");
+            }
+        } else if let (Some(x), Some(y)) = (a.outcome().length, t.length) {
+            prop_assert!(x >= y - 1e-9, "ACO {x} shorter than optimal {y}");
+        }
     }
 
     #[test]

@@ -13,6 +13,8 @@ use cosine_astar::planner::{PlannerOptions, DEFAULT_MIN_COS, DEFAULT_OMEGA};
 use cosine_astar::search::TieBreak;
 use cosine_astar::{Error, Result};
 
+use super::{emit, finish, neighborhood_name, parse_f64, parse_neighborhood, parse_u32, parse_u64};
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Clock {
     /// CPU time of this thread: time the process spent waiting for a core is not counted.
@@ -28,29 +30,33 @@ enum Format {
     Json,
 }
 
-/// Arguments of `experiment`.
+/// Arguments of `experiment`. Defaults come from [`ExperimentConfig::default`] and
+/// [`PlannerOptions::default`], and the ranges are checked by
+/// [`ExperimentConfig::validate`], so both are stated once.
 #[derive(Debug, Args)]
 pub struct ExperimentArgs {
-    /// Side of the square maps.
-    #[arg(long, default_value_t = 80, value_name = "N")]
+    /// Side of the square maps (2..=4096).
+    #[arg(long, default_value_t = ExperimentConfig::default().size, value_name = "N", value_parser = parse_u32, allow_negative_numbers = true)]
     size: u32,
-    /// Obstacle rates, comma-separated.
+    /// Obstacle rates, comma-separated, each in [0, 1) (at most 100 of them).
     #[arg(
         long,
-        default_value = "0.10,0.15,0.20,0.25,0.30,0.35",
+        default_values_t = ExperimentConfig::default().rates,
         value_name = "R,R,…",
-        value_delimiter = ','
+        value_delimiter = ',',
+        value_parser = parse_f64,
+        allow_negative_numbers = true
     )]
     rates: Vec<f64>,
-    /// Maps per rate.
-    #[arg(long, default_value_t = 100, value_name = "N")]
+    /// Maps per rate (1..=1000000).
+    #[arg(long, default_value_t = ExperimentConfig::default().maps, value_name = "N", value_parser = parse_u32, allow_negative_numbers = true)]
     maps: u32,
     /// Seed of the maps; each map's ACO seed is mixed from it.
-    #[arg(long, default_value_t = 1, value_name = "N")]
+    #[arg(long, default_value_t = ExperimentConfig::default().seed, value_name = "N", value_parser = parse_u64, allow_negative_numbers = true)]
     seed: u64,
     /// Start/goal placement: corners ((0,0) → (N−1,N−1)) or random (free cells at
     /// Manhattan distance ≥ N).
-    #[arg(long, default_value = "corners", value_name = "corners|random", value_parser = parse_pairs)]
+    #[arg(long, default_value = ExperimentConfig::default().pairs.name(), value_name = "corners|random", value_parser = parse_pairs)]
     pairs: Pairs,
     /// Algorithms, comma-separated: bfs, astar, cp-astar, improved-strict,
     /// improved-deferred, improved-off, aco, dijkstra [default: bfs, astar, cp-astar,
@@ -58,16 +64,16 @@ pub struct ExperimentArgs {
     #[arg(long, value_name = "NAME,…", value_delimiter = ',', value_parser = parse_algo)]
     algos: Vec<ExpAlgorithm>,
     /// ω of H₁ = H − ω·cos θ.
-    #[arg(long, default_value_t = DEFAULT_OMEGA, value_name = "W")]
+    #[arg(long, default_value_t = DEFAULT_OMEGA, value_name = "W", value_parser = parse_f64, allow_negative_numbers = true)]
     omega: f64,
     /// c_min of the cosine filter; 0.5 = 60°.
-    #[arg(long, default_value_t = DEFAULT_MIN_COS, value_name = "C", allow_negative_numbers = true)]
+    #[arg(long, default_value_t = DEFAULT_MIN_COS, value_name = "C", value_parser = parse_f64, allow_negative_numbers = true)]
     min_cos: f64,
     /// Order among equal F in every A* variant: fifo, lifo, high-g or low-g.
-    #[arg(long, default_value = "fifo", value_name = "NAME")]
+    #[arg(long, default_value = PlannerOptions::default().tie.name(), value_name = "NAME")]
     tie: TieBreak,
     /// 4 (the paper's) or 8.
-    #[arg(long, default_value = "4", value_name = "4|8", value_parser = parse_neighborhood)]
+    #[arg(long, default_value = neighborhood_name(PlannerOptions::default().neighborhood), value_name = "4|8", value_parser = parse_neighborhood, allow_negative_numbers = true)]
     neighborhood: Neighborhood,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
@@ -75,39 +81,40 @@ pub struct ExperimentArgs {
     /// Vary ω or c_min over the improved variants.
     #[arg(long, value_name = "omega|min-cos", value_parser = parse_sweep)]
     sweep: Option<SweepParam>,
-    /// The swept values, comma-separated [default: ω 0,0.5,1,2,4,8,16,32,64; c_min
-    /// 0,0.5,0.7,0.75,0.8,0.85,0.9,0.95].
+    /// The swept values, comma-separated (at most 100) [default: ω 0,0.5,1,2,4,8,16,32,64;
+    /// c_min 0,0.5,0.7,0.75,0.8,0.85,0.9,0.95].
     #[arg(
         long,
         value_name = "V,V,…",
         value_delimiter = ',',
+        value_parser = parse_f64,
         allow_negative_numbers = true
     )]
     values: Vec<f64>,
     /// ACO: ants per iteration.
-    #[arg(long, default_value_t = AcoOptions::default().ants, value_name = "N")]
+    #[arg(long, default_value_t = AcoOptions::default().ants, value_name = "N", value_parser = parse_u32, allow_negative_numbers = true)]
     ants: u32,
     /// ACO: iterations.
-    #[arg(long, default_value_t = AcoOptions::default().iterations, value_name = "N")]
+    #[arg(long, default_value_t = AcoOptions::default().iterations, value_name = "N", value_parser = parse_u32, allow_negative_numbers = true)]
     iterations: u32,
     /// ACO: α, the weight of pheromone.
-    #[arg(long, default_value_t = AcoOptions::default().alpha, value_name = "A")]
+    #[arg(long, default_value_t = AcoOptions::default().alpha, value_name = "A", value_parser = parse_f64, allow_negative_numbers = true)]
     alpha: f64,
     /// ACO: β, the weight of the heuristic.
-    #[arg(long, default_value_t = AcoOptions::default().beta, value_name = "B")]
+    #[arg(long, default_value_t = AcoOptions::default().beta, value_name = "B", value_parser = parse_f64, allow_negative_numbers = true)]
     beta: f64,
     /// ACO: ρ, the evaporation rate.
-    #[arg(long, default_value_t = AcoOptions::default().rho, value_name = "R")]
+    #[arg(long, default_value_t = AcoOptions::default().rho, value_name = "R", value_parser = parse_f64, allow_negative_numbers = true)]
     rho: f64,
     /// What the times measure: cpu (this thread's CPU time; the default, because on a
     /// shared machine wall time mostly measures the other processes) or wall.
     #[arg(long, value_enum, default_value = "cpu")]
     clock: Clock,
-    /// Each search is repeated until its timed batch lasts this many µs.
-    #[arg(long, default_value_t = 1000.0, value_name = "US")]
+    /// Each search is repeated until its timed batch lasts this many µs (0..=1000000).
+    #[arg(long, default_value_t = ExperimentConfig::default().min_batch_us, value_name = "US", value_parser = parse_f64, allow_negative_numbers = true)]
     min_batch_us: f64,
-    /// Batches timed per search; the fastest is kept.
-    #[arg(long, default_value_t = 3, value_name = "N")]
+    /// Batches timed per search; the fastest is kept (1..=100).
+    #[arg(long, default_value_t = ExperimentConfig::default().batches, value_name = "N", value_parser = parse_u32, allow_negative_numbers = true)]
     batches: u32,
 }
 
@@ -121,13 +128,6 @@ fn parse_algo(s: &str) -> Result<ExpAlgorithm> {
 
 fn parse_sweep(s: &str) -> Result<SweepParam> {
     s.parse()
-}
-
-fn parse_neighborhood(s: &str) -> Result<Neighborhood> {
-    let n: u8 = s
-        .parse()
-        .map_err(|_| Error::Parameter(format!("neighbourhood must be 4 or 8, got `{s}`")))?;
-    Neighborhood::try_from(n)
 }
 
 impl ExperimentArgs {
@@ -234,9 +234,8 @@ pub fn run(args: ExperimentArgs) -> Result<()> {
         }
     };
     let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .and_then(|()| out.flush())
-        .map_err(|e| Error::Io(format!("cannot write to stdout: {e}")))
+    emit(&mut out, &text, "stdout")?;
+    finish(&mut out, "stdout")
 }
 
 /// Reads this thread's CPU clock; `None` where there is none.

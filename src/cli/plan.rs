@@ -1,9 +1,11 @@
 //! `cosine-astar plan`: one search on one map.
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
+use cosine_astar::admissible::{admissibility, Admissibility};
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::milp::{Milp, Status};
 use cosine_astar::movingai::write_map;
@@ -12,7 +14,16 @@ use cosine_astar::search::{CellState, Outcome, StepSearch};
 use cosine_astar::Result;
 use serde_json::json;
 
-use super::{load_map, parse_point, parse_size, write_file, PlannerArgs};
+use super::{
+    emit, finish, load_map, parse_f64, parse_point, parse_size, parse_u64, write_file, PlannerArgs,
+};
+
+/// `writeln!` into a String, which cannot fail.
+macro_rules! wln {
+    ($s:expr, $($t:tt)*) => {{
+        let _ = writeln!($s, $($t)*);
+    }};
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Format {
@@ -27,26 +38,27 @@ pub struct PlanArgs {
     #[arg(long, value_name = "FILE.map", required_unless_present = "random", conflicts_with_all = ["random", "rate", "seed"])]
     map: Option<PathBuf>,
     /// A seeded random map of this size instead, e.g. 80x80.
-    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", value_parser = parse_size, allow_hyphen_values = true)]
     random: Option<(u32, u32)>,
     /// Obstacle rate of the random map, in [0, 1): exactly round(rate × cells) blocked.
-    #[arg(long, value_name = "R", default_value_t = 0.2, requires = "random")]
+    #[arg(long, value_name = "R", default_value_t = 0.2, requires = "random", value_parser = parse_f64, allow_negative_numbers = true)]
     rate: f64,
     /// Seed of the random map (same seed, same map, natively and in the browser).
-    #[arg(long, value_name = "N", default_value_t = 1, requires = "random")]
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "random", value_parser = parse_u64, allow_negative_numbers = true)]
     seed: u64,
     /// Start cell [default: 0,0].
-    #[arg(long, value_name = "X,Y", value_parser = parse_point)]
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
     start: Option<Point>,
     /// Goal cell [default: W−1,H−1].
-    #[arg(long, value_name = "X,Y", value_parser = parse_point)]
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, allow_hyphen_values = true)]
     goal: Option<Point>,
     #[command(flatten)]
     planner: PlannerArgs,
     /// Also write the map searched to this Moving AI .map file.
     #[arg(long, value_name = "FILE.map")]
     save: Option<PathBuf>,
-    /// Output: text (with a picture of small maps) or json.
+    /// Output: text (with a picture of small maps, and a warning line when the planner is
+    /// not guaranteed optimal on this map) or json (its "admissible" key says the same).
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
 }
@@ -81,17 +93,20 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let mut search = plan(&grid, start, goal, &options)?;
     let outcome = search.run_to_end();
     let micros = clock.elapsed().as_secs_f64() * 1e6;
-    match args.format {
+    let verdict = admissibility(&grid, start, goal, &options);
+    let text = match args.format {
         Format::Json => {
-            let mut json = plan_json(&outcome, micros, &options.describe());
+            let mut json = plan_json(&outcome, micros, &options.describe(), &verdict);
             if let Some(milp) = search.as_milp() {
                 milp_json(&mut json, milp);
             }
-            println!("{json}")
+            format!("{json}\n")
         }
-        Format::Text => print_text(&*search, &outcome, micros, &options.describe()),
-    }
-    Ok(())
+        Format::Text => text(&*search, &outcome, micros, &options.describe(), &verdict),
+    };
+    let mut out = std::io::stdout().lock();
+    emit(&mut out, &text, "stdout")?;
+    finish(&mut out, "stdout")
 }
 
 fn endpoints(args: &PlanArgs, grid: &Grid) -> (Point, Point) {
@@ -102,8 +117,16 @@ fn endpoints(args: &PlanArgs, grid: &Grid) -> (Point, Point) {
     )
 }
 
-/// The project's machine interface for one plan: keep these names.
-fn plan_json(outcome: &Outcome, micros: f64, planner: &str) -> serde_json::Value {
+/// The project's machine interface for one plan: keep these names. `admissible` says
+/// whether the planner is guaranteed to return a shortest path on this map
+/// ([`cosine_astar::admissible`]), `optimality` why, and `alternative` (when not) a
+/// choice that is.
+fn plan_json(
+    outcome: &Outcome,
+    micros: f64,
+    planner: &str,
+    verdict: &Admissibility,
+) -> serde_json::Value {
     json!({
         "found": outcome.found,
         "length": outcome.length,
@@ -112,6 +135,9 @@ fn plan_json(outcome: &Outcome, micros: f64, planner: &str) -> serde_json::Value
         "micros": micros,
         "path": outcome.path.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
         "planner": planner,
+        "admissible": verdict.admissible,
+        "optimality": verdict.reason,
+        "alternative": verdict.alternative,
     })
 }
 
@@ -128,10 +154,18 @@ fn milp_json(json: &mut serde_json::Value, milp: &Milp) {
     json["nodes"] = json!(st.nodes);
 }
 
-fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: &str) {
+fn text(
+    search: &dyn StepSearch,
+    outcome: &Outcome,
+    micros: f64,
+    planner: &str,
+    verdict: &Admissibility,
+) -> String {
+    let mut s = String::new();
     let c = outcome.counters;
-    println!("planner:  {planner}");
-    println!(
+    wln!(s, "planner:  {planner}");
+    wln!(
+        s,
         "map:      {}×{}, start {}, goal {}",
         search.grid().width(),
         search.grid().height(),
@@ -143,27 +177,44 @@ fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: 
         _ => None,
     };
     match outcome.length {
-        Some(len) => println!(
+        Some(len) => wln!(s,
             "found:    yes, length {len:.4} over {} cells",
             outcome.path.len()
         ),
-        None if failure.is_some() => println!(
+        None if failure.is_some() => wln!(s,
             "found:    NO PATH reported, but this is not a proof: {}",
             failure.unwrap_or_default()
         ),
-        None if c.filtered > 0 => println!(
+        None if c.filtered > 0 => wln!(s,
             "found:    NO PATH reported ({} cells were filtered; a path may still exist: try --filter deferred)",
             c.filtered
         ),
-        None => println!("found:    no path exists"),
+        None => wln!(s, "found:    no path exists"),
     }
-    println!(
+    if !verdict.admissible {
+        wln!(
+            s,
+            "warning:  not guaranteed optimal: {}{}",
+            verdict.reason,
+            verdict
+                .alternative
+                .as_ref()
+                .map_or(String::new(), |a| format!("; {a}"))
+        );
+    }
+    wln!(
+        s,
         "searched: {} expanded, {} opened, {} updated, {} filtered, max OPEN {}",
-        c.expanded, c.opened, c.updated, c.filtered, c.max_open
+        c.expanded,
+        c.opened,
+        c.updated,
+        c.filtered,
+        c.max_open
     );
     if let Some(milp) = search.as_milp() {
         let st = milp.stats();
-        println!(
+        wln!(
+            s,
             "model:    {} variables, {} constraints; solver {}, {} pivots, {} branch & bound nodes",
             milp.model().variables(),
             milp.model().constraints(),
@@ -172,12 +223,16 @@ fn print_text(search: &dyn StepSearch, outcome: &Outcome, micros: f64, planner: 
             st.nodes
         );
     }
-    println!("time:     {micros:.1} µs");
+    wln!(s, "time:     {micros:.1} µs");
     if search.grid().width() <= 120 {
-        println!();
-        print!("{}", picture(search));
-        println!("legend: S start, G goal, * path, o open, : closed, x filtered, # blocked");
+        s.push('\n');
+        s += &picture(search);
+        wln!(
+            s,
+            "legend: S start, G goal, * path, o open, : closed, x filtered, # blocked"
+        );
     }
+    s
 }
 
 /// A character picture of the search state.

@@ -4,13 +4,14 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
+use cosine_astar::admissible::admissibility;
 use cosine_astar::grid::Neighborhood;
-use cosine_astar::movingai::parse_scen;
+use cosine_astar::movingai::{parse_scen, MAX_SCEN_BYTES};
 use cosine_astar::planner::plan;
 use cosine_astar::{Error, Result};
 use serde_json::json;
 
-use super::{load_map, read_file, PlannerArgs};
+use super::{emit, excerpt, finish, load_map, read_file, PlannerArgs};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Format {
@@ -29,7 +30,10 @@ pub struct ScenArgs {
     map: Option<PathBuf>,
     #[command(flatten)]
     planner: PlannerArgs,
-    /// Output: one JSON object per problem (jsonl) or a text line per problem.
+    /// Output: one JSON object per problem (jsonl) or a text line per problem. JSON keys:
+    /// problem (0-based index of the problem in the file, blank lines and the version
+    /// line not counted), start, goal, found, length, reference, expanded, micros, and
+    /// admissible (whether the planner is guaranteed optimal on that problem).
     #[arg(long, value_enum, default_value = "jsonl")]
     format: Format,
 }
@@ -37,7 +41,8 @@ pub struct ScenArgs {
 /// Runs `scen`.
 pub fn run(args: ScenArgs) -> Result<()> {
     let options = args.planner.options()?;
-    let problems = parse_scen(&read_file(&args.scen)?).map_err(|e| match e {
+    let text = read_file(&args.scen, MAX_SCEN_BYTES, "a .scen file")?;
+    let problems = parse_scen(&text).map_err(|e| match e {
         Error::Parse { line, message } => {
             Error::Io(format!("{}: line {line}: {message}", args.scen.display()))
         }
@@ -55,13 +60,15 @@ pub fn run(args: ScenArgs) -> Result<()> {
     };
     let grid = load_map(&map_path)?;
     let (mut found, mut matched, mut expanded, mut total_micros) = (0usize, 0usize, 0u64, 0.0);
-    for (line, problem) in problems.iter().enumerate() {
+    let (mut unsure, mut first_reason) = (0usize, None);
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    for (index, problem) in problems.iter().enumerate() {
         problem
             .check_map(&grid)
-            .map_err(|e| Error::Size(format!("problem {line}: {e}")))?;
+            .map_err(|e| Error::Size(format!("problem {index}: {e}")))?;
         let clock = Instant::now();
         let mut search = plan(&grid, problem.start, problem.goal, &options)
-            .map_err(|e| Error::Point(format!("problem {line}: {e}")))?;
+            .map_err(|e| Error::Point(format!("problem {index}: {e}")))?;
         let outcome = search.run_to_end();
         let micros = clock.elapsed().as_secs_f64() * 1e6;
         total_micros += micros;
@@ -73,12 +80,17 @@ pub fn run(args: ScenArgs) -> Result<()> {
         {
             matched += 1;
         }
+        let verdict = admissibility(&grid, problem.start, problem.goal, &options);
+        if !verdict.admissible {
+            unsure += 1;
+            first_reason.get_or_insert(verdict.reason);
+        }
         let (s, g) = (problem.start, problem.goal);
-        match args.format {
-            Format::Jsonl => println!(
-                "{}",
+        let line = match args.format {
+            Format::Jsonl => format!(
+                "{}\n",
                 json!({
-                    "line": line,
+                    "problem": index,
                     "start": [s.x, s.y],
                     "goal": [g.x, g.y],
                     "found": outcome.found,
@@ -86,10 +98,11 @@ pub fn run(args: ScenArgs) -> Result<()> {
                     "reference": problem.optimal,
                     "expanded": outcome.counters.expanded,
                     "micros": micros,
+                    "admissible": verdict.admissible,
                 })
             ),
-            Format::Text => println!(
-                "{line:>6}  ({},{}) -> ({},{})  {}  reference {:.4}  expanded {}  {micros:.1} µs",
+            Format::Text => format!(
+                "{index:>6}  ({},{}) -> ({},{})  {}  reference {:.4}  expanded {}  {micros:.1} µs{}\n",
                 s.x,
                 s.y,
                 g.x,
@@ -98,22 +111,38 @@ pub fn run(args: ScenArgs) -> Result<()> {
                     .length
                     .map_or("no path".to_string(), |l| format!("length {l:.4}")),
                 problem.optimal,
-                outcome.counters.expanded
+                outcome.counters.expanded,
+                if verdict.admissible {
+                    ""
+                } else {
+                    "  (not guaranteed optimal)"
+                }
             ),
-        }
+        };
+        emit(&mut out, &line, "stdout")?;
     }
+    finish(&mut out, "stdout")?;
+    drop(out);
     let n = problems.len();
-    eprintln!(
+    let mut summary = format!(
         "{n} problems on {}: {found} found, {matched} equal to the reference length, mean {:.1} expanded, mean {:.1} µs; planner {}",
         map_path.display(),
         expanded as f64 / n as f64,
         total_micros / n as f64,
         options.describe()
     );
-    if options.neighborhood == Neighborhood::Four {
-        eprintln!("note: Moving AI reference lengths are 8-connected (--neighborhood 8); 4-connected paths are longer");
+    if let Some(reason) = first_reason {
+        summary += &format!(
+            "\nwarning: not guaranteed optimal on {unsure} of {n} problems (\"admissible\": false): {reason}"
+        );
     }
-    Ok(())
+    if options.neighborhood == Neighborhood::Four {
+        summary += "\nnote: Moving AI reference lengths are 8-connected (--neighborhood 8); 4-connected paths are longer";
+    }
+    summary.push('\n');
+    let mut err = std::io::stderr().lock();
+    emit(&mut err, &summary, "stderr")?;
+    finish(&mut err, "stderr")
 }
 
 /// The map a scenario names, looked up beside the scenario file (also by its bare name).
@@ -130,7 +159,8 @@ fn locate_map(scen: &Path, name: &str) -> Result<PathBuf> {
         .cloned()
         .ok_or_else(|| {
             Error::Io(format!(
-                "the map `{name}` named by {} was not found beside it (looked for {}); pass --map",
+                "the map `{}` named by {} was not found beside it (looked for {}); pass --map",
+                excerpt(name),
                 scen.display(),
                 candidates[0].display()
             ))

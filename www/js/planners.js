@@ -35,7 +35,7 @@
     },
     omega: {
       label: "ω (weight)",
-      explain: "Weight of the cosine term. 1 only reorders ties on a 4-grid; larger trades optimality for speed.",
+      explain: "Weight of the cosine term. On a 4-grid, 1 only reorders ties while the filter never fires (e.g. corner to corner); larger trades optimality for speed.",
       type: "number",
       min: 0,
       max: 1000,
@@ -90,7 +90,7 @@
     "cp-astar": {
       label: "CP-A*",
       name: "A* with the cross-product tie-breaker",
-      explain: "Adds 0.001·|cross(P−G, S−G)| to H: among equal F, prefers cells near the line S→G.",
+      explain: "Adds 0.001·|cross(P−G, S−G)| to H to prefer cells near the line S→G. Only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
       uses: ["neighborhood", "heuristic", "tie"],
     },
     improved: {

@@ -1,0 +1,145 @@
+//! Random bytes, and random near-valid files, fed to the `.map` and `.scen` parsers: they
+//! never panic, and every error is one printable line that repeats at most a short,
+//! escaped excerpt of the input.
+//!
+//! `./tasks.sh test` runs the default number of cases (a few seconds); for a longer run:
+//! `PROPTEST_CASES=200000 cargo test --release --test parser_fuzz`.
+
+// Native only: `wasm-pack test` compiles every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
+
+use cosine_astar::movingai::{parse_map, parse_scen, write_map};
+use cosine_astar::Error;
+use proptest::prelude::*;
+
+/// The error is one line without control characters and of bounded length.
+fn check_error(e: &Error) -> Result<(), TestCaseError> {
+    let m = e.to_string();
+    prop_assert!(
+        !m.chars().any(char::is_control),
+        "control character in {m:?}"
+    );
+    prop_assert!(
+        m.chars().count() < 400,
+        "{} characters: {m:?}",
+        m.chars().count()
+    );
+    Ok(())
+}
+
+/// Bytes, mostly from the alphabet the parsers look at, so that they get far.
+fn bytes() -> impl Strategy<Value = Vec<u8>> {
+    let useful = prop_oneof![
+        4 => prop::sample::select(b".@TGSOW \t\n\r0123456789xmapheighwdtyocvrsn-+.e".to_vec()),
+        1 => any::<u8>(),
+    ];
+    prop::collection::vec(useful, 0..400)
+}
+
+/// A well-formed map text with one random edit (a byte changed, inserted or removed).
+fn near_map() -> impl Strategy<Value = String> {
+    (
+        1u32..12,
+        1u32..12,
+        any::<u64>(),
+        any::<usize>(),
+        any::<u8>(),
+        0u8..3,
+        any::<bool>(),
+    )
+        .prop_map(|(w, h, seed, at, byte, edit, bom)| {
+            let grid = cosine_astar::grid::Grid::random(w, h, 0.3, seed, &[])
+                .unwrap_or_else(|_| cosine_astar::grid::Grid::new(w, h).unwrap());
+            let mut b = write_map(&grid).into_bytes();
+            let at = at % (b.len() + 1);
+            match edit {
+                0 if at < b.len() => b[at] = byte,
+                1 => b.insert(at, byte),
+                _ if at < b.len() => {
+                    b.remove(at);
+                }
+                _ => {}
+            }
+            let mut s = String::from_utf8_lossy(&b).into_owned();
+            if bom {
+                s.insert(0, '\u{feff}');
+            }
+            s
+        })
+}
+
+/// A well-formed scenario line or a random mutation of one.
+fn near_scen() -> impl Strategy<Value = String> {
+    let field = prop_oneof![
+        Just(String::new()),
+        (0u64..5000).prop_map(|v| v.to_string()),
+        Just("-1".to_string()),
+        Just("99999999999".to_string()),
+        Just("1.5".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        "[ -~]{0,12}",
+        "\\PC{0,6}",
+    ];
+    prop::collection::vec(prop::collection::vec(field, 7..11), 0..6).prop_map(|lines| {
+        let mut s = String::from("version 1\n");
+        for f in lines {
+            s += &f.join("\t");
+            s.push('\n');
+        }
+        s
+    })
+}
+
+proptest! {
+    #[test]
+    fn random_bytes_never_panic_the_map_parser(b in bytes()) {
+        let text = String::from_utf8_lossy(&b);
+        if let Err(e) = parse_map(&text) {
+            check_error(&e)?;
+        }
+    }
+
+    #[test]
+    fn random_bytes_never_panic_the_scen_parser(b in bytes()) {
+        let text = String::from_utf8_lossy(&b);
+        if let Err(e) = parse_scen(&text) {
+            check_error(&e)?;
+        }
+        // Behind a valid first line too.
+        if let Err(e) = parse_scen(&format!("version 1\n{text}")) {
+            check_error(&e)?;
+        }
+    }
+
+    #[test]
+    fn near_valid_maps_parse_or_fail_cleanly(text in near_map()) {
+        match parse_map(&text) {
+            // What parses writes back to text that parses to the same grid.
+            Ok(grid) => prop_assert_eq!(parse_map(&write_map(&grid)).unwrap(), grid),
+            Err(e) => check_error(&e)?,
+        }
+    }
+
+    #[test]
+    fn near_valid_scenarios_parse_or_fail_cleanly(text in near_scen()) {
+        match parse_scen(&text) {
+            Ok(problems) => {
+                for p in problems {
+                    prop_assert!(p.start.x < p.width && p.start.y < p.height);
+                    prop_assert!(p.goal.x < p.width && p.goal.y < p.height);
+                    prop_assert!(p.optimal.is_finite() && p.optimal >= 0.0);
+                }
+            }
+            Err(e) => check_error(&e)?,
+        }
+    }
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let grid = parse_map("\u{feff}type octile\nheight 1\nwidth 2\nmap\n.@\n").unwrap();
+    assert_eq!(grid.blocked_count(), 1);
+    let p = parse_scen("\u{feff}version 1\n0\tm.map\t2\t1\t0\t0\t1\t0\t1\n").unwrap();
+    assert_eq!(p.len(), 1);
+}
