@@ -2,7 +2,7 @@
 //!
 //! Every search of the A\* family here keeps a CLOSED set and never reopens a cell, with
 //! F = G + H + δ(p), where H is the base heuristic and δ depends on the cell only: the
-//! CP-A\* term `0.001·|cross|` or the improved A\*'s `−ω·cos θ`. The path is optimal
+//! CP-A\* term `w·|cross|` (w = 0.001 by default) or the improved A\*'s `−ω·cos θ`. The path is optimal
 //! (exact arithmetic) when
 //!
 //! 1. H is consistent for the neighbourhood (every H here is, except Manhattan on an
@@ -41,7 +41,7 @@
 use serde::Serialize;
 
 use crate::grid::{Grid, Neighborhood, Point};
-use crate::heuristic::{Cosine, Heuristic, CROSS_WEIGHT};
+use crate::heuristic::{Cosine, Heuristic};
 use crate::planner::{Algorithm, PlannerOptions};
 use crate::search::FilterMode;
 
@@ -237,22 +237,23 @@ pub fn admissibility(
     };
     match options.algorithm {
         Algorithm::CpAstar => {
+            let w = options.cross_weight;
             let cross = max_cross(grid, start, goal);
-            let spread = CROSS_WEIGHT * cross;
+            let spread = w * cross;
             if below(spread, gap) {
                 return Admissibility::yes(format!(
-                    "the cross-product term stays below {spread:.4} on this grid, {grid_kind} {gap_text}, so it only breaks ties"
+                    "the cross-product term {w}·|cross| stays below {spread:.4} on this grid, {grid_kind} {gap_text}, so it only breaks ties"
                 ));
             }
             let alternative = match tie_breaker_cross_weight(grid, start, goal, nb) {
-                Some(w) => format!(
-                    "a cross weight of {w:e} instead of {CROSS_WEIGHT} keeps the cross product a pure tie-breaker on this grid (CP-A* as a tie-breaker); --algo astar is optimal"
+                Some(t) => format!(
+                    "--cross-weight auto ({t:e} on this grid) keeps the cross product a pure tie-breaker (CP-A* as a tie-breaker); --algo astar is optimal"
                 ),
                 None => "--algo astar is optimal".into(),
             };
             Admissibility::no(
                 format!(
-                    "CP-A*'s term 0.001·|cross| reaches {spread:.3} on this grid, and {grid_kind} {gap_text}: it can change which path wins, not only break ties"
+                    "CP-A*'s term {w}·|cross| reaches {spread:.3} on this grid, and {grid_kind} {gap_text}: it can change which path wins, not only break ties"
                 ),
                 alternative,
             )
@@ -369,7 +370,7 @@ mod tests {
         let mut scan = 0.0f64;
         for y in 0..7 {
             for x in 0..11 {
-                let c = crate::heuristic::cross_term(Point::new(x, y), s, g) / CROSS_WEIGHT;
+                let c = crate::heuristic::cross_product(Point::new(x, y), s, g);
                 scan = scan.max(c.round());
             }
         }

@@ -87,12 +87,18 @@ pub const CROSS_WEIGHT: f64 = 0.001;
 /// ```
 #[inline]
 pub fn cross_term(p: Point, start: Point, goal: Point) -> f64 {
+    CROSS_WEIGHT * cross_product(p, start, goal)
+}
+
+/// `|dx1·dy2 − dx2·dy1|`, the unweighted CP-A\* term (see [`cross_term`]).
+#[inline]
+pub fn cross_product(p: Point, start: Point, goal: Point) -> f64 {
     let (dx1, dy1) = (p.x as f64 - goal.x as f64, p.y as f64 - goal.y as f64);
     let (dx2, dy2) = (
         start.x as f64 - goal.x as f64,
         start.y as f64 - goal.y as f64,
     );
-    CROSS_WEIGHT * (dx1 * dy2 - dx2 * dy1).abs()
+    (dx1 * dy2 - dx2 * dy1).abs()
 }
 
 /// cos θ, θ the angle between AE (from `p` to the goal) and SE (start to goal), the

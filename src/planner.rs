@@ -108,6 +108,9 @@ pub struct PlannerOptions {
     pub omega: f64,
     /// c_min of the filter (improved A\* only).
     pub min_cos: f64,
+    /// Weight w of CP-A\*'s `w·|cross|` (CP-A\* only; the paper's 0.001 by default). Use
+    /// [`crate::admissible::tie_breaker_cross_weight`] for one that stays a tie-breaker.
+    pub cross_weight: f64,
     /// Whether the −ω·cos θ term is on (improved A\* only).
     pub cosine: bool,
     /// What the filter does (improved A\* only; strict is the paper's).
@@ -125,6 +128,7 @@ impl Default for PlannerOptions {
             tie: TieBreak::Fifo,
             omega: DEFAULT_OMEGA,
             min_cos: DEFAULT_MIN_COS,
+            cross_weight: crate::heuristic::CROSS_WEIGHT,
             cosine: true,
             filter: FilterMode::Strict,
             aco: AcoOptions::default(),
@@ -152,7 +156,7 @@ impl PlannerOptions {
         let base = BestFirstConfig {
             neighborhood: self.neighborhood,
             heuristic: self.heuristic(),
-            cross: false,
+            cross: 0.0,
             omega: 0.0,
             min_cos: self.min_cos,
             filter: FilterMode::Off,
@@ -166,7 +170,7 @@ impl PlannerOptions {
             }),
             Algorithm::Astar => Some(base),
             Algorithm::CpAstar => Some(BestFirstConfig {
-                cross: true,
+                cross: self.cross_weight,
                 ..base
             }),
             Algorithm::Improved => Some(BestFirstConfig {
@@ -180,6 +184,12 @@ impl PlannerOptions {
     /// Checks every parameter, whichever planner reads it.
     pub fn validate(&self) -> Result<()> {
         crate::search::best_first::check_cosine_parameters(self.omega, self.min_cos)?;
+        if !(self.cross_weight.is_finite() && (0.0..=1.0).contains(&self.cross_weight)) {
+            return Err(Error::Parameter(format!(
+                "the cross weight must be a number in [0, 1], got {}",
+                self.cross_weight
+            )));
+        }
         self.aco.validate()
     }
 
@@ -202,6 +212,11 @@ impl PlannerOptions {
             Algorithm::Astar | Algorithm::CpAstar | Algorithm::Improved
         ) {
             s += &format!(", H {}", self.heuristic().name());
+        }
+        if self.algorithm == Algorithm::CpAstar
+            && self.cross_weight != crate::heuristic::CROSS_WEIGHT
+        {
+            s += &format!(", cross weight {}", self.cross_weight);
         }
         if self.algorithm == Algorithm::Improved {
             let filter = self.filter.name();

@@ -41,6 +41,13 @@ fn the_issues_counterexamples_are_flagged() {
         "{w}"
     );
     assert!(v.alternative.unwrap().contains(&format!("{w:e}")));
+    // With that weight CP-A* is guaranteed, and optimal, here.
+    let tie = PlannerOptions {
+        cross_weight: w,
+        ..cp
+    };
+    assert!(admissibility(&grid, s, g, &tie).admissible);
+    assert_eq!(solve(&grid, s, g, &tie).unwrap().length, Some(387.0));
 
     // Manhattan on an 8-connected grid: a longer path on some of these maps, always flagged.
     let (mut longer, mut maps) = (0, 0);
@@ -161,6 +168,13 @@ fn case() -> impl Strategy<Value = Case> {
                 filter: FilterMode::ALL[filter],
                 ..PlannerOptions::default()
             };
+            let mut options = options;
+            // Half the CP-A* runs use the weight offered as a tie-breaker on this grid.
+            if algorithm == Algorithm::CpAstar && cosine {
+                options.cross_weight =
+                    tie_breaker_cross_weight(&grid, start, goal, options.neighborhood)
+                        .unwrap_or(0.0);
+            }
             Case {
                 grid,
                 start,

@@ -396,8 +396,22 @@ fn answers_say_whether_they_are_guaranteed_optimal() {
     );
     assert_eq!(cp["admissible"], false, "{cp}");
     assert!(
-        cp["alternative"].as_str().unwrap().contains("tie-breaker"),
+        cp["alternative"]
+            .as_str()
+            .unwrap()
+            .contains("--cross-weight auto"),
         "{cp}"
+    );
+    // The alternative offered works: the weight that stays a tie-breaker on this map.
+    let tie = json("cp-astar", &["--cross-weight", "auto"]);
+    assert_eq!(tie["length"].as_f64(), Some(387.0), "{tie}");
+    assert_eq!(tie["admissible"], true, "{tie}");
+    assert!(
+        tie["planner"]
+            .as_str()
+            .unwrap()
+            .contains("cross weight 0.00002"),
+        "{tie}"
     );
     assert_eq!(bfs["admissible"], true);
     assert_eq!(json("astar", &[])["admissible"], true);

@@ -8,6 +8,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Parser, Subcommand};
+use cosine_astar::admissible::tie_breaker_cross_weight;
 use cosine_astar::grid::{Grid, Neighborhood, Point, MAX_SIDE};
 use cosine_astar::heuristic::Heuristic;
 use cosine_astar::movingai::MAX_MAP_BYTES;
@@ -68,6 +69,11 @@ pub struct PlannerArgs {
     /// Turn the −ω·cos θ term off, keeping only the filter (improved only).
     #[arg(long)]
     no_cosine: bool,
+    /// CP-A*'s weight w of w·|cross| (cp-astar only): a number in [0, 1], or auto, the
+    /// largest 1-2-5 value that keeps the cross product a pure tie-breaker on the map at
+    /// hand (so CP-A* stays optimal) [default: 0.001, the paper's].
+    #[arg(long, value_name = "W|auto", value_parser = parse_cross_weight, allow_negative_numbers = true)]
+    cross_weight: Option<CrossWeight>,
     /// Filter mode (improved only): strict (the paper's: may miss paths), deferred (complete) or off.
     #[arg(long, default_value = PlannerOptions::default().filter.name(), value_name = "MODE")]
     filter: FilterMode,
@@ -85,11 +91,59 @@ impl PlannerArgs {
             min_cos: self.min_cos,
             cosine: !self.no_cosine,
             filter: self.filter,
+            cross_weight: match self.cross_weight {
+                Some(CrossWeight::Value(w)) => w,
+                _ => PlannerOptions::default().cross_weight,
+            },
             ..PlannerOptions::default()
         };
         options.validate()?;
         Ok(options)
     }
+
+    /// `options` for one map and pair of endpoints: `--cross-weight auto` becomes the
+    /// tie-breaking weight of this grid.
+    pub fn for_map(
+        &self,
+        options: &PlannerOptions,
+        grid: &Grid,
+        start: Point,
+        goal: Point,
+    ) -> PlannerOptions {
+        let mut o = *options;
+        if self.cross_weight == Some(CrossWeight::Auto) {
+            o.cross_weight =
+                tie_breaker_cross_weight(grid, start, goal, o.neighborhood).unwrap_or(0.0);
+        }
+        o
+    }
+}
+
+impl PlannerArgs {
+    /// [`PlannerOptions::describe`], saying where an automatic cross weight came from.
+    pub fn describe(&self, options: &PlannerOptions) -> String {
+        let mut s = options.describe();
+        if self.cross_weight == Some(CrossWeight::Auto) && options.algorithm == Algorithm::CpAstar {
+            s += " (--cross-weight auto: the largest weight that only breaks ties on this map)";
+        }
+        s
+    }
+}
+
+/// `--cross-weight`: a number, or the grid's tie-breaking weight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CrossWeight {
+    /// [`tie_breaker_cross_weight`] of the map searched.
+    Auto,
+    /// This weight.
+    Value(f64),
+}
+
+fn parse_cross_weight(s: &str) -> Result<CrossWeight> {
+    if s.trim() == "auto" {
+        return Ok(CrossWeight::Auto);
+    }
+    parse_f64(s).map(CrossWeight::Value)
 }
 
 /// "4" or "8", as the command line writes a neighbourhood.

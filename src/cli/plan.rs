@@ -89,6 +89,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     if let Some(path) = &args.save {
         write_file(path, &write_map(&grid))?;
     }
+    let options = args.planner.for_map(&options, &grid, start, goal);
     let clock = Instant::now();
     let mut search = plan(&grid, start, goal, &options)?;
     let outcome = search.run_to_end();
@@ -96,13 +97,19 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let verdict = admissibility(&grid, start, goal, &options);
     let text = match args.format {
         Format::Json => {
-            let mut json = plan_json(&outcome, micros, &options.describe(), &verdict);
+            let mut json = plan_json(&outcome, micros, &args.planner.describe(&options), &verdict);
             if let Some(milp) = search.as_milp() {
                 milp_json(&mut json, milp);
             }
             format!("{json}\n")
         }
-        Format::Text => text(&*search, &outcome, micros, &options.describe(), &verdict),
+        Format::Text => text(
+            &*search,
+            &outcome,
+            micros,
+            &args.planner.describe(&options),
+            &verdict,
+        ),
     };
     let mut out = std::io::stdout().lock();
     emit(&mut out, &text, "stdout")?;

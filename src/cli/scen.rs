@@ -66,6 +66,9 @@ pub fn run(args: ScenArgs) -> Result<()> {
         problem
             .check_map(&grid)
             .map_err(|e| Error::Size(format!("problem {index}: {e}")))?;
+        let options = args
+            .planner
+            .for_map(&options, &grid, problem.start, problem.goal);
         let clock = Instant::now();
         let mut search = plan(&grid, problem.start, problem.goal, &options)
             .map_err(|e| Error::Point(format!("problem {index}: {e}")))?;
@@ -129,7 +132,7 @@ pub fn run(args: ScenArgs) -> Result<()> {
         map_path.display(),
         expanded as f64 / n as f64,
         total_micros / n as f64,
-        options.describe()
+        args.planner.describe(&options)
     );
     if let Some(reason) = first_reason {
         summary += &format!(

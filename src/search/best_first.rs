@@ -16,7 +16,7 @@ use super::bucket::BucketQueue;
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
-use crate::heuristic::{cross_term, Cosine, Heuristic};
+use crate::heuristic::{cross_product, Cosine, Heuristic};
 
 /// What the cosine filter does with a neighbour whose cos θ is below c_min.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -105,8 +105,9 @@ pub struct BestFirstConfig {
     pub neighborhood: Neighborhood,
     /// The base estimate H.
     pub heuristic: Heuristic,
-    /// Add the CP-A\* cross-product term to H.
-    pub cross: bool,
+    /// Weight w of the CP-A\* term `w·|cross|` added to H; 0 turns it off (CP-A\*'s is
+    /// [`crate::heuristic::CROSS_WEIGHT`]).
+    pub cross: f64,
     /// ω of H₁ = H − ω·cos θ; 0 turns the cosine term off.
     pub omega: f64,
     /// c_min: neighbours with cos θ below it are filtered (unless `filter` is off).
@@ -123,7 +124,7 @@ impl BestFirstConfig {
         BestFirstConfig {
             neighborhood,
             heuristic: Heuristic::default_for(neighborhood),
-            cross: false,
+            cross: 0.0,
             omega: 0.0,
             min_cos: 0.5,
             filter: FilterMode::Off,
@@ -209,7 +210,7 @@ impl Open {
     fn for_config(cfg: &BestFirstConfig) -> Open {
         let integer_f = cfg.neighborhood == Neighborhood::Four
             && matches!(cfg.heuristic, Heuristic::Manhattan | Heuristic::Zero)
-            && !cfg.cross
+            && cfg.cross == 0.0
             && cfg.omega == 0.0;
         if integer_f {
             Open::Buckets {
@@ -329,8 +330,8 @@ impl BestFirst {
     #[inline]
     fn heuristic(&self, p: Point, cos: f64) -> f64 {
         let mut h = self.cfg.heuristic.estimate(p, self.frame.goal);
-        if self.cfg.cross {
-            h += cross_term(p, self.frame.start, self.frame.goal);
+        if self.cfg.cross != 0.0 {
+            h += self.cfg.cross * cross_product(p, self.frame.start, self.frame.goal);
         }
         if self.cfg.omega != 0.0 {
             h -= self.cfg.omega * cos;
@@ -624,8 +625,8 @@ impl StepSearch for BestFirst {
             state,
             g: reached.then_some(self.g[i]),
             h: self.cfg.heuristic.estimate(p, self.frame.goal)
-                + if self.cfg.cross {
-                    cross_term(p, self.frame.start, self.frame.goal)
+                + if self.cfg.cross != 0.0 {
+                    self.cfg.cross * cross_product(p, self.frame.start, self.frame.goal)
                 } else {
                     0.0
                 },
