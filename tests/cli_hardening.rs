@@ -466,3 +466,31 @@ fn help_names_the_problem_key_and_every_planner() {
         assert!(help.contains(name), "{name} missing from --algo help");
     }
 }
+
+#[test]
+fn a_closed_pipe_ends_the_program_quietly() {
+    use std::os::unix::process::ExitStatusExt;
+    // A reader that has gone: the first write raises SIGPIPE, which ends the program
+    // without a message (as `| head` expects), never a panic.
+    let mut child = bin()
+        .args(["plan", "--random", "100x100", "--format", "text"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(
+        o.status.signal(),
+        Some(libc_sigpipe()),
+        "{:?}: {}",
+        o.status,
+        stderr(&o)
+    );
+    assert_eq!(stderr(&o), "");
+}
+
+/// SIGPIPE's number on Linux.
+fn libc_sigpipe() -> i32 {
+    13
+}
