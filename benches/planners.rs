@@ -49,7 +49,7 @@ fn theirs(grid: &Grid, s: Point, g: Point, nb: Neighborhood) -> Option<u64> {
 }
 
 fn ours(search: &mut BestFirst, grid: &Grid, s: Point, g: Point) -> Option<f64> {
-    search.restart(grid, s, g).unwrap();
+    search.restart_on(grid, s, g).unwrap();
     search.run_to_end().length
 }
 

@@ -37,6 +37,8 @@
 //! }
 //! ```
 
+use std::sync::Arc;
+
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -186,22 +188,28 @@ impl Aco {
         neighborhood: Neighborhood,
         opts: AcoOptions,
     ) -> Result<Self> {
+        Aco::shared(Arc::new(grid.clone()), start, goal, neighborhood, opts)
+    }
+
+    /// A colony on a shared grid (not copied); see [`new`](Self::new).
+    pub fn shared(
+        grid: Arc<Grid>,
+        start: Point,
+        goal: Point,
+        neighborhood: Neighborhood,
+        opts: AcoOptions,
+    ) -> Result<Self> {
         opts.validate()?;
-        let frame = Frame::new(grid, start, goal)?;
-        let heuristic = Heuristic::default_for(neighborhood);
-        let n = grid.len();
-        let h = (0..n as u32)
-            .map(|c| heuristic.estimate(grid.point(c), goal))
-            .collect();
-        Ok(Aco {
+        let frame = Frame::shared(grid, start, goal)?;
+        let mut aco = Aco {
             frame,
             neighborhood,
-            heuristic,
+            heuristic: Heuristic::default_for(neighborhood),
             opts,
             rng: ChaCha8Rng::seed_from_u64(opts.seed),
-            tau: vec![opts.tau0; n],
-            h,
-            visited_by: vec![0; n],
+            tau: Vec::new(),
+            h: Vec::new(),
+            visited_by: Vec::new(),
             serial: 0,
             walk: Vec::new(),
             walk_g: Vec::new(),
@@ -212,7 +220,34 @@ impl Aco {
             iteration: 0,
             ant: 0,
             phase: Phase::Place,
-        })
+        };
+        aco.reset_buffers();
+        Ok(aco)
+    }
+
+    /// After a frame reset: the colony as new, reusing its buffers. The pheromone and H
+    /// cover the whole grid by nature (every cell starts at τ₀), so this is O(grid).
+    fn reset_buffers(&mut self) {
+        let n = self.frame.grid.len();
+        let (grid, goal, heuristic) = (&*self.frame.grid, self.frame.goal, self.heuristic);
+        self.h.clear();
+        self.h
+            .extend((0..n as u32).map(|c| heuristic.estimate(grid.point(c), goal)));
+        self.tau.clear();
+        self.tau.resize(n, self.opts.tau0);
+        self.visited_by.clear();
+        self.visited_by.resize(n, 0);
+        self.rng = ChaCha8Rng::seed_from_u64(self.opts.seed);
+        self.serial = 0;
+        self.walk.clear();
+        self.walk_g.clear();
+        self.deposits.clear();
+        self.deposit_marks.clear();
+        self.best.clear();
+        self.best_length = None;
+        self.iteration = 0;
+        self.ant = 0;
+        self.phase = Phase::Place;
     }
 
     /// The options in use.
@@ -241,7 +276,7 @@ impl Aco {
     }
 
     fn set_state(&mut self, cell: u32, s: CellState) {
-        self.frame.state[cell as usize] = s as u8;
+        self.frame.set(cell, s);
     }
 
     /// A uniform number in [0, 1) from one `u32` draw.
@@ -288,7 +323,7 @@ impl Aco {
     }
 
     fn visit(&mut self, cell: u32) {
-        if self.frame.state[cell as usize] == CellState::Free as u8 {
+        if self.frame.byte(cell) == CellState::Free as u8 {
             self.frame.counters.opened += 1;
         }
         self.visited_by[cell as usize] = self.serial;
@@ -436,7 +471,7 @@ impl StepSearch for Aco {
         let p = self.frame.grid.point(id);
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.frame.state[id as usize]).unwrap_or(CellState::Free),
+            state: self.frame.get(id),
             g: None,
             h: self.heuristic.estimate(p, self.frame.goal),
             cos: cos_theta(p, self.frame.start, self.frame.goal),
@@ -447,6 +482,11 @@ impl StepSearch for Aco {
     }
     fn is_finished(&self) -> bool {
         self.phase == Phase::Done
+    }
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        self.frame.restart(start, goal)?;
+        self.reset_buffers();
+        Ok(())
     }
     /// The best path so far (final once finished).
     fn path(&self) -> &[u32] {

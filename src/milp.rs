@@ -263,6 +263,7 @@ enum Phase {
 /// freeze, call [`Milp::advance`] with a small time budget until it returns an event.
 pub struct Milp {
     frame: Frame,
+    neighborhood: Neighborhood,
     model: Model,
     g: Vec<f64>,
     parent: Vec<u32>,
@@ -288,12 +289,23 @@ impl std::fmt::Debug for Milp {
 impl Milp {
     /// A MILP search from `start` to `goal`; builds the model (not the solver problem).
     pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
-        let model = Model::new(grid, start, goal, neighborhood)?;
+        Milp::shared(std::sync::Arc::new(grid.clone()), start, goal, neighborhood)
+    }
+
+    /// A MILP search on a shared grid (not copied); see [`new`](Self::new).
+    pub fn shared(
+        grid: std::sync::Arc<Grid>,
+        start: Point,
+        goal: Point,
+        neighborhood: Neighborhood,
+    ) -> Result<Self> {
+        let model = Model::new(&grid, start, goal, neighborhood)?;
         Ok(Milp {
-            frame: Frame::new(grid, start, goal)?,
-            model,
+            neighborhood,
             g: vec![f64::INFINITY; grid.len()],
             parent: vec![NONE; grid.len()],
+            frame: Frame::shared(grid, start, goal)?,
+            model,
             path: Vec::new(),
             length: None,
             phase: Phase::Pending,
@@ -402,7 +414,7 @@ impl Milp {
                     }
                     self.g[c as usize] = g;
                     self.parent[c as usize] = prev;
-                    self.frame.state[c as usize] = CellState::Path as u8;
+                    self.frame.set(c, CellState::Path);
                     prev = c;
                 }
                 self.status = Status::Optimal;
@@ -514,7 +526,7 @@ impl StepSearch for Milp {
         let on_path = self.g[i].is_finite();
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.frame.state[i]).unwrap_or(CellState::Free),
+            state: self.frame.get(id),
             g: on_path.then_some(self.g[i]),
             h: 0.0,
             cos: cos_theta(p, self.frame.start, self.frame.goal),
@@ -525,6 +537,23 @@ impl StepSearch for Milp {
     }
     fn is_finished(&self) -> bool {
         self.status != Status::Solving
+    }
+    /// Builds the model for the new endpoints (cheap); the solve starts afresh.
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        let model = Model::new(&self.frame.grid, start, goal, self.neighborhood)?;
+        self.frame.restart(start, goal)?;
+        self.model = model;
+        // g and parent are set on the path cells only.
+        for &c in &self.path {
+            self.g[c as usize] = f64::INFINITY;
+            self.parent[c as usize] = NONE;
+        }
+        self.path.clear();
+        self.length = None;
+        self.phase = Phase::Pending;
+        self.status = Status::Solving;
+        self.stats = SolverStats::default();
+        Ok(())
     }
     fn path(&self) -> &[u32] {
         &self.path

@@ -1,6 +1,8 @@
 //! Planner selection: one options record for every algorithm, and a factory that turns
 //! it into a step-wise search.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use crate::aco::{Aco, AcoOptions};
@@ -255,23 +257,38 @@ pub fn plan(
     goal: Point,
     options: &PlannerOptions,
 ) -> Result<Box<dyn StepSearch>> {
+    plan_shared(Arc::new(grid.clone()), start, goal, options)
+}
+
+/// [`plan`] on a shared grid, which is not copied: searches on one map share it, and
+/// [`StepSearch::restart`] then runs the next problem on it reusing every buffer.
+///
+/// ```
+/// use std::sync::Arc;
+/// use cosine_astar::grid::{Grid, Point};
+/// use cosine_astar::planner::{plan_shared, PlannerOptions};
+/// let grid = Arc::new(Grid::new(8, 8).unwrap());
+/// let mut search = plan_shared(Arc::clone(&grid), Point::new(0, 0), Point::new(7, 7), &PlannerOptions::default()).unwrap();
+/// assert_eq!(search.run_to_end().length, Some(14.0));
+/// search.restart(Point::new(7, 0), Point::new(0, 0)).unwrap();
+/// assert_eq!(search.run_to_end().length, Some(7.0));
+/// ```
+pub fn plan_shared(
+    grid: Arc<Grid>,
+    start: Point,
+    goal: Point,
+    options: &PlannerOptions,
+) -> Result<Box<dyn StepSearch>> {
     options.validate()?;
-    if options.algorithm == Algorithm::Aco {
-        let aco = Aco::new(grid, start, goal, options.neighborhood, options.aco)?;
-        return Ok(Box::new(aco));
-    }
-    if options.algorithm == Algorithm::Milp {
-        return Ok(Box::new(Milp::new(
-            grid,
-            start,
-            goal,
-            options.neighborhood,
-        )?));
-    }
-    match options.best_first() {
-        Some(cfg) => Ok(Box::new(BestFirst::new(grid, start, goal, cfg)?)),
-        None => Ok(Box::new(Bfs::new(grid, start, goal, options.neighborhood)?)),
-    }
+    let nb = options.neighborhood;
+    Ok(match options.algorithm {
+        Algorithm::Aco => Box::new(Aco::shared(grid, start, goal, nb, options.aco)?),
+        Algorithm::Milp => Box::new(Milp::shared(grid, start, goal, nb)?),
+        _ => match options.best_first() {
+            Some(cfg) => Box::new(BestFirst::shared(grid, start, goal, cfg)?),
+            None => Box::new(Bfs::shared(grid, start, goal, nb)?),
+        },
+    })
 }
 
 /// Plans and runs to the end in one call.

@@ -1,15 +1,17 @@
 //! `cosine-astar scen`: every problem of a Moving AI scenario file.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
 use cosine_astar::admissible::admissibility;
 use cosine_astar::grid::Neighborhood;
 use cosine_astar::movingai::{parse_scen, MAX_SCEN_BYTES};
-use cosine_astar::planner::plan;
+use cosine_astar::planner::{plan_shared, PlannerOptions};
+use cosine_astar::search::StepSearch;
 use cosine_astar::{Error, Result};
-use serde_json::json;
+use serde::Serialize;
 
 use super::{emit, excerpt, finish, load_map, read_file, PlannerArgs};
 
@@ -17,6 +19,21 @@ use super::{emit, excerpt, finish, load_map, read_file, PlannerArgs};
 enum Format {
     Jsonl,
     Text,
+}
+
+/// One problem's result, one JSON line. The keys are in alphabetical order, the order
+/// of a JSON object map.
+#[derive(Serialize)]
+struct Record {
+    admissible: bool,
+    expanded: u64,
+    found: bool,
+    goal: [u32; 2],
+    length: Option<f64>,
+    micros: f64,
+    problem: usize,
+    reference: f64,
+    start: [u32; 2],
 }
 
 /// Arguments of `scen`.
@@ -58,7 +75,10 @@ pub fn run(args: ScenArgs) -> Result<()> {
         Some(p) => p.clone(),
         None => locate_map(&args.scen, &first.map)?,
     };
-    let grid = load_map(&map_path)?;
+    // One grid shared by every search, one search restarted for each problem while the
+    // options stay the same: a problem costs what its search touches, not the map.
+    let grid = Arc::new(load_map(&map_path)?);
+    let mut planned: Option<(PlannerOptions, Box<dyn StepSearch>)> = None;
     let (mut found, mut matched, mut expanded, mut total_micros) = (0usize, 0usize, 0u64, 0.0);
     let (mut unsure, mut first_reason) = (0usize, None);
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
@@ -70,8 +90,17 @@ pub fn run(args: ScenArgs) -> Result<()> {
             .planner
             .for_map(&options, &grid, problem.start, problem.goal);
         let clock = Instant::now();
-        let mut search = plan(&grid, problem.start, problem.goal, &options)
-            .map_err(|e| Error::Point(format!("problem {index}: {e}")))?;
+        let (s, g) = (problem.start, problem.goal);
+        let ready = match planned.as_mut() {
+            Some((o, search)) if *o == options => search.restart(s, g),
+            _ => plan_shared(Arc::clone(&grid), s, g, &options).map(|search| {
+                planned = Some((options, search));
+            }),
+        };
+        ready.map_err(|e| Error::Point(format!("problem {index}: {e}")))?;
+        let Some((_, search)) = planned.as_mut() else {
+            unreachable!("planned above")
+        };
         let outcome = search.run_to_end();
         let micros = clock.elapsed().as_secs_f64() * 1e6;
         total_micros += micros;
@@ -88,22 +117,24 @@ pub fn run(args: ScenArgs) -> Result<()> {
             unsure += 1;
             first_reason.get_or_insert(verdict.reason);
         }
-        let (s, g) = (problem.start, problem.goal);
         let line = match args.format {
-            Format::Jsonl => format!(
-                "{}\n",
-                json!({
-                    "problem": index,
-                    "start": [s.x, s.y],
-                    "goal": [g.x, g.y],
-                    "found": outcome.found,
-                    "length": outcome.length,
-                    "reference": problem.optimal,
-                    "expanded": outcome.counters.expanded,
-                    "micros": micros,
-                    "admissible": verdict.admissible,
-                })
-            ),
+            Format::Jsonl => {
+                let record = Record {
+                    admissible: verdict.admissible,
+                    expanded: outcome.counters.expanded,
+                    found: outcome.found,
+                    goal: [g.x, g.y],
+                    length: outcome.length,
+                    micros,
+                    problem: index,
+                    reference: problem.optimal,
+                    start: [s.x, s.y],
+                };
+                let mut text = serde_json::to_string(&record)
+                    .map_err(|e| Error::Io(format!("cannot write to stdout: {e}")))?;
+                text.push('\n');
+                text
+            }
             Format::Text => format!(
                 "{index:>6}  ({},{}) -> ({},{})  {}  reference {:.4}  expanded {}  {micros:.1} µs{}\n",
                 s.x,

@@ -9,10 +9,11 @@
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::bucket::BucketQueue;
+use super::bucket::{floor_bucket, BucketQueue, FloorQueue};
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -179,7 +180,7 @@ impl Ord for Entry {
 
 /// Maps an f64 to a u64 with the same order (for non-NaN values).
 #[inline]
-fn order_bits(x: f64) -> u64 {
+pub(crate) fn order_bits(x: f64) -> u64 {
     let b = x.to_bits();
     if b >> 63 == 1 {
         !b
@@ -198,8 +199,13 @@ fn from_order_bits(b: u64) -> f64 {
 /// number); stale entries are skipped by the caller.
 #[derive(Debug, Clone)]
 enum Open {
-    /// Any F: a binary heap of [`Entry`].
+    /// Any F: one binary heap of [`Entry`] (the reference the other two are tested
+    /// against).
+    #[cfg_attr(not(test), allow(dead_code))]
     Heap(BinaryHeap<Entry>),
+    /// Any F: a small heap of [`Entry`] per ⌊F⌋ (see [`FloorQueue`]), the same pop
+    /// order as one heap.
+    Floors(FloorQueue<Entry>),
     /// Integer F and H (4-connected, Manhattan or zero heuristic, no cross-product or
     /// cosine term): a bucket per F, a sub-bucket per integer tie key. `top` bounds H
     /// on the grid, for the low-G key.
@@ -218,13 +224,14 @@ impl Open {
                 top: 0,
             }
         } else {
-            Open::Heap(BinaryHeap::new())
+            Open::Floors(FloorQueue::default())
         }
     }
 
     fn clear(&mut self, grid: &Grid) {
         match self {
             Open::Heap(heap) => heap.clear(),
+            Open::Floors(queue) => queue.clear(),
             Open::Buckets { queue, top } => {
                 queue.clear();
                 *top = grid.width() + grid.height();
@@ -275,9 +282,19 @@ pub struct BestFirst {
 impl BestFirst {
     /// A search from `start` to `goal`; both must be free cells of `grid`.
     pub fn new(grid: &Grid, start: Point, goal: Point, cfg: BestFirstConfig) -> Result<Self> {
+        BestFirst::shared(Arc::new(grid.clone()), start, goal, cfg)
+    }
+
+    /// A search on a shared grid (not copied); see [`new`](Self::new).
+    pub fn shared(
+        grid: Arc<Grid>,
+        start: Point,
+        goal: Point,
+        cfg: BestFirstConfig,
+    ) -> Result<Self> {
         cfg.validate()?;
         let mut search = BestFirst {
-            frame: Frame::new(grid, start, goal)?,
+            frame: Frame::shared(grid, start, goal)?,
             cfg,
             cosine: Cosine::new(start, goal),
             g: Vec::new(),
@@ -291,14 +308,23 @@ impl BestFirst {
             around: Neighbors::default(),
             path: Vec::new(),
         };
-        search.restart(grid, start, goal)?;
+        search.reset_buffers();
         Ok(search)
     }
 
-    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
-    pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
-        self.cfg.validate()?;
+    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers; a
+    /// grid equal to the one held is not copied.
+    pub fn restart_on(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
         self.frame.reset(grid, start, goal)?;
+        self.reset_buffers();
+        Ok(())
+    }
+
+    /// After a frame reset: everything else back to a new search, in O(cells the last
+    /// search touched) when the grid is the same.
+    fn reset_buffers(&mut self) {
+        let (start, goal) = (self.frame.start, self.frame.goal);
+        let grid = &*self.frame.grid;
         self.cosine = Cosine::new(start, goal);
         // g, h and parent are read only for cells this search reached (state open,
         // closed, filtered or path; the frame reset marks every cell free or blocked),
@@ -312,7 +338,6 @@ impl BestFirst {
         self.seq = 0;
         self.phase = Phase::Start;
         self.path.clear();
-        Ok(())
     }
 
     /// The configuration in use.
@@ -365,16 +390,27 @@ impl BestFirst {
     #[inline]
     fn is_live(&self, e: &Entry, wanted: CellState) -> bool {
         let c = e.cell as usize;
-        self.frame.state[c] == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
+        self.frame.byte(e.cell) == wanted as u8 && e.f == order_bits(self.g[c] + self.h[c])
     }
 
     /// The best live cell of OPEN and its F.
     fn pop_open(&mut self) -> Option<(u32, f64)> {
         match &mut self.open {
+            Open::Floors(queue) => {
+                while let Some(e) = queue.pop() {
+                    let c = e.cell as usize;
+                    if self.frame.byte(e.cell) == CellState::Open as u8
+                        && e.f == order_bits(self.g[c] + self.h[c])
+                    {
+                        return Some((e.cell, from_order_bits(e.f)));
+                    }
+                }
+                None
+            }
             Open::Heap(heap) => {
                 while let Some(e) = heap.pop() {
                     let c = e.cell as usize;
-                    if self.frame.state[c] == CellState::Open as u8
+                    if self.frame.byte(e.cell) == CellState::Open as u8
                         && e.f == order_bits(self.g[c] + self.h[c])
                     {
                         return Some((e.cell, from_order_bits(e.f)));
@@ -386,7 +422,8 @@ impl BestFirst {
                 while let Some((f, cell)) = queue.pop() {
                     let c = cell as usize;
                     let f = f as f64;
-                    if self.frame.state[c] == CellState::Open as u8 && f == self.g[c] + self.h[c] {
+                    if self.frame.byte(cell) == CellState::Open as u8 && f == self.g[c] + self.h[c]
+                    {
                         return Some((cell, f));
                     }
                 }
@@ -420,8 +457,10 @@ impl BestFirst {
             queue.push((g + h) as u32, sub, cell);
         } else {
             let e = self.entry(cell);
-            if let Open::Heap(heap) = &mut self.open {
-                heap.push(e);
+            match &mut self.open {
+                Open::Floors(queue) => queue.push(floor_bucket(from_order_bits(e.f)), e),
+                Open::Heap(heap) => heap.push(e),
+                Open::Buckets { .. } => {}
             }
         }
     }
@@ -505,6 +544,106 @@ impl BestFirst {
                     h,
                     f: ng + h,
                 })
+            }
+        }
+    }
+
+    /// Whether [`run_plain`](Self::run_plain) may stand in for stepping: no cosine
+    /// term, no filter, and an OPEN other than the reference heap.
+    #[inline]
+    fn plain(&self) -> bool {
+        self.cfg.filter == FilterMode::Off
+            && self.cfg.omega == 0.0
+            && !matches!(self.open, Open::Heap(_))
+    }
+
+    /// One neighbour `n` at `p` of the expanded cell `q` (whose g is `gq`), in a search
+    /// without cosine term or filter: exactly what [`relax`](Self::relax) does there,
+    /// without building the event (only counting it).
+    #[inline(always)]
+    fn visit(&mut self, q: u32, gq: f64, n: u32, cost: f64, p: Point) {
+        let state = self.frame.byte(n);
+        if state == CellState::Free as u8 {
+            let ng = gq + cost;
+            self.g[n as usize] = ng;
+            self.parent[n as usize] = q;
+            self.h[n as usize] = self.heuristic(p, 1.0);
+            self.enter_open(n);
+            self.frame.counters.opened += 1;
+            self.frame.counters.events += 1;
+        } else if state == CellState::Open as u8 {
+            let ng = gq + cost;
+            if ng < self.g[n as usize] {
+                self.g[n as usize] = ng;
+                self.parent[n as usize] = q;
+                self.push_open(n);
+                self.frame.counters.updated += 1;
+                self.frame.counters.events += 1;
+            }
+        }
+    }
+
+    /// The transitions of [`step`](Self::step) from a pop to the goal's expansion (or
+    /// exhaustion), for a search without cosine term or filter ([`plain`](Self::plain)):
+    /// the same pops, the same neighbours in the same order (those of
+    /// [`Grid::neighbors`]), the same g, h, parents, states and counters, in one loop that
+    /// neither builds events nor goes through the phase machine. Tests compare it with
+    /// stepping for every configuration it serves.
+    fn run_plain(&mut self) {
+        debug_assert!(self.phase == Phase::Pop && self.plain());
+        let grid = Arc::clone(&self.frame.grid);
+        let blocked = grid.cells();
+        let free = |c: u32| !blocked[c as usize];
+        let (w, height) = (grid.width(), grid.height());
+        let goal = grid.id(self.frame.goal);
+        let eight = self.cfg.neighborhood == Neighborhood::Eight;
+        const D: f64 = std::f64::consts::SQRT_2;
+        loop {
+            let Some((q, _)) = self.pop_open() else {
+                // No deferred queue without the filter: the search is exhausted.
+                self.phase = Phase::Done;
+                self.frame.counters.events += 1;
+                return;
+            };
+            self.frame.set(q, CellState::Closed);
+            self.frame.counters.open_size -= 1;
+            self.frame.counters.expanded += 1;
+            self.frame.counters.events += 1;
+            if q == goal {
+                self.phase = Phase::Found;
+                return;
+            }
+            let gq = self.g[q as usize];
+            let (x, y) = (q % w, q / w);
+            let right = x + 1 < w && free(q + 1);
+            let down = y + 1 < height && free(q + w);
+            let left = x > 0 && free(q - 1);
+            let up = y > 0 && free(q - w);
+            if right {
+                self.visit(q, gq, q + 1, 1.0, Point::new(x + 1, y));
+            }
+            if down {
+                self.visit(q, gq, q + w, 1.0, Point::new(x, y + 1));
+            }
+            if left {
+                self.visit(q, gq, q - 1, 1.0, Point::new(x - 1, y));
+            }
+            if up {
+                self.visit(q, gq, q - w, 1.0, Point::new(x, y - 1));
+            }
+            if eight {
+                if down && right && free(q + w + 1) {
+                    self.visit(q, gq, q + w + 1, D, Point::new(x + 1, y + 1));
+                }
+                if down && left && free(q + w - 1) {
+                    self.visit(q, gq, q + w - 1, D, Point::new(x - 1, y + 1));
+                }
+                if up && left && free(q - w - 1) {
+                    self.visit(q, gq, q - w - 1, D, Point::new(x - 1, y - 1));
+                }
+                if up && right && free(q - w + 1) {
+                    self.visit(q, gq, q - w + 1, D, Point::new(x + 1, y - 1));
+                }
             }
         }
     }
@@ -599,6 +738,7 @@ impl StepSearch for BestFirst {
                     }
                     self.phase = Phase::Pop;
                 }
+                Phase::Pop if self.plain() => self.run_plain(),
                 _ => {
                     if self.step().is_some() {
                         self.frame.counters.events += 1;
@@ -638,6 +778,11 @@ impl StepSearch for BestFirst {
     }
     fn is_finished(&self) -> bool {
         self.phase == Phase::Done
+    }
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        self.frame.restart(start, goal)?;
+        self.reset_buffers();
+        Ok(())
     }
     fn path(&self) -> &[u32] {
         &self.path
@@ -685,6 +830,124 @@ mod tests {
         }
     }
 
+    /// The ⌊F⌋ queue pops exactly like one heap: for every tie-break, filter mode,
+    /// heuristic and term (cross product, cosine with several ω) on 8- and 4-connected
+    /// grids, the two OPENs give the same event sequence.
+    #[test]
+    fn floor_open_gives_the_heap_events() {
+        let (s, g) = (Point::new(1, 2), Point::new(28, 19));
+        let mut checked = 0;
+        for seed in 0..4 {
+            let grid = Grid::random(30, 22, 0.12 * seed as f64, seed, &[s, g]).unwrap();
+            for neighborhood in [Neighborhood::Eight, Neighborhood::Four] {
+                for &tie in TieBreak::ALL {
+                    for &filter in FilterMode::ALL {
+                        for heuristic in [
+                            Heuristic::Octile,
+                            Heuristic::Euclidean,
+                            Heuristic::Manhattan,
+                            Heuristic::Zero,
+                        ] {
+                            for (cross, omega) in
+                                [(false, 0.0), (true, 0.0), (false, 1.0), (false, 5.0)]
+                            {
+                                let cfg = BestFirstConfig {
+                                    neighborhood,
+                                    heuristic,
+                                    cross,
+                                    omega,
+                                    filter,
+                                    tie,
+                                    min_cos: 0.3,
+                                };
+                                let floors = BestFirst::new(&grid, s, g, cfg).unwrap();
+                                if !matches!(floors.open, Open::Floors(_)) {
+                                    continue;
+                                }
+                                let mut heap = floors.clone();
+                                heap.open = Open::Heap(BinaryHeap::new());
+                                let (a, b): (Vec<Event>, Vec<Event>) =
+                                    (floors.collect(), heap.collect());
+                                assert!(a.len() > 2, "{cfg:?}");
+                                assert_eq!(a, b, "seed {seed}, {cfg:?}");
+                                checked += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 400, "{checked}");
+    }
+
+    /// The fast loop of `run_to_end` ([`BestFirst::run_plain`]) ends exactly where
+    /// stepping ends: same outcome, counters, cell states and cell information, for
+    /// every configuration it serves, from the start or from the middle of a search,
+    /// with the goal reachable or not.
+    #[test]
+    fn run_plain_ends_where_stepping_ends() {
+        let (s, g) = (Point::new(0, 1), Point::new(27, 20));
+        let mut served = 0;
+        for seed in 0..5 {
+            let mut grid = Grid::random(28, 21, 0.1 * seed as f64, seed, &[s, g]).unwrap();
+            if seed == 4 {
+                // Wall the goal in: the search is exhausted.
+                for p in [Point::new(26, 20), Point::new(27, 19), Point::new(26, 19)] {
+                    grid.set_blocked(p, true).unwrap();
+                }
+            }
+            for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
+                for &tie in TieBreak::ALL {
+                    for &heuristic in Heuristic::ALL {
+                        for cross in [false, true] {
+                            let cfg = BestFirstConfig {
+                                heuristic,
+                                cross,
+                                tie,
+                                ..BestFirstConfig::astar(neighborhood)
+                            };
+                            for steps_first in [0, 1, 2, 57] {
+                                let mut fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+                                assert!(fast.plain(), "{cfg:?}");
+                                for _ in 0..steps_first {
+                                    fast.next();
+                                }
+                                let mut stepped = fast.clone();
+                                while stepped.next().is_some() {}
+                                let outcome = fast.run_to_end();
+                                assert_eq!(outcome, stepped.outcome(), "seed {seed}, {cfg:?}");
+                                assert_eq!(fast.states(), stepped.states(), "{cfg:?}");
+                                for c in 0..grid.len() as u32 {
+                                    assert_eq!(fast.cell_info(c), stepped.cell_info(c), "{cfg:?}");
+                                }
+                                if seed == 4 {
+                                    assert!(!outcome.found, "{cfg:?}");
+                                }
+                                served += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(served, 5 * 2 * 4 * 4 * 2 * 4);
+        // The cosine term or the filter turn the fast loop off.
+        let improved = BestFirstConfig {
+            omega: 1.0,
+            ..BestFirstConfig::astar(Neighborhood::Four)
+        };
+        let filtered = BestFirstConfig {
+            filter: FilterMode::Strict,
+            ..BestFirstConfig::astar(Neighborhood::Four)
+        };
+        let grid = Grid::new(5, 5).unwrap();
+        for cfg in [improved, filtered] {
+            assert!(!BestFirst::new(&grid, s, Point::new(4, 4), cfg)
+                .unwrap()
+                .plain());
+        }
+    }
+
     /// A restarted search, whose g, h and parent still hold the last search's values,
     /// reports the same events and cell information as a fresh one.
     #[test]
@@ -705,7 +968,7 @@ mod tests {
             let mut reused = BestFirst::new(&first, s, g, cfg).unwrap();
             reused.run_to_end();
             assert!(reused.cell_info(second.id(s2)).parent.is_some());
-            reused.restart(&second, s2, g).unwrap();
+            reused.restart_on(&second, s2, g).unwrap();
             let mut fresh = BestFirst::new(&second, s2, g, cfg).unwrap();
             let all = |b: &BestFirst| {
                 (0..second.len() as u32)
@@ -743,7 +1006,7 @@ mod tests {
         search.next();
         search.next();
         for (grid, goal) in [(&big, Point::new(39, 32)), (&small, Point::new(11, 8))] {
-            search.restart(grid, Point::new(0, 0), goal).unwrap();
+            search.restart_on(grid, Point::new(0, 0), goal).unwrap();
             let mut heap = search.clone();
             heap.open = Open::Heap(BinaryHeap::new());
             let a: Vec<Event> = search.by_ref().collect();

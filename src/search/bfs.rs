@@ -4,6 +4,8 @@
 //! costs 1 it returns a shortest path. On 8-connected grids it minimises the number of
 //! moves, not their cost; use Dijkstra there.
 
+use std::sync::Arc;
+
 use super::{CellInfo, CellState, Event, Frame, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -42,8 +44,18 @@ pub struct Bfs {
 impl Bfs {
     /// A search from `start` to `goal`; both must be free cells of `grid`.
     pub fn new(grid: &Grid, start: Point, goal: Point, neighborhood: Neighborhood) -> Result<Self> {
+        Bfs::shared(Arc::new(grid.clone()), start, goal, neighborhood)
+    }
+
+    /// A search on a shared grid (not copied); see [`new`](Self::new).
+    pub fn shared(
+        grid: Arc<Grid>,
+        start: Point,
+        goal: Point,
+        neighborhood: Neighborhood,
+    ) -> Result<Self> {
         let mut bfs = Bfs {
-            frame: Frame::new(grid, start, goal)?,
+            frame: Frame::shared(grid, start, goal)?,
             neighborhood,
             g: Vec::new(),
             parent: Vec::new(),
@@ -52,26 +64,32 @@ impl Bfs {
             phase: Phase::Start,
             path: Vec::new(),
         };
-        bfs.restart(grid, start, goal)?;
+        bfs.reset_buffers();
         Ok(bfs)
     }
 
-    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers.
-    pub fn restart(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+    /// Starts over on a (possibly different) grid and endpoints, reusing the buffers; a
+    /// grid equal to the one held is not copied.
+    pub fn restart_on(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
         self.frame.reset(grid, start, goal)?;
-        self.g.clear();
-        self.g.resize(grid.len(), f64::INFINITY);
-        self.parent.clear();
-        self.parent.resize(grid.len(), NO_PARENT);
+        self.reset_buffers();
+        Ok(())
+    }
+
+    /// After a frame reset. g and parent are read only for cells this search reached
+    /// (their state is neither free nor blocked), so they keep stale values elsewhere.
+    fn reset_buffers(&mut self) {
+        let n = self.frame.grid.len();
+        self.g.resize(n, f64::INFINITY);
+        self.parent.resize(n, NO_PARENT);
         self.queue.clear();
         self.head = 0;
         self.phase = Phase::Start;
         self.path.clear();
-        Ok(())
     }
 
     fn enqueue(&mut self, cell: u32, parent: u32, g: f64) {
-        self.frame.state[cell as usize] = CellState::Open as u8;
+        self.frame.set(cell, CellState::Open);
         self.g[cell as usize] = g;
         self.parent[cell as usize] = parent;
         self.queue.push(cell);
@@ -104,7 +122,7 @@ impl Bfs {
                         return Some(Event::Exhausted);
                     };
                     self.head += 1;
-                    self.frame.state[q as usize] = CellState::Closed as u8;
+                    self.frame.set(q, CellState::Closed);
                     self.frame.counters.open_size -= 1;
                     self.frame.counters.expanded += 1;
                     self.phase = if self.frame.grid.point(q) == self.frame.goal {
@@ -122,7 +140,7 @@ impl Bfs {
                 }
                 Phase::Neighbors(q, mut around) => {
                     for (n, cost) in around.by_ref() {
-                        if self.frame.state[n as usize] == CellState::Free as u8 {
+                        if self.frame.byte(n) == CellState::Free as u8 {
                             let g = self.g[q as usize] + cost;
                             self.enqueue(n, q, g);
                             self.frame.counters.opened += 1;
@@ -161,21 +179,27 @@ impl StepSearch for Bfs {
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
         let p = self.frame.grid.point(id);
-        let reached = self.g[i].is_finite();
+        let state = self.frame.get(id);
+        let reached = !matches!(state, CellState::Free | CellState::Blocked);
         let parent = self.parent[i];
         CellInfo {
             point: p,
-            state: CellState::from_byte(self.frame.state[i]).unwrap_or(CellState::Free),
+            state,
             g: reached.then_some(self.g[i]),
             h: Heuristic::Zero.estimate(p, self.frame.goal),
             cos: cos_theta(p, self.frame.start, self.frame.goal),
             cos_term: 0.0,
             f: reached.then_some(self.g[i]),
-            parent: (parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
+            parent: (reached && parent != NO_PARENT).then(|| self.frame.grid.point(parent)),
         }
     }
     fn is_finished(&self) -> bool {
         matches!(self.phase, Phase::Done)
+    }
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        self.frame.restart(start, goal)?;
+        self.reset_buffers();
+        Ok(())
     }
     fn path(&self) -> &[u32] {
         &self.path

@@ -200,3 +200,169 @@ mod tests {
         }
     }
 }
+
+/// A queue for any F (8-connected grids, H₁, the cross-product term): a small binary
+/// heap per ⌊F⌋, the heaps in an array by ⌊F⌋. Every entry of a lower bucket has a
+/// smaller F than every entry of a higher one, and inside a bucket the heap orders
+/// entries on their full key, so pops come in exactly the order of one binary heap over
+/// all entries — each heap only holds the entries of one unit of F, so it stays small.
+///
+/// `T` is the entry, whose [`Ord`] is the heap's (the greatest pops first); the caller
+/// gives each push its bucket, which must not decrease as the entry's priority falls.
+///
+/// ```
+/// use std::cmp::Reverse;
+/// use cosine_astar::search::bucket::{floor_bucket, FloorQueue};
+/// let mut q = FloorQueue::default();
+/// for f in [2.5f64, 1.75, 2.25, 0.5] {
+///     q.push(floor_bucket(f), Reverse((f.to_bits(), 0u32)));
+/// }
+/// let order: Vec<f64> = std::iter::from_fn(|| q.pop()).map(|Reverse((b, _))| f64::from_bits(b)).collect();
+/// assert_eq!(order, [0.5, 1.75, 2.25, 2.5]);
+/// ```
+#[derive(Debug, Clone)]
+pub struct FloorQueue<T> {
+    buckets: Vec<std::collections::BinaryHeap<T>>,
+    /// No non-empty bucket lies below this index.
+    cursor: usize,
+    /// No non-empty bucket lies above this index.
+    top: usize,
+    len: usize,
+}
+
+impl<T> Default for FloorQueue<T> {
+    fn default() -> Self {
+        FloorQueue {
+            buckets: Vec::new(),
+            cursor: 0,
+            top: 0,
+            len: 0,
+        }
+    }
+}
+
+/// The number of buckets of a [`FloorQueue`] at most: larger F share the last one
+/// (order is kept, as the bucket index stays monotone in F).
+pub const FLOOR_BUCKETS: u32 = 1 << 16;
+
+/// The [`FloorQueue`] bucket of priority `f`: ⌊f⌋, with negative values in bucket 0 and
+/// values past [`FLOOR_BUCKETS`] (and NaN) in the last one; monotone in `f`.
+#[inline]
+pub fn floor_bucket(f: f64) -> u32 {
+    if f >= 0.0 {
+        // `as` saturates, and the `min` caps it.
+        (f as u32).min(FLOOR_BUCKETS - 1)
+    } else if f < 0.0 {
+        0
+    } else {
+        FLOOR_BUCKETS - 1
+    }
+}
+
+impl<T: Ord> FloorQueue<T> {
+    /// Number of entries queued.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Empties the queue, keeping its memory; costs the range of buckets used.
+    pub fn clear(&mut self) {
+        if self.len > 0 {
+            for b in &mut self.buckets[self.cursor..=self.top] {
+                b.clear();
+            }
+        }
+        self.cursor = 0;
+        self.top = 0;
+        self.len = 0;
+    }
+
+    /// Queues `entry` in bucket `floor` (from [`floor_bucket`]).
+    #[inline]
+    pub fn push(&mut self, floor: u32, entry: T) {
+        let f = floor as usize;
+        if f >= self.buckets.len() {
+            self.buckets
+                .resize_with(f + 1, std::collections::BinaryHeap::new);
+        }
+        self.buckets[f].push(entry);
+        if self.len == 0 {
+            self.cursor = f;
+            self.top = f;
+        } else if f < self.cursor {
+            self.cursor = f;
+        } else if f > self.top {
+            self.top = f;
+        }
+        self.len += 1;
+    }
+
+    /// Removes the greatest entry of the lowest non-empty bucket: the greatest entry of
+    /// all, when buckets follow the order.
+    #[inline]
+    pub fn pop(&mut self) -> Option<T> {
+        if self.len == 0 {
+            return None;
+        }
+        loop {
+            if let Some(e) = self.buckets[self.cursor].pop() {
+                self.len -= 1;
+                return Some(e);
+            }
+            self.cursor += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod floor_tests {
+    use super::*;
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+
+    /// Pops match one binary heap for random pushes and pops of fractional priorities.
+    #[test]
+    fn pops_in_heap_order() {
+        let mut q = FloorQueue::default();
+        let mut heap = BinaryHeap::new();
+        let mut x: u64 = 99;
+        let mut rnd = |m: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x % m
+        };
+        for round in 0..3u32 {
+            for i in 0..3000u32 {
+                if rnd(3) == 0 {
+                    assert_eq!(q.pop(), heap.pop(), "round {round} step {i}");
+                } else {
+                    // Priorities in [-2, 40) with many ties, and a few huge or NaN-free extremes.
+                    let f = match rnd(50) {
+                        0 => 1e12,
+                        1 => -7.5,
+                        _ => (rnd(168) as f64) * 0.25 - 2.0,
+                    };
+                    let key = Reverse((crate::search::best_first::order_bits(f), rnd(4), i));
+                    q.push(floor_bucket(f), key);
+                    heap.push(key);
+                }
+                assert_eq!(q.len(), heap.len());
+            }
+            if round == 1 {
+                q.clear();
+                heap.clear();
+                assert!(q.is_empty() && q.pop().is_none());
+            }
+        }
+        while let Some(e) = heap.pop() {
+            assert_eq!(q.pop(), Some(e));
+        }
+        assert_eq!(q.pop(), None);
+    }
+}

@@ -9,6 +9,8 @@ pub mod best_first;
 pub mod bfs;
 pub mod bucket;
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use crate::error::Result;
@@ -251,7 +253,7 @@ pub trait StepSearch: Iterator<Item = Event> {
     }
     /// One [`CellState`] byte per cell, row by row.
     fn states(&self) -> &[u8] {
-        &self.frame().state
+        self.frame().states()
     }
     /// Everything known about cell `id` now.
     fn cell_info(&self, id: u32) -> CellInfo;
@@ -261,6 +263,10 @@ pub trait StepSearch: Iterator<Item = Event> {
     }
     /// Whether the search has ended (found or exhausted).
     fn is_finished(&self) -> bool;
+    /// Starts over from `start` to `goal` on the same grid with the same options,
+    /// reusing every buffer: the events that follow are exactly those of a new search.
+    /// On an error (an endpoint outside the grid or blocked) the search is unchanged.
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()>;
     /// The path found so far: empty until the search found one.
     fn path(&self) -> &[u32];
     /// The path cost, once found.
@@ -303,49 +309,105 @@ pub trait StepSearch: Iterator<Item = Event> {
 
 /// What every step-wise search holds: the problem, one [`CellState`] byte per cell (what
 /// the page draws) and the counters.
+///
+/// The grid is shared ([`Arc`]), never copied from one search to the next on the same
+/// map, and a restart costs what the last search touched, not the grid: every cell whose
+/// state left [`CellState::Free`] is remembered, and only those are set back.
 #[derive(Debug, Clone)]
 pub struct Frame {
     /// The grid searched.
-    pub grid: Grid,
+    pub grid: Arc<Grid>,
     /// The start cell.
     pub start: Point,
     /// The goal cell.
     pub goal: Point,
     /// One [`CellState`] byte per cell, row by row.
-    pub state: Vec<u8>,
+    state: Vec<u8>,
+    /// Every cell set away from [`CellState::Free`] since the last reset (a cell may
+    /// appear more than once).
+    touched: Vec<u32>,
     /// Running totals.
     pub counters: Counters,
 }
 
 impl Frame {
-    /// A frame for a search from `start` to `goal`, both free cells of `grid`.
+    /// A frame for a search from `start` to `goal`, both free cells of `grid` (copied
+    /// once into a shared grid).
     pub fn new(grid: &Grid, start: Point, goal: Point) -> Result<Frame> {
-        let mut frame = Frame {
-            grid: grid.clone(),
-            start,
-            goal,
-            state: Vec::new(),
-            counters: Counters::default(),
-        };
-        frame.reset(grid, start, goal)?;
-        Ok(frame)
+        Frame::shared(Arc::new(grid.clone()), start, goal)
     }
 
-    /// Starts over: checks the endpoints, copies the grid, marks every cell free or
-    /// blocked and zeroes the counters, reusing the buffers.
-    pub fn reset(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+    /// A frame on a shared grid: nothing is copied.
+    pub fn shared(grid: Arc<Grid>, start: Point, goal: Point) -> Result<Frame> {
         grid.check_endpoint(start, "start")?;
         grid.check_endpoint(goal, "goal")?;
-        self.grid.clone_from(grid);
+        // Blocked is 1 and Free 0, so the flags are the initial states.
+        let state = grid.cells().iter().map(|&b| b as u8).collect();
+        Ok(Frame {
+            grid,
+            start,
+            goal,
+            state,
+            touched: Vec::new(),
+            counters: Counters::default(),
+        })
+    }
+
+    /// Starts over on the same grid with new endpoints: checks them (nothing changes on
+    /// an error), sets back only the cells the last search touched and zeroes the
+    /// counters.
+    pub fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        self.grid.check_endpoint(start, "start")?;
+        self.grid.check_endpoint(goal, "goal")?;
         self.start = start;
         self.goal = goal;
-        // Blocked is 1 and Free 0, so the flags are the initial states.
-        self.state.resize(grid.len(), 0);
-        for (s, &b) in self.state.iter_mut().zip(grid.cells()) {
-            *s = b as u8;
+        let blocked = self.grid.cells();
+        for c in self.touched.drain(..) {
+            self.state[c as usize] = blocked[c as usize] as u8;
         }
         self.counters = Counters::default();
         Ok(())
+    }
+
+    /// Starts over on `grid` (shared, not copied) with new endpoints; on the grid already
+    /// held this is [`restart`](Self::restart), otherwise every cell is set afresh.
+    pub fn restart_on(&mut self, grid: &Arc<Grid>, start: Point, goal: Point) -> Result<()> {
+        if Arc::ptr_eq(&self.grid, grid) {
+            return self.restart(start, goal);
+        }
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        self.grid = Arc::clone(grid);
+        self.start = start;
+        self.goal = goal;
+        self.state.clear();
+        self.state.extend(grid.cells().iter().map(|&b| b as u8));
+        self.touched.clear();
+        self.counters = Counters::default();
+        Ok(())
+    }
+
+    /// Starts over on `grid` with new endpoints: a grid equal to the one held is kept
+    /// (no copy, [`restart`](Self::restart)), another one is copied once.
+    pub fn reset(&mut self, grid: &Grid, start: Point, goal: Point) -> Result<()> {
+        if *self.grid == *grid {
+            return self.restart(start, goal);
+        }
+        grid.check_endpoint(start, "start")?;
+        grid.check_endpoint(goal, "goal")?;
+        self.restart_on(&Arc::new(grid.clone()), start, goal)
+    }
+
+    /// One [`CellState`] byte per cell, row by row.
+    #[inline]
+    pub fn states(&self) -> &[u8] {
+        &self.state
+    }
+
+    /// The state byte of `cell`.
+    #[inline]
+    pub fn byte(&self, cell: u32) -> u8 {
+        self.state[cell as usize]
     }
 
     /// The state of `cell`.
@@ -357,7 +419,11 @@ impl Frame {
     /// Sets the state of `cell`.
     #[inline]
     pub fn set(&mut self, cell: u32, state: CellState) {
-        self.state[cell as usize] = state as u8;
+        let s = &mut self.state[cell as usize];
+        if *s == CellState::Free as u8 {
+            self.touched.push(cell);
+        }
+        *s = state as u8;
     }
 
     /// The goal was reached: traces the path back through `parent` into `path` (start

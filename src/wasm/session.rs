@@ -4,9 +4,11 @@
 //! This layer is plain Rust (no JavaScript types), so `cargo test` covers it natively;
 //! the bindings in [`crate::wasm`] only convert its values.
 
+use std::sync::Arc;
+
 use crate::error::Result;
 use crate::grid::{Grid, Point};
-use crate::planner::{plan, PlannerOptions};
+use crate::planner::{plan_shared, PlannerOptions};
 use crate::search::{CellInfo, Event, Outcome, StepSearch};
 
 /// What the last [`Session::step`] changed. Its buffers are reused from call to call,
@@ -84,7 +86,7 @@ impl StepRecord {
 /// assert_eq!(s.event_index(), 1);
 /// ```
 pub struct Session {
-    grid: Grid,
+    grid: Arc<Grid>,
     start: Point,
     goal: Point,
     options: PlannerOptions,
@@ -94,9 +96,10 @@ pub struct Session {
 impl Session {
     /// Plans a search; every bad input (endpoints, options) is an error here.
     pub fn new(grid: &Grid, start: Point, goal: Point, options: PlannerOptions) -> Result<Self> {
-        let search = plan(grid, start, goal, &options)?;
+        let grid = Arc::new(grid.clone());
+        let search = plan_shared(Arc::clone(&grid), start, goal, &options)?;
         Ok(Session {
-            grid: grid.clone(),
+            grid,
             start,
             goal,
             options,
@@ -169,9 +172,10 @@ impl Session {
         outcome
     }
 
-    /// Back to before the first event, same grid and options.
+    /// Back to before the first event, same grid and options: the planner's own
+    /// [`StepSearch::restart`], which reuses its buffers and costs what the search touched.
     pub fn reset(&mut self, rec: &mut StepRecord) -> Result<()> {
-        self.search = plan(&self.grid, self.start, self.goal, &self.options)?;
+        self.search.restart(self.start, self.goal)?;
         rec.clear_changes();
         rec.current = None;
         rec.last = None;
