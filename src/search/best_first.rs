@@ -848,9 +848,13 @@ mod tests {
                             Heuristic::Manhattan,
                             Heuristic::Zero,
                         ] {
-                            for (cross, omega) in
-                                [(false, 0.0), (true, 0.0), (false, 1.0), (false, 5.0)]
-                            {
+                            for (cross, omega) in [
+                                (0.0, 0.0),
+                                (0.001, 0.0),
+                                (0.05, 0.0),
+                                (0.0, 1.0),
+                                (0.0, 5.0),
+                            ] {
                                 let cfg = BestFirstConfig {
                                     neighborhood,
                                     heuristic,
@@ -899,7 +903,7 @@ mod tests {
             for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
                 for &tie in TieBreak::ALL {
                     for &heuristic in Heuristic::ALL {
-                        for cross in [false, true] {
+                        for cross in [0.0, 0.001] {
                             let cfg = BestFirstConfig {
                                 heuristic,
                                 cross,
