@@ -2,9 +2,9 @@
 # cosine-astar task runner.
 #
 #   ./tasks.sh setup   install the toolchain pieces (idempotent, seconds when done)
-#   ./tasks.sh build   setup + release wasm for the page in www/pkg/
+#   ./tasks.sh build   setup + release wasm for the page in www/pkg/, the page's bundle in www/dist/
 #   ./tasks.sh demo    build + open www/index.html   (demo --serve [PORT]: serve www/ over HTTP)
-#   ./tasks.sh test    every check and test: fmt, clippy, cargo test, wasm-pack test, build, JS/browser tests
+#   ./tasks.sh test    every check and test: fmt, clippy, cargo test, wasm-pack test, build, tsc, JS/browser tests
 #   ./tasks.sh bench   cargo bench, then node benches/*.mjs (if any)
 #
 # Everything a fresh machine needs is installed by `setup`; CI (.ci/run) calls `./tasks.sh test`.
@@ -183,6 +183,9 @@ cmd_build() {
   b64js="$PKG_DIR/${CRATE_FILE}_wasm.js"
   node scripts/embed-wasm.mjs "$wasm" "$b64js"
 
+  # The page's ES modules (www/src/) bundled into one classic script per page (www/dist/).
+  node scripts/build-page.mjs
+
   log "build: wasm-opt ran ($(wasm-opt --version)): rustc $raw_size B -> wasm-bindgen $bg_size B -> wasm-opt $opt_size B"
   log "build: $wasm: $opt_size bytes"
   log "build: $b64js: $(stat -c %s "$b64js") bytes (base64 of the .wasm, global COSINE_ASTAR_WASM_BASE64)"
@@ -262,6 +265,8 @@ cmd_test() {
   stage doc-test cargo test --doc
   stage wasm-test wasm-pack test --node
   stage build cmd_build
+  # The page's JavaScript, type-checked (JSDoc + checkJs) against wasm-bindgen's .d.ts.
+  stage typecheck tsc -p www/tsconfig.json
   stage js-tests js_tests
   stage_summary
   log "all stages passed in $((SECONDS - t0))s"

@@ -1,8 +1,8 @@
 #!/usr/bin/env node
 // Benchmark: how long the teaching page takes to redraw a 512×512 map (the issue's target is
 // under 5 ms), measured in headless chromium on the real page: the state-to-pixel pass of one
-// pane (pixels painted in Rust, or by the JS colour table for comparison, + putImageData +
-// scaled drawImage), the pane with its overlays, and a whole frame of both panes with counters. Also the rebuild after an edit on that map.
+// pane (pixels painted in Rust + putImageData + scaled drawImage), the pane with its overlays,
+// and a whole frame of both panes with counters. Also the rebuild after an edit on that map.
 //
 //   ./tasks.sh build && node benches/page_redraw.mjs
 import { launchBrowser, fileUrl, WWW_DIR } from "../tests/js/helpers/browser.mjs";
@@ -20,13 +20,10 @@ try {
     a.timeline.seek(Math.floor(a.timeline.total / 2));
     await new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
     const stat = (xs) => { xs.sort((x, y) => x - y); return { median: xs[xs.length >> 1], p90: xs[Math.floor(xs.length * 0.9)], max: xs[xs.length - 1] }; };
-    const states = [], rust = [], flushed = [], pane = [], frame = [];
+    const rust = [], flushed = [], pane = [], frame = [];
     const view = { model: a.model, showCone: true, hover: null };
     for (let i = 0; i < runs; i++) {
-      const t0 = performance.now();
-      p.renderer.drawStates(p.search.states());
-      states.push(performance.now() - t0);
-      // What the panes do: the pixels made in Rust (search.paint), then the same blit.
+      // What the panes do: the pixels made in Rust (search.paint), then the blit.
       const tr = performance.now();
       p.renderer.drawSearch(p.search);
       rust.push(performance.now() - tr);
@@ -48,14 +45,13 @@ try {
     return {
       canvas: [p.canvas.width, p.canvas.height],
       events: a.timeline.total,
-      states: stat(states), rust: stat(rust), flushed: stat(flushed), pane: stat(pane), frame: stat(frame), rebuild,
+      rust: stat(rust), flushed: stat(flushed), pane: stat(pane), frame: stat(frame), rebuild,
       detached: CA.timeRedraw(512, 512, 512, runs),
     };
   }, [RUNS]);
   const f = (s) => `median ${s.median.toFixed(2)} ms, p90 ${s.p90.toFixed(2)} ms, max ${s.max.toFixed(2)} ms`;
   console.log(`page redraw, ${SIDE}×${SIDE} map, canvas ${r.canvas.join("×")} device px, ${RUNS} runs (headless chromium, --disable-gpu)`);
-  console.log(`  states → pixels in JS (colour table): ${f(r.states)}`);
-  console.log(`  pixels painted in Rust (the panes):  ${f(r.rust)}  (ratio of medians Rust/JS ${(r.rust.median / r.states.median).toFixed(2)})`);
+  console.log(`  pixels painted in Rust (the panes):  ${f(r.rust)}`);
   console.log(`  Rust path, rasterised (read-back):   ${f(r.flushed)}`);
   console.log(`  one pane with overlays:            ${f(r.pane)}`);
   console.log(`  whole frame (2 panes + counters):  ${f(r.frame)}`);

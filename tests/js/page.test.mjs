@@ -434,40 +434,49 @@ test("large-type mode for a projector", async () => {
 test("the panes' pixels are painted in Rust with the legend's colours", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   const r = await page.evaluate(() => {
+    // The legend's swatch colour of each cell state, as the page shows it.
+    const legend = {};
+    for (const sw of document.querySelectorAll("#legend .swatch")) {
+      const role = [...sw.classList].find((c) => c.startsWith("swatch-")).slice(7);
+      legend[role] = sw.style.getPropertyValue("--c").trim().toLowerCase();
+    }
     // One cell in each state: a search on a small map stopped half-way, painted in Rust.
     const grid = CA.wasm.Grid.random(16, 16, 0.25, 3, 0, 0, 15, 15);
     const s = new CA.wasm.Search(grid, 0, 0, 15, 15, { algorithm: "improved", filter: "strict" });
     s.seek(40);
     const img = new ImageData(16, 16);
     s.paint(img);
-    const px = new Uint32Array(img.data.buffer);
+    const d = img.data;
+    const hex = (i) => "#" + [d[4 * i], d[4 * i + 1], d[4 * i + 2]].map((c) => c.toString(16).padStart(2, "0")).join("");
+    const names = ["free", "blocked", "open", "closed", "filtered", "path"];
     const states = s.states();
     const bad = [];
     for (let i = 0; i < states.length; i++) {
       if (i === 0 || i === 255) continue; // S and G: their own colours
-      if (px[i] !== CA.STATE_LUT[states[i]]) bad.push([i, states[i], px[i].toString(16), CA.STATE_LUT[states[i]].toString(16)]);
+      const want = legend[names[states[i]]];
+      if (hex(i) !== want) bad.push([i, names[states[i]], hex(i), want]);
     }
     const seen = [...new Set(Array.from(states))].sort();
-    const hex = (v) => "#" + [v & 255, (v >> 8) & 255, (v >> 16) & 255].map((c) => c.toString(16).padStart(2, "0")).join("");
-    const out = { bad, seen, start: hex(px[0]), goal: hex(px[255]) };
+    const out = { bad, seen, start: hex(0), goal: hex(255), legendStart: legend.start, legendGoal: legend.goal };
     s.free();
     grid.free();
     return out;
   });
-  // The panes draw through the Rust path: count the calls of each path over one redraw.
+  // The panes draw through the Rust path: count its calls over one redraw.
   const calls = await page.evaluate(() => new Promise((ok) => {
-    const R = CA.Renderer.prototype, n = { rust: 0, js: 0 };
-    const [rust, js] = [R.drawSearch, R.drawStates];
+    const R = CA.Renderer.prototype, n = { rust: 0 };
+    const rust = R.drawSearch;
     R.drawSearch = function (...a) { n.rust++; return rust.apply(this, a); };
-    R.drawStates = function (...a) { n.js++; return js.apply(this, a); };
     CA.app.requestDraw();
-    requestAnimationFrame(() => requestAnimationFrame(() => { R.drawSearch = rust; R.drawStates = js; ok(n); }));
+    requestAnimationFrame(() => requestAnimationFrame(() => { R.drawSearch = rust; ok(n); }));
   }));
-  assert.deepEqual(calls, { rust: 2, js: 0 });
+  assert.deepEqual(calls, { rust: 2 });
   assert.deepEqual(r.bad, []);
   assert.ok(r.seen.length >= 4, `states seen: ${r.seen}`);
   assert.equal(r.start.toUpperCase(), "#009E73");
   assert.equal(r.goal.toUpperCase(), "#D55E00");
+  assert.equal(r.legendStart, r.start);
+  assert.equal(r.legendGoal, r.goal);
   assert.deepEqual(errors, []);
   await context.close();
 });

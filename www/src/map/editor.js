@@ -1,0 +1,167 @@
+// Editing the map with mouse, pen or touch (pointer events): drag on free cells to draw
+// walls, on walls to erase (or a fixed tool), drag S and G to move them. A fast drag is
+// filled in with a line so it leaves no gaps. Hover reports the cell for the inspector.
+// With the keyboard, on a focused map: arrows move a cursor cell (Shift: 5 cells), Enter
+// toggles a wall there, S and G move the start or the goal to it.
+import { errText } from "../core/format.js";
+import { clearMessage, message } from "../core/messages.js";
+
+/** @typedef {import("../core/format.js").XY} XY */
+/** @typedef {import("./model.js").MapModel} MapModel */
+/** @typedef {import("../view/render.js").Renderer} Renderer */
+/** @typedef {"auto" | "draw" | "erase"} Tool */
+/**
+ * @typedef {{ mode: "wall", blocked: boolean, last: XY, pointerId: number }
+ *   | { mode: "start" | "goal", last: XY, pointerId: number }} Drag
+ */
+
+/** @type {Record<string, [number, number]>} */
+const MOVES = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+
+export class Editor {
+  /**
+   * @param {MapModel} model
+   * @param {() => string} tool "auto" | "draw" | "erase"
+   * @param {(cell: XY | null, e?: PointerEvent) => void} onHover
+   */
+  constructor(model, tool, onHover) {
+    this.model = model;
+    this.tool = tool;
+    this.onHover = onHover;
+    /** @type {Drag | null} */
+    this.drag = null;
+    /** @type {XY | null} the keyboard cursor */
+    this.cursor = null;
+  }
+
+  /**
+   * Starts listening on a pane's canvas.
+   * @param {HTMLCanvasElement} canvas
+   * @param {Renderer} renderer
+   */
+  attach(canvas, renderer) {
+    canvas.addEventListener("pointerdown", (e) => this.down(e, canvas, renderer));
+    canvas.addEventListener("pointermove", (e) => this.move(e, renderer));
+    canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
+    canvas.addEventListener("pointercancel", () => { this.drag = null; });
+    canvas.addEventListener("pointerleave", () => { if (!this.drag) this.onHover(null); });
+    canvas.addEventListener("keydown", (e) => this.key(e));
+    canvas.addEventListener("blur", () => { if (!this.drag) this.onHover(null); });
+  }
+
+  /**
+   * Keyboard editing; keys it does not use (Space, Home, End) keep their playback meaning.
+   * @param {KeyboardEvent} e
+   */
+  key(e) {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const m = this.model;
+    const at = this.cursor && m.contains(this.cursor.x, this.cursor.y) ? this.cursor : { x: m.start.x, y: m.start.y };
+    const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+    if (MOVES[key]) {
+      const [dx, dy] = MOVES[key], n = e.shiftKey ? 5 : 1;
+      /** @param {number} v @param {number} hi */
+      const clamp = (v, hi) => Math.max(0, Math.min(hi, v));
+      this.cursor = { x: clamp(at.x + dx * n, m.width - 1), y: clamp(at.y + dy * n, m.height - 1) };
+    } else if (key === "Enter") {
+      this.cursor = at;
+      if (m.isStart(at.x, at.y) || m.isGoal(at.x, at.y)) {
+        message("Start and goal cells cannot become walls; press S or G on another cell to move them.", "warning", "endpoint");
+      } else m.setWall(at.x, at.y, !m.g.isBlocked(at.x, at.y));
+    } else if (key === "s" || key === "g") {
+      this.cursor = at;
+      try {
+        m.moveEndpoint(key === "s" ? "start" : "goal", at.x, at.y);
+        clearMessage("endpoint");
+      } catch (err) {
+        message(`${errText(err)}; it stays where it was.`, "warning", "endpoint");
+      }
+    } else return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.onHover(this.cursor);
+  }
+
+  /**
+   * @param {PointerEvent} e
+   * @param {HTMLCanvasElement} canvas
+   * @param {Renderer} r
+   */
+  down(e, canvas, r) {
+    if (e.button !== 0 && e.pointerType === "mouse") return;
+    const c = r.cellAt(e.clientX, e.clientY);
+    if (!c) return;
+    e.preventDefault();
+    canvas.setPointerCapture(e.pointerId);
+    const m = this.model;
+    if (m.isStart(c.x, c.y)) this.drag = { mode: "start", last: c, pointerId: e.pointerId };
+    else if (m.isGoal(c.x, c.y)) this.drag = { mode: "goal", last: c, pointerId: e.pointerId };
+    else {
+      const tool = this.tool();
+      const blocked = tool === "draw" ? true : tool === "erase" ? false : !m.g.isBlocked(c.x, c.y);
+      this.drag = { mode: "wall", blocked, last: c, pointerId: e.pointerId };
+      m.setWall(c.x, c.y, blocked);
+    }
+    canvas.classList.toggle("dragging-endpoint", this.drag.mode !== "wall");
+  }
+
+  /**
+   * @param {PointerEvent} e
+   * @param {Renderer} r
+   */
+  move(e, r) {
+    const c = r.cellAt(e.clientX, e.clientY);
+    if (!this.drag) {
+      this.onHover(c, e);
+      return;
+    }
+    if (!c || e.pointerId !== this.drag.pointerId) return;
+    const d = this.drag, m = this.model;
+    if (c.x === d.last.x && c.y === d.last.y) return;
+    if (d.mode === "wall") {
+      for (const p of lineCells(d.last, c)) m.setWall(p.x, p.y, d.blocked);
+    } else if (!m.g.isBlocked(c.x, c.y) && !(d.mode === "start" ? m.isGoal(c.x, c.y) : m.isStart(c.x, c.y))) {
+      // Endpoints follow the pointer over free cells and wait at the last free one.
+      m.moveEndpoint(d.mode, c.x, c.y);
+    }
+    d.last = c;
+    this.onHover(c, e);
+  }
+
+  /**
+   * @param {PointerEvent} e
+   * @param {Renderer} r
+   */
+  up(e, r) {
+    const d = this.drag;
+    this.drag = null;
+    if (e.target instanceof Element) e.target.classList.remove("dragging-endpoint");
+    if (!d || d.mode === "wall") return;
+    const c = r.cellAt(e.clientX, e.clientY);
+    if (c && this.model.g.isBlocked(c.x, c.y)) {
+      const p = this.model[d.mode];
+      message(`The ${d.mode} cannot be on a wall; it stays at (${p.x}, ${p.y}).`, "warning", "endpoint");
+    }
+  }
+}
+
+/**
+ * Cells on the line from a to b (Bresenham), b included, a excluded.
+ * @param {XY} a
+ * @param {XY} b
+ * @returns {XY[]}
+ */
+export function lineCells(a, b) {
+  const out = [];
+  let x = a.x, y = a.y;
+  const dx = Math.abs(b.x - x), dy = -Math.abs(b.y - y);
+  const sx = x < b.x ? 1 : -1, sy = y < b.y ? 1 : -1;
+  let err = dx + dy;
+  while (x !== b.x || y !== b.y) {
+    const e2 = 2 * err;
+    if (e2 >= dy) { err += dy; x += sx; }
+    if (e2 <= dx) { err += dx; y += sy; }
+    out.push({ x, y });
+  }
+  return out;
+}

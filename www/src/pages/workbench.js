@@ -1,0 +1,32 @@
+// Entry of the workbench page (www/index.html → www/dist/workbench.js): start the wasm, then
+// the app. A start-up failure is shown in the page, never a blank page.
+//
+// `window.CA` is a handle for the browser tests and the console (tests/js/page*.test.mjs read
+// `CA.app` and its parts); the page's own code never reads it: modules import each other.
+import { errText } from "../core/format.js";
+import { message, showUncaught } from "../core/messages.js";
+import { loadWasm } from "../core/wasm.js";
+import { Renderer } from "../view/render.js";
+import { timeRedraw } from "../view/redraw-timing.js";
+import { App } from "../workbench/app.js";
+import { STORAGE_KEY } from "../workbench/persist.js";
+
+showUncaught();
+
+/** @type {Record<string, unknown>} */
+const handle = { Renderer, timeRedraw, STORAGE_KEY };
+window.CA = handle;
+
+function start() {
+  try {
+    handle.wasm = loadWasm();
+  } catch (e) {
+    message("The planner could not start: " + errText(e), "error", "wasm");
+    document.body.classList.add("no-wasm");
+    return;
+  }
+  handle.app = new App();
+}
+
+if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+else start();

@@ -1,0 +1,109 @@
+// The cell inspector: for the hovered cell (or, when not hovering, the node being expanded)
+// every number the planners use — G, H, cos θ, ω·cos θ, F, parent, state — one column per
+// pane, and in words why a cell was filtered.
+import { el } from "../core/dom.js";
+import { degrees as deg, fmt } from "../core/format.js";
+import { filters, PLANNERS } from "../planners.js";
+
+/** @typedef {import("../planners.js").PaneOptions} PaneOptions */
+/** @typedef {import("./pane.js").Pane} Pane */
+/** @typedef {import("../map/model.js").MapModel} MapModel */
+/** @typedef {import("../core/format.js").XY} XY */
+
+/** A cell state in words. @type {Record<wasm_bindgen.CellStateName, string>} */
+export const STATE_WORDS = {
+  free: "free (not reached)",
+  blocked: "wall",
+  open: "in OPEN",
+  closed: "in CLOSED",
+  filtered: "filtered",
+  path: "on the path",
+};
+
+/**
+ * Why a cell is (or would be) kept or filtered by a pane's cosine filter, in words.
+ * @param {wasm_bindgen.CellInspection} info
+ * @param {PaneOptions} opts
+ * @param {boolean} isGoal
+ */
+export function whyText(info, opts, isGoal) {
+  if (!filters(opts)) return opts.algorithm === "improved" ? "Filter off: every neighbour is kept." : "This planner has no cosine filter.";
+  if (isGoal) return "The goal is never filtered.";
+  if (info.state === "blocked") return "A wall: never a neighbour.";
+  const c = info.cos, cmin = opts.minCos;
+  const angle = `θ = ${deg(c).toFixed(1)}°`;
+  if (c < cmin) {
+    const what = info.state === "filtered"
+      ? (opts.filter === "strict"
+        ? "Strict: dropped for good, even if it was the only way on."
+        : "Deferred: waits in a second queue, used only when OPEN runs empty.")
+      : "Would be filtered when reached.";
+    return `cos θ = ${c.toFixed(3)} < c_min = ${cmin} (${angle} > ${deg(cmin).toFixed(0)}°): outside the cone. ${what}`;
+  }
+  return `cos θ = ${c.toFixed(3)} ≥ c_min = ${cmin} (${angle}): inside the cone, kept.`;
+}
+
+export class Inspector {
+  /** @param {HTMLElement} root */
+  constructor(root) {
+    this.root = root;
+    /** @type {string | null | undefined} what is shown (null: the hint) */
+    this.key = undefined;
+  }
+
+  /**
+   * Shows cell `cell` for `panes`; the hint when cell is null.
+   * @param {XY | null} cell
+   * @param {"hover" | "current"} source
+   * @param {Pane[]} panes
+   * @param {MapModel} model
+   */
+  show(cell, source, panes, model) {
+    if (!cell) {
+      if (this.key === null) return;
+      this.key = null;
+      this.root.replaceChildren(el("p", { class: "help", text: "Hover a cell (or step the search: the current node is shown)." }));
+      return;
+    }
+    const live = panes.filter((p) => p.search);
+    const infos = panes.flatMap((p) => (p.search ? [p.search.inspect(cell.x, cell.y)] : []));
+    // Rebuild the table only when something in it changed.
+    const key = JSON.stringify([cell, source, infos, live.map((p) => p.opts)]);
+    if (key === this.key) return;
+    this.key = key;
+    const isGoal = model.isGoal(cell.x, cell.y), isStart = model.isStart(cell.x, cell.y);
+    const head = el("p", { class: "insp-cell" }, [
+      el("strong", { text: `(${cell.x}, ${cell.y})` }),
+      isStart ? " start S" : isGoal ? " goal G" : "",
+      el("span", { class: "insp-src", text: source === "current" ? " · current node" : " · under the pointer" }),
+    ]);
+    if (!live.length) {
+      this.root.replaceChildren(head);
+      return;
+    }
+    /**
+     * @param {string} label
+     * @param {(i: wasm_bindgen.CellInspection, o: PaneOptions) => string} f
+     * @param {string} [title]
+     */
+    const row = (label, f, title) => el("tr", { title }, [el("th", { scope: "row", text: label }), ...infos.map((inf, i) => el("td", { text: f(inf, live[i].opts) }))]);
+    /** @param {PaneOptions} o */
+    const improved = (o) => o.algorithm === "improved";
+    const table = el("table", { class: "insp" }, [
+      el("thead", {}, el("tr", {}, [el("th", { text: "" }), ...live.map((p) => el("th", { scope: "col", text: `${p.letter} · ${PLANNERS[p.opts.algorithm].label}` }))])),
+      el("tbody", {}, [
+        row("state", (i) => STATE_WORDS[i.state] || i.state),
+        row("G", (i) => fmt(i.g, 3), "Cost from S to this cell along its parent links"),
+        row("H", (i) => fmt(i.h, 3), "The base estimate of the distance to G"),
+        row("cos θ", (i) => `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→G and S→G (Eq. 6)"),
+        row("ω·cos θ", (i, o) => (improved(o) ? fmt(i.cosTerm, 3) : "not used"), "Subtracted from H by improved A* (Eq. 7)"),
+        row("F", (i) => fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H − ω·cos θ)"),
+        row("parent", (i) => (i.parent ? `(${i.parent[0]}, ${i.parent[1]})` : "—"), "The cell it was reached from (drawn as a line)"),
+      ]),
+    ]);
+    const whys = live
+      .filter((p) => p.opts.algorithm === "improved")
+      .map((p) => el("p", { class: "why-line" }, [el("strong", { text: `${p.letter}: ` }), whyText(infos[live.indexOf(p)], p.opts, isGoal)]));
+    this.root.replaceChildren(head, table, ...whys);
+  }
+}

@@ -1,0 +1,357 @@
+// One pane: a planner searching the shared map, drawn on its own canvas, with live counters
+// and a plain-language verdict when it ends. Panes are moved along the shared timeline by
+// event index; step back is Search.seek (reset + replay in wasm), so it is exact.
+import { el } from "../core/dom.js";
+import { degrees, errText, fmt, int } from "../core/format.js";
+import { wasm } from "../core/wasm.js";
+import { COLORS } from "../palette.js";
+import { checkOptions, defaultOptions, describe, filters, PLANNERS, tieName, toWasmOptions } from "../planners.js";
+import { STATE_WORDS, whyText } from "./inspector.js";
+import * as overlay from "./overlay.js";
+import { Renderer } from "./render.js";
+
+/** @typedef {import("../planners.js").PaneOptions} PaneOptions */
+/** @typedef {import("../map/model.js").MapModel} MapModel */
+/** @typedef {import("../core/format.js").XY} XY */
+/** The optimum a pane is compared with. @typedef {{ found: boolean, length: number | null, name: string, error?: string }} Reference */
+/** What a pane draws besides its search. @typedef {{ model: MapModel, showCone: boolean, hover: XY | null, exact?: ArrayLike<number> | null }} View */
+
+const LETTERS = ["A", "B"];
+
+export class Pane {
+  /**
+   * @param {number} index 0 (A) or 1 (B)
+   * @param {HTMLElement} root the pane's section
+   */
+  constructor(index, root) {
+    this.index = index;
+    this.letter = LETTERS[index];
+    this.root = root;
+    this.opts = defaultOptions(index === 0 ? "astar" : "improved");
+    /** @type {wasm_bindgen.Search | null} */
+    this.search = null;
+    this.total = 0; // events of the whole search
+    /** @type {wasm_bindgen.SearchCounters | null} counters at the end */
+    this.final = null;
+    /** @type {boolean | null} */
+    this.finalFound = null;
+    /** @type {number | null} */
+    this.finalLength = null;
+    /** @type {string | null} */
+    this.error = null;
+    /** @type {wasm_bindgen.SearchEvent | null} the last event done */
+    this.last = null;
+    /** @type {number | null} the node being expanded (wasm's StepChanges.current) */
+    this.current = null;
+    this.drawMs = 0;
+    this.runMicros = 0;
+    this.mapWidth = 0;
+    this.calloutHidden = false;
+    this.calloutHtml = "";
+    this.tipHtml = "";
+    /** @type {Record<string, HTMLElement>} */
+    this.counterEls = {};
+    const id = `pane-${index}`;
+    this.title = el("h2", { id: id + "-h", class: "pane-title" });
+    this.desc = el("p", { class: "pane-desc" });
+    this.tieBadge = el("span", { class: "badge tie", title: "How OPEN orders cells of equal F" });
+    this.canvas = el("canvas", {
+      class: "map",
+      tabindex: "0",
+      role: "img",
+      "aria-label": `Map of pane ${this.letter}`,
+      "aria-keyshortcuts": "ArrowLeft ArrowRight ArrowUp ArrowDown Enter S G",
+      "data-pane": index,
+    });
+    // The verdict sits over the map, so a failure is seen at a glance without moving anything.
+    this.calloutText = el("div", { class: "callout-text" });
+    this.callout = el("div", { class: "callout", hidden: true, role: "status" }, [
+      this.calloutText,
+      el("button", { type: "button", class: "callout-close", "aria-label": "Hide this note", text: "×", onclick: () => { this.calloutHidden = true; this.callout.hidden = true; } }),
+    ]);
+    // The hover card: the numbers of the cell under the pointer, next to it.
+    this.tip = el("div", { class: "tip", hidden: true, "aria-hidden": "true" });
+    this.canvasWrap = el("div", { class: "canvas-wrap" }, [this.canvas, this.callout, this.tip]);
+    this.counters = el("dl", { class: "counters" });
+    this.progress = el("p", { class: "pane-progress" });
+    this.buildDom();
+    this.renderer = new Renderer(this.canvas);
+  }
+
+  buildDom() {
+    /** @param {string} key @param {string} label @param {string} title */
+    const counter = (key, label, title) => {
+      const dd = el("dd", { "data-counter": key, text: "—" });
+      this.counterEls[key] = dd;
+      return el("div", { class: "counter c-" + key, title }, [el("dt", { text: label }), dd]);
+    };
+    this.counters.replaceChildren(
+      counter("expanded", "expanded", "Cells moved to CLOSED so far"),
+      counter("openSize", "OPEN", "Cells waiting in OPEN now"),
+      counter("filtered", "filtered", "Neighbours rejected by the cosine filter so far"),
+      counter("length", "path length", "Cost of the path found (steps; √2 per diagonal)"),
+      counter("deviation", "vs optimum", "(L − L_opt) / L_opt, against BFS (4-conn) or Dijkstra (8-conn) on the same map"),
+      counter("result", "result", "Whether this planner found a path"),
+    );
+    this.root.replaceChildren(
+      el("header", { class: "pane-head" }, [el("div", { class: "pane-head-row" }, [this.title, this.tieBadge]), this.desc]),
+      this.canvasWrap,
+      this.counters,
+      this.progress,
+    );
+  }
+
+  /**
+   * Options changed: update the header (the search is rebuilt by the caller).
+   * @param {PaneOptions} opts
+   */
+  setOptions(opts) {
+    this.opts = { ...opts };
+    this.updateHead();
+  }
+
+  updateHead() {
+    const p = PLANNERS[this.opts.algorithm];
+    this.title.textContent = `${this.letter} · ${p.label}`;
+    this.desc.textContent = describe(this.opts);
+    this.desc.title = describe(this.opts);
+    this.tieBadge.textContent = "tie-break: " + tieName(this.opts);
+    this.root.classList.toggle("is-improved", this.opts.algorithm === "improved");
+    // Counter names that depend on the planner (ACO counts ant moves).
+    const names = (PLANNERS[this.opts.algorithm].counters) || {};
+    const dt = this.counterEls.expanded.previousElementSibling;
+    if (dt) dt.textContent = names.expanded || "expanded";
+  }
+
+  /** Frees the wasm search. */
+  dispose() {
+    if (this.search) this.search.free();
+    this.search = null;
+  }
+
+  /**
+   * A new search on the model's map. Runs it once to the end to learn its length (for the
+   * timeline) and outcome, then resets it. Errors (e.g. start on a wall, a bad parameter)
+   * are kept and shown; the map stays.
+   * @param {MapModel} model
+   * @returns {string | null} the error, if it cannot run
+   */
+  build(model) {
+    this.dispose();
+    this.error = null;
+    this.last = null;
+    this.total = 0;
+    this.final = null;
+    this.current = null;
+    this.mapWidth = model.width;
+    const problem = checkOptions(this.opts);
+    try {
+      if (problem) throw new Error(problem);
+      const s = new wasm.Search(model.g, model.start.x, model.start.y, model.goal.x, model.goal.y, toWasmOptions(this.opts));
+      this.search = s;
+      const res = s.run();
+      this.final = s.counters();
+      this.total = this.final.events;
+      this.finalFound = !!res.found;
+      this.finalLength = res.length === undefined ? null : res.length;
+      this.runMicros = res.micros;
+      s.reset();
+    } catch (e) {
+      this.dispose();
+      this.error = errText(e);
+    }
+    this.updateHead();
+    return this.error;
+  }
+
+  /**
+   * Moves to the state after event `t` (clamped to this search's length).
+   * @param {number} t
+   */
+  goTo(t) {
+    const s = this.search;
+    if (!s) return;
+    const k = Math.max(0, Math.min(t, this.total));
+    const cur = s.eventIndex;
+    if (k === cur && (k === 0 || this.last)) return;
+    if (k > cur) {
+      const r = s.step(k - cur);
+      this.last = r.last || this.last;
+      this.current = r.current;
+    } else if (k === 0) {
+      s.reset();
+      this.last = null;
+      this.current = null;
+    } else {
+      // Going back is a replay in wasm; step(0) then reports the last event reached.
+      s.seek(k);
+      const r = s.step(0);
+      this.last = r.last;
+      this.current = r.current;
+    }
+  }
+
+  get eventIndex() { return this.search ? this.search.eventIndex : 0; }
+  get finished() { return !!this.search && this.search.eventIndex >= this.total; }
+
+  /**
+   * The node being expanded at this moment (id): the cell expanded last (an ant's cell for
+   * ACO), as the wasm session reports it.
+   * @returns {number | null}
+   */
+  currentCell() {
+    return this.search ? this.current : null;
+  }
+
+  /**
+   * Redraws the pane.
+   * @param {View} view
+   */
+  draw(view) {
+    const m = view.model;
+    const r = this.renderer;
+    r.setMapSize(m.width, m.height);
+    if (!this.search) {
+      r.drawMessage(this.error ? "Cannot run: " + this.error : "");
+      this.drawMs = 0;
+      return;
+    }
+    this.drawMs = r.drawSearch(this.search);
+    if (view.showCone) {
+      if (filters(this.opts)) overlay.cone(r, m.start, m.goal, this.opts.minCos);
+      overlay.vector(r, m.start, m.goal);
+    }
+    if (this.finished && this.finalFound) overlay.path(r, this.search.path(), m.width);
+    if (view.exact) overlay.exactPath(r, view.exact, m.width);
+    const cur = this.finished ? null : this.currentCell();
+    if (cur !== null && cur !== undefined) {
+      overlay.ring(r, { x: cur % m.width, y: Math.floor(cur / m.width) }, COLORS.current, 8);
+    }
+    // The cell the last event was about (a neighbour being opened, updated or filtered).
+    const e = this.last;
+    const about = e && e.cell !== undefined && (e.kind === "open" || e.kind === "update" || e.kind === "filter") ? e.cell : null;
+    if (!this.finished && e && about !== null && about !== cur) {
+      const color = e.kind === "filter" ? COLORS.filtered : COLORS.open;
+      overlay.ring(r, { x: about % m.width, y: Math.floor(about / m.width) }, color, 6);
+    }
+    if (view.hover) {
+      const info = this.search.inspect(view.hover.x, view.hover.y);
+      overlay.parentLink(r, view.hover, info.parent);
+      overlay.ring(r, view.hover, "#444", 6);
+    }
+    overlay.endpoint(r, m.start, COLORS.start, "S");
+    overlay.endpoint(r, m.goal, COLORS.goal, "G");
+  }
+
+  /**
+   * Fills the hover card for cell {x, y}.
+   * @param {XY} cell
+   * @param {MapModel} model
+   */
+  fillTip(cell, model) {
+    if (!this.search) return;
+    const i = this.search.inspect(cell.x, cell.y);
+    const deg = degrees(i.cos);
+    const where = model.isStart(cell.x, cell.y) ? " · S" : model.isGoal(cell.x, cell.y) ? " · G" : "";
+    const rows = [
+      `<b>(${cell.x}, ${cell.y})${where}</b> ${STATE_WORDS[i.state] || i.state}`,
+      `G ${fmt(i.g, 2)} · H ${fmt(i.h, 2)} · F ${fmt(i.f, 2)}`,
+      `cos θ ${i.cos.toFixed(3)} (${deg.toFixed(1)}°)` + (this.opts.algorithm === "improved" ? ` · ω·cos θ ${i.cosTerm.toFixed(3)}` : ""),
+    ];
+    if (i.parent) rows.push(`parent (${i.parent[0]}, ${i.parent[1]})`);
+    if (this.opts.algorithm === "improved" && i.state !== "blocked") rows.push(`<span class="tip-why">${whyText(i, this.opts, model.isGoal(cell.x, cell.y))}</span>`);
+    const html = rows.join("<br>");
+    if (html !== this.tipHtml) {
+      this.tipHtml = html;
+      this.tip.innerHTML = html;
+    }
+  }
+
+  /**
+   * Live counters and, once finished, the verdict.
+   * @param {Reference | undefined} ref the optimum
+   */
+  updateCounters(ref) {
+    const set = (k, v, cls) => {
+      this.counterEls[k].textContent = v;
+      this.counterEls[k].className = cls || "";
+    };
+    this.callout.hidden = true;
+    this.root.classList.remove("failed", "succeeded");
+    if (!this.search) {
+      for (const k of Object.keys(this.counterEls)) set(k, "—");
+      this.progress.textContent = this.error ? "Error: " + this.error : "";
+      return;
+    }
+    const c = this.search.counters();
+    const planner = PLANNERS[this.opts.algorithm];
+    set("expanded", int(c.expanded));
+    const hasOpen = !(planner.counters && planner.counters.openSize === null);
+    set("openSize", hasOpen ? int(c.openSize) : "n/a", hasOpen ? "" : "na");
+    set("filtered", filters(this.opts) ? int(c.filtered) : "n/a", filters(this.opts) ? "" : "na");
+    const done = this.finished;
+    // What the canvas shows, for screen readers.
+    this.canvas.setAttribute("aria-label", `Map of pane ${this.letter}, ${PLANNERS[this.opts.algorithm].label}: event ${this.eventIndex} of ${this.total}, ` +
+      `${c.expanded} expanded, ${c.openSize} in OPEN` + (filters(this.opts) ? `, ${c.filtered} filtered` : "") +
+      (done ? (this.finalFound ? `, path found, length ${fmt(this.finalLength, 2)}` : ", no path found") : ""));
+    this.progress.textContent = `event ${int(this.eventIndex)} of ${int(this.total)}` + (done ? " · finished" : "");
+    if (!done) {
+      set("length", "…");
+      set("deviation", "…");
+      set("result", "searching", "running");
+      return;
+    }
+    if (this.finalFound) {
+      set("length", fmt(this.finalLength, 2));
+      set("result", "path found", "ok");
+      this.root.classList.add("succeeded");
+    } else {
+      set("length", "none");
+      set("result", "no path", "bad");
+      this.root.classList.add("failed");
+    }
+    let dev = null;
+    if (this.finalFound && this.finalLength !== null && ref && ref.found && ref.length !== null && ref.length > 0) dev = (this.finalLength - ref.length) / ref.length;
+    set("deviation", dev === null ? "—" : dev < 1e-12 ? "optimal" : "+" + (dev * 100).toFixed(2) + " %", dev !== null && dev >= 1e-12 ? "warn" : "");
+    this.showVerdict(c, ref, dev);
+  }
+
+  /**
+   * @param {wasm_bindgen.SearchCounters} c
+   * @param {Reference | undefined} ref
+   * @param {number | null} dev
+   */
+  showVerdict(c, ref, dev) {
+    const say = (cls, html) => {
+      this.callout.className = "callout " + cls;
+      if (this.calloutHtml !== html) {
+        this.calloutHtml = html;
+        this.calloutText.innerHTML = html;
+        this.calloutHidden = false;
+      }
+      this.callout.hidden = !!this.calloutHidden;
+    };
+    const refName = ref && ref.name ? ref.name : "BFS";
+    if (!this.finalFound && ref && ref.found) {
+      if (this.opts.algorithm === "improved" && this.opts.filter === "strict") {
+        say("fail", `<strong>No path found — but one exists</strong> (${refName}: length ${fmt(ref.length, 2)}). ` +
+          `The strict filter dropped ${int(c.filtered)} neighbours, every way around the walls among them: ` +
+          `the paper's filter makes A* <em>incomplete</em>. Try filter “deferred”.`);
+      } else if (this.opts.algorithm === "aco") {
+        say("fail", `<strong>No ant reached G</strong>, but ${refName} finds a path of length ${fmt(ref.length, 2)}. More ants or iterations, or a larger β, help.`);
+      } else {
+        say("fail", `<strong>No path found, but ${refName} finds one</strong> (length ${fmt(ref.length, 2)}).`);
+      }
+    } else if (!this.finalFound) {
+      say("info", `No path exists on this map: ${refName} finds none either.`);
+    } else if (dev !== null && dev >= 1e-12) {
+      say("warn", `<strong>The path is ${(dev * 100).toFixed(2)} % longer than the optimum</strong> (${fmt(this.finalLength, 2)} vs ${fmt(ref && ref.length, 2)}). ` +
+        (this.opts.algorithm === "aco" ? "ACO keeps the best path its ants walked; nothing guarantees it is the shortest." : "") +
+        (this.opts.algorithm === "improved" ? "H₁ = H − ω·cos θ is not consistent, so the first path to reach G need not be the shortest; how often depends on ω and the tie-break." : ""));
+    } else if (this.opts.algorithm === "improved" && this.opts.filter !== "off" && c.filtered === 0) {
+      say("info", "The filter never fired: every cell reached lies inside the cone. (With S and G at opposite corners the whole map is inside the 60° cone.)");
+    } else if (this.opts.algorithm === "improved" && this.opts.filter === "deferred" && c.released > 0) {
+      say("info", `OPEN ran empty ${int(c.released)} times; the deferred queue handed filtered cells back, so the search stayed complete.`);
+    }
+  }
+}

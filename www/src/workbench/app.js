@@ -1,0 +1,369 @@
+// The workbench: the map model, two panes on a shared timeline, the editor, the "why"
+// panels, the Exact and Experiment panels. Everything heavy happens in wasm; this class
+// decides what to rebuild and when to redraw (at most once per animation frame). The Map
+// panel, playback and keyboard, and start-up/persistence are modules of their own.
+import { byId, el, inputById, selectById } from "../core/dom.js";
+import { errText, fmt, int } from "../core/format.js";
+import { clearMessage, guard, message } from "../core/messages.js";
+import { wasm } from "../core/wasm.js";
+import { Editor } from "../map/editor.js";
+import { MapModel } from "../map/model.js";
+import { buildLegend } from "../palette.js";
+import { defaultOptions, PLANNERS, referenceOptions } from "../planners.js";
+import { Inspector } from "../view/inspector.js";
+import { Pane } from "../view/pane.js";
+import { narrate, Pseudocode } from "../view/pseudocode.js";
+import { timeRedraw } from "../view/redraw-timing.js";
+import { Timeline } from "../view/timeline.js";
+import { PlannerControls } from "./controls.js";
+import { ExactPanel } from "./exact.js";
+import { ExperimentPanel } from "./experiment.js";
+import { buildLessons } from "./lessons.js";
+import { MapPanel } from "./map-panel.js";
+import { Playback } from "./playback.js";
+import { currentTool, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
+
+/** @typedef {import("../planners.js").PaneOptions} PaneOptions */
+/** @typedef {import("../view/pane.js").Reference} Reference */
+/** @typedef {import("./lessons.js").Lesson} Lesson */
+/** @typedef {import("../core/format.js").XY} XY */
+/** @typedef {import("../map/model.js").ChangeKind} ChangeKind */
+
+export class App {
+  constructor() {
+    this.model = new MapModel();
+    this.panes = [new Pane(0, byId("pane-0")), new Pane(1, byId("pane-1"))];
+    this.controls = this.panes.map((p, i) => new PlannerControls(byId(`planner-${i}`), i, (opts) => this.setPaneOptions(i, opts)));
+    this.compare = true;
+    this.showCone = true;
+    /** @type {XY | null} the cell under the pointer (or the keyboard cursor) */
+    this.hover = null;
+    /** @type {{ pane: number, x: number, y: number, w: number } | null} where the hover card goes */
+    this.tipAt = null;
+    /** @type {Record<number, Reference>} the optimum per neighbourhood */
+    this.refs = {};
+    this.drawPending = false;
+    this.rebuildPending = false;
+    this.layoutPending = false;
+    /** @type {number | undefined} */
+    this.rebuildMs = undefined;
+    /** @type {{ median: number, max: number, runs: number } | undefined} */
+    this.bench = undefined;
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.persistTimer = undefined;
+    this.timeline = new Timeline(() => this.activePanes(), () => this.requestDraw());
+    this.editor = new Editor(this.model, currentTool, (c, e) => this.setHover(c, e));
+    for (const p of this.panes) this.editor.attach(p.canvas, p.renderer);
+    this.inspector = new Inspector(byId("inspector-body"));
+    this.pseudo = new Pseudocode(byId("pseudo-code"), byId("pseudo-note"));
+    buildLegend(byId("legend"));
+    buildLessons(byId("lessons-panel"), (l) => this.applyLesson(l));
+    byId("version").textContent = "v" + wasm.version();
+
+    this.exact = new ExactPanel(byId("exact"), this);
+    this.experiment = new ExperimentPanel(byId("experiment"));
+    this.mapPanel = new MapPanel(this.model);
+    this.playback = new Playback(this);
+    this.model.onChange((kind) => this.mapChanged(kind));
+    this.wireSettings();
+    wireShareLink(this);
+    const ro = new ResizeObserver(() => this.layoutSoon());
+    ro.observe(byId("panes"));
+    window.addEventListener("resize", () => this.layoutSoon());
+    restore(this);
+  }
+
+  activePanes() { return this.compare ? this.panes : [this.panes[0]]; }
+
+  /** @param {ChangeKind} kind */
+  mapChanged(kind) {
+    this.exact.mapChanged();
+    this.requestRebuild();
+    this.mapPanel.mapChanged(kind);
+    if (kind === "grid") this.layoutSoon();
+    this.persistSoon();
+  }
+
+  /**
+   * Puts a lesson on screen: its map, its planners, side by side, at event 0.
+   * @param {Lesson} l
+   */
+  applyLesson(l) {
+    guard(`Lesson “${l.title}”`, () => {
+      this.compare = true;
+      inputById("compare").checked = true;
+      this.applyCompare();
+      this.panes.forEach((p, i) => {
+        const opts = /** @type {PaneOptions} */ ({ ...defaultOptions(l.panes[i].algorithm), ...l.panes[i] });
+        p.setOptions(opts);
+        this.controls[i].set(opts);
+      });
+      if (l.random) {
+        const r = l.random;
+        const ep = l.start && l.goal ? { start: l.start, goal: l.goal } : undefined;
+        this.model.random(r.width, r.height, r.rate, r.seed, ep);
+      } else if (l.map) {
+        this.model.loadText(l.map(), `lesson-${l.id}.map`);
+        this.model.setEndpoints(l.start, l.goal);
+      }
+      this.timeline.pause();
+      this.timeline.t = 0;
+      this.rebuildNow();
+      this.persistSoon();
+      message(`${l.title}: ${l.explain} Press Play (Space).`, "info", "lesson");
+    }, "lesson");
+  }
+
+  /**
+   * @param {number} i
+   * @param {PaneOptions} opts
+   */
+  setPaneOptions(i, opts) {
+    this.panes[i].setOptions(opts);
+    this.requestRebuild();
+    this.persistSoon();
+  }
+
+  applyCompare() {
+    document.body.classList.toggle("single", !this.compare);
+    byId("pane-1").hidden = !this.compare;
+    byId("planner-1").hidden = !this.compare;
+    const sel = selectById("pseudo-pane");
+    const keep = sel.value;
+    sel.replaceChildren(...this.activePanes().map((p) => el("option", { value: p.index, text: `pane ${p.letter}` })));
+    sel.value = this.compare ? keep || "1" : "0";
+    if (!sel.value) sel.value = this.compare ? "1" : "0";
+    this.layoutSoon();
+  }
+
+  requestRebuild() {
+    if (this.rebuildPending) return;
+    this.rebuildPending = true;
+    requestAnimationFrame(() => { if (this.rebuildPending) this.rebuildNow(); });
+  }
+
+  /** Rebuilds every active search (and the optimum) on the current map; keeps the time. */
+  rebuildNow() {
+    this.rebuildPending = false;
+    if (!this.model.grid) return;
+    const t0 = performance.now();
+    const wasAtEnd = this.timeline.t >= this.timeline.total;
+    this.refs = {};
+    for (const p of this.activePanes()) {
+      const nb = Number(p.opts.neighborhood);
+      if (!this.refs[nb]) this.refs[nb] = this.reference(nb);
+      const err = p.build(this.model);
+      if (err) message(`Pane ${p.letter} (${PLANNERS[p.opts.algorithm].label}) cannot run: ${err}`, "error", "pane-" + p.index);
+      else clearMessage("pane-" + p.index);
+    }
+    if (!this.compare) this.panes[1].dispose();
+    this.rebuildMs = performance.now() - t0;
+    if (wasAtEnd) this.timeline.t = this.timeline.total;
+    this.timeline.rebuilt();
+    updateHash(this);
+  }
+
+  /**
+   * The optimum for a neighbourhood: BFS on 4-grids, Dijkstra on 8-grids.
+   * @param {number} nb
+   * @returns {Reference}
+   */
+  reference(nb) {
+    const opts = referenceOptions(nb);
+    const name = opts.algorithm === "bfs" ? "BFS" : "Dijkstra";
+    const m = this.model;
+    try {
+      const s = new wasm.Search(m.g, m.start.x, m.start.y, m.goal.x, m.goal.y, opts);
+      const r = s.run();
+      s.free();
+      return { found: !!r.found, length: r.found ? r.length : null, name };
+    } catch (e) {
+      return { found: false, length: null, name, error: errText(e) };
+    }
+  }
+
+  // --- drawing -----------------------------------------------------------------------------
+  requestDraw() {
+    if (this.drawPending) return;
+    this.drawPending = true;
+    requestAnimationFrame(() => this.drawNow());
+  }
+
+  drawNow() {
+    this.drawPending = false;
+    const m = this.model;
+    if (!m.grid) return;
+    const view = { model: m, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath() };
+    for (const p of this.activePanes()) {
+      p.draw(view);
+      p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
+    }
+    this.placeTips();
+    this.updateCompareLine();
+    this.playback.update();
+    this.updateWhy();
+    this.updateDebug();
+  }
+
+  /** One sentence comparing B with A at this moment of the timeline. */
+  updateCompareLine() {
+    const line = byId("compare-line");
+    const [a, b] = this.panes;
+    if (!this.compare || !a.search || !b.search) {
+      line.textContent = "";
+      line.hidden = true;
+      return;
+    }
+    line.hidden = false;
+    const ca = a.search.counters(), cb = b.search.counters();
+    /** @param {number} x @param {number} y */
+    const pct = (x, y) => (y > 0 ? Math.round((100 * (x - y)) / y) : 0);
+    const d = pct(cb.expanded, ca.expanded);
+    const done = a.finished && b.finished;
+    const parts = [`${done ? "" : "So far "}B expanded <strong>${int(cb.expanded)}</strong> cells, A <strong>${int(ca.expanded)}</strong>` +
+      (ca.expanded ? ` (${d === 0 ? "the same" : (d < 0 ? "−" : "+") + Math.abs(d) + " %"})` : "")];
+    if (done) {
+      if (a.finalFound && b.finalFound) {
+        const dl = Number(b.finalLength) - Number(a.finalLength);
+        parts.push(Math.abs(dl) < 1e-9 ? "same path length" : `B's path is ${dl > 0 ? "longer" : "shorter"} by ${fmt(Math.abs(dl), 2)}`);
+      } else if (a.finalFound !== b.finalFound) {
+        parts.push(`<strong class="bad">only ${a.finalFound ? "A" : "B"} found a path</strong>`);
+      } else parts.push("neither found a path");
+    }
+    line.innerHTML = parts.join(" · ") + ".";
+  }
+
+  /** The pane the pseudo-code and the event line follow. */
+  followedPane() {
+    const i = Number(selectById("pseudo-pane").value);
+    return this.activePanes().find((p) => p.index === i) || this.panes[0];
+  }
+
+  updateWhy() {
+    const fp = this.followedPane();
+    /** @type {XY | null} */
+    let cell = this.hover;
+    /** @type {"hover" | "current"} */
+    let src = "hover";
+    if (!cell && fp.search && !fp.finished) {
+      const c = fp.currentCell();
+      if (c !== null && c !== undefined) {
+        cell = { x: c % this.model.width, y: Math.floor(c / this.model.width) };
+        src = "current";
+      }
+    }
+    if (cell && !this.model.contains(cell.x, cell.y)) cell = null;
+    this.inspector.show(cell, src, this.activePanes(), this.model);
+    this.pseudo.show(fp.last, fp.opts, fp.finished, fp.finalFound);
+    const line = `${fp.letter}: ` + narrate(fp, this.model.width);
+    const eventLine = byId("event-line");
+    if (eventLine.textContent !== line) eventLine.textContent = line;
+  }
+
+  updateDebug() {
+    const rows = [["map", `${this.model.width} × ${this.model.height}`]];
+    for (const p of this.activePanes()) rows.push([`cells→canvas ${p.letter}`, `${p.drawMs.toFixed(2)} ms (last frame)`]);
+    for (const p of this.activePanes()) if (p.search) rows.push([`search ${p.letter}`, `${int(p.total)} events, ${fmt((p.runMicros || 0) / 1000, 2)} ms to run`]);
+    if (this.rebuildMs !== undefined) rows.push(["rebuild", `${this.rebuildMs.toFixed(1)} ms`]);
+    if (this.bench) rows.push(["512² redraw", `rasterised: median ${this.bench.median.toFixed(2)} ms, max ${this.bench.max.toFixed(2)} ms (${this.bench.runs} runs)`]);
+    byId("debug-out").replaceChildren(...rows.flatMap(([k, v]) => [el("dt", { text: k }), el("dd", { text: v })]));
+  }
+
+  /**
+   * The cell under the pointer (null when it left the map) and where the pointer is.
+   * @param {XY | null} c
+   * @param {PointerEvent} [e] none for the keyboard cursor
+   */
+  setHover(c, e) {
+    if (e && c) {
+      const target = e.currentTarget instanceof HTMLElement ? e.currentTarget : null;
+      const pane = this.panes[Number(target ? target.dataset.pane : 0)] || this.panes[0];
+      const wrap = pane.canvasWrap.getBoundingClientRect();
+      this.tipAt = { pane: pane.index, x: e.clientX - wrap.left, y: e.clientY - wrap.top, w: wrap.width };
+    } else this.tipAt = null; // no pointer (keyboard cursor): no card by the pointer
+    /** @param {XY | null} a @param {XY | null} b */
+    const same = (a, b) => a === b || (!!a && !!b && a.x === b.x && a.y === b.y);
+    if (same(c, this.hover)) {
+      this.placeTips();
+      return;
+    }
+    this.hover = c;
+    this.requestDraw();
+  }
+
+  /** The hover card of the pane under the pointer; the other panes show none. */
+  placeTips() {
+    for (const p of this.panes) {
+      const t = this.tipAt, hover = this.hover;
+      const on = !!(hover && t && t.pane === p.index && p.search);
+      p.tip.hidden = !on;
+      if (!on || !hover || !t) continue;
+      p.fillTip(hover, this.model);
+      const right = t.x + 18 + p.tip.offsetWidth < t.w;
+      p.tip.style.left = (right ? t.x + 18 : Math.max(0, t.x - 18 - p.tip.offsetWidth)) + "px";
+      p.tip.style.top = Math.max(0, t.y + 14) + "px";
+    }
+  }
+
+  /** The header and "why" toggles, the debug panel, the tools. */
+  wireSettings() {
+    inputById("compare").addEventListener("change", (e) => {
+      this.compare = inputById("compare").checked;
+      this.applyCompare();
+      this.rebuildNow();
+      this.persistSoon();
+    });
+    inputById("show-cone").addEventListener("change", () => {
+      this.showCone = inputById("show-cone").checked;
+      this.requestDraw();
+      this.persistSoon();
+    });
+    byId("pseudo-pane").addEventListener("change", () => this.requestDraw());
+    inputById("large-type").addEventListener("change", () => {
+      setLarge(inputById("large-type").checked);
+      this.layoutSoon();
+      this.persistSoon();
+    });
+    byId("bench-draw").addEventListener("click", () => {
+      this.bench = timeRedraw(512, 512, 512, 60);
+      this.updateDebug();
+    });
+    document.querySelectorAll('input[name="tool"]').forEach((r) => r.addEventListener("change", () => this.persistSoon()));
+  }
+
+  // --- layout --------------------------------------------------------------------------------
+  layoutSoon() {
+    if (this.layoutPending) return;
+    this.layoutPending = true;
+    requestAnimationFrame(() => {
+      this.layoutPending = false;
+      this.layout();
+    });
+  }
+
+  /** Sizes the canvases: as large as the column allows, within the window's height. */
+  layout() {
+    const m = this.model;
+    const w = m.width || 1, h = m.height || 1;
+    for (const p of this.activePanes()) {
+      const boxW = p.canvasWrap.clientWidth;
+      const top = p.canvasWrap.getBoundingClientRect().top + window.scrollY;
+      // Leave room below for the counters (and keep a sensible minimum).
+      const below = p.counters.offsetHeight + p.progress.offsetHeight + 28;
+      const boxH = Math.max(200, window.innerHeight - Math.max(top, 0) - below);
+      // Whole device pixels per cell once cells are a few pixels wide, and a canvas that is
+      // exactly the map: no margins, even grid lines.
+      const dpr = window.devicePixelRatio || 1;
+      let cell = Math.min(boxW / w, boxH / h) * dpr;
+      if (cell >= 3) cell = Math.floor(cell);
+      p.renderer.resize(Math.max(40, (w * cell) / dpr), Math.max(40, (h * cell) / dpr));
+    }
+    this.requestDraw();
+  }
+
+  // --- persistence ---------------------------------------------------------------------------
+  persistSoon() {
+    clearTimeout(this.persistTimer);
+    this.persistTimer = setTimeout(() => persist(this), 250);
+  }
+}

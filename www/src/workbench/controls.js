@@ -1,0 +1,122 @@
+// The planner controls of one pane, built from the registry in planners.js: a labelled
+// control and a one-line explanation for each option; only the options the chosen planner
+// reads are shown. An invalid value is reported and not applied.
+import { el } from "../core/dom.js";
+import { clearMessage, message } from "../core/messages.js";
+import { checkOptions, defaultOptions, OPTIONS, PLANNERS } from "../planners.js";
+
+/** @typedef {import("../planners.js").PaneOptions} PaneOptions */
+/** @typedef {import("../planners.js").OptionKey} OptionKey */
+
+export class PlannerControls {
+  /**
+   * @param {HTMLElement} root the panel
+   * @param {number} index pane index
+   * @param {(opts: PaneOptions) => void} onChange called with valid options
+   */
+  constructor(root, index, onChange) {
+    this.root = root;
+    this.index = index;
+    this.letter = "AB"[index];
+    this.onChange = onChange;
+    /** @type {PaneOptions} */
+    this.opts = defaultOptions("astar");
+    /** @type {Record<string, HTMLInputElement | HTMLSelectElement>} */
+    this.inputs = {};
+    /** @type {Record<string, HTMLElement>} */
+    this.rows = {};
+    /** @param {string} k */
+    const id = (k) => `p${this.index}-${k}`;
+    this.algo = el("select", { id: id("algorithm"), "aria-describedby": id("algorithm-help") },
+      Object.entries(PLANNERS).map(([k, p]) => el("option", { value: k, text: p.label })));
+    this.algoHelp = el("p", { class: "help", id: id("algorithm-help") });
+    this.build();
+  }
+
+  build() {
+    /** @param {string} k */
+    const id = (k) => `p${this.index}-${k}`;
+    const heading = el("h2", { id: `planner-${this.index}-h` }, [
+      el("span", { class: "pane-letter", text: this.letter }),
+      this.index === 0 ? " Left pane" : " Right pane",
+    ]);
+    const fields = [
+      el("label", { class: "field wide" }, [el("span", { text: "Planner" }), this.algo]),
+      this.algoHelp,
+    ];
+    for (const [k, spec] of Object.entries(OPTIONS)) {
+      let input;
+      if (spec.type === "select") {
+        input = el("select", { id: id(k) }, (spec.values || []).map(([v, t]) => el("option", { value: String(v), text: t })));
+      } else if (spec.type === "checkbox") {
+        input = el("input", { type: "checkbox", id: id(k) });
+      } else {
+        input = el("input", { type: "number", id: id(k), min: spec.min, max: spec.max, step: spec.step, inputmode: "decimal" });
+      }
+      input.setAttribute("aria-describedby", id(k) + "-help");
+      this.inputs[k] = input;
+      const label = spec.type === "checkbox"
+        ? el("label", { class: "field check" }, [input, el("span", { text: spec.label })])
+        : el("label", { class: "field" }, [el("span", { text: spec.label }), input]);
+      const row = el("div", { class: "opt opt-" + k }, [label, el("p", { class: "help", id: id(k) + "-help", text: spec.explain })]);
+      this.rows[k] = row;
+      fields.push(row);
+      input.addEventListener("change", () => this.changed(k));
+    }
+    this.algo.addEventListener("change", () => this.changed("algorithm"));
+    this.root.replaceChildren(heading, el("div", { class: "fields" }, fields));
+  }
+
+  /**
+   * Shows `opts` in the controls.
+   * @param {PaneOptions} opts
+   */
+  set(opts) {
+    this.opts = { ...opts };
+    this.algo.value = opts.algorithm;
+    for (const [k, spec] of Object.entries(OPTIONS)) {
+      const input = this.inputs[k];
+      if (input instanceof HTMLInputElement && spec.type === "checkbox") input.checked = !!opts[/** @type {OptionKey} */ (k)];
+      else input.value = String(opts[/** @type {OptionKey} */ (k)]);
+      input.removeAttribute("aria-invalid");
+    }
+    this.showRelevant();
+  }
+
+  showRelevant() {
+    const p = PLANNERS[this.opts.algorithm];
+    this.algoHelp.textContent = p.name + ". " + p.explain;
+    for (const k of /** @type {OptionKey[]} */ (Object.keys(OPTIONS))) this.rows[k].hidden = !p.uses.includes(k);
+    // ω means nothing without the cosine term.
+    this.inputs.omega.disabled = !this.opts.cosine;
+    this.root.classList.toggle("aco", this.opts.algorithm === "aco");
+  }
+
+  /**
+   * Reads the controls; an invalid field is reported and the previous options stay.
+   * @param {string} key "algorithm" or an option
+   */
+  changed(key) {
+    const next = { ...this.opts };
+    if (key === "algorithm") next.algorithm = this.algo.value;
+    else {
+      const spec = OPTIONS[key], input = this.inputs[key];
+      if (spec.type === "checkbox") next[key] = /** @type {HTMLInputElement} */ (input).checked;
+      else if (spec.type === "number") next[key] = input.value.trim() === "" ? NaN : Number(input.value);
+      else if (key === "neighborhood") next[key] = Number(input.value);
+      else next[key] = input.value;
+    }
+    const problem = checkOptions(next);
+    const msgKey = `opt-${this.index}`;
+    if (problem) {
+      if (this.inputs[key]) this.inputs[key].setAttribute("aria-invalid", "true");
+      message(`Pane ${this.letter}: ${problem}. The previous value is kept.`, "error", msgKey);
+      return;
+    }
+    if (this.inputs[key]) this.inputs[key].removeAttribute("aria-invalid");
+    clearMessage(msgKey);
+    this.opts = next;
+    this.showRelevant();
+    this.onChange({ ...next });
+  }
+}

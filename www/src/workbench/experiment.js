@@ -1,0 +1,381 @@
+// The Experiment panel: the paper's §V experiment run in wasm (the same core runner as
+// `cosine-astar experiment`), a map at a time between frames so the page never freezes,
+// with progress, cancel, charts like the paper's Fig. 3 and 4, a table and a CSV download.
+import { download, el, find } from "../core/dom.js";
+import { errText, fmt, int } from "../core/format.js";
+import { clearMessage, message } from "../core/messages.js";
+import { wasm } from "../core/wasm.js";
+import { chartLegend, lineChart, SERIES } from "./charts.js";
+
+/** The algorithms offered, in the order of the CLI's rows; checked = the paper's line-up. */
+/**
+ * The panel's settings, as sent to `new Experiment(...)`.
+ * @typedef {{ size: number, rates: number[], maps: number, seed: number, pairs: string, algorithms: string[], options: { tie: string, omega: number, minCos: number } }} PanelConfig
+ */
+
+/** @type {[string, boolean][]} */
+const ALGOS = [
+  ["bfs", true], ["astar", true], ["cp-astar", true], ["improved-strict", true],
+  ["improved-deferred", true], ["aco", true], ["dijkstra", false], ["improved-off", false],
+];
+/** Time budget of one chunk (ms): at least one map, more while the budget lasts. */
+const CHUNK_MS = 16;
+
+export class ExperimentPanel {
+  /** @param {HTMLElement} root */
+  constructor(root) {
+    this.root = root;
+    /** @type {wasm_bindgen.Experiment | null} */
+    this.exp = null;
+    this.running = false;
+    /** @type {wasm_bindgen.ExperimentReport | null} */
+    this.report = null;
+    this.t0 = 0;
+    this.busyMs = 0;
+    this.chunks = 0;
+    this.maxChunkMs = 0;
+    this.lastPaint = 0;
+    this.elapsedMs = 0;
+    this.csvText = "";
+    this.status = "idle"; // idle | running | done | cancelled | error
+    this.channel = new MessageChannel(); // a task per chunk, not throttled like setTimeout
+    this.channel.port1.onmessage = () => this.chunk();
+    this.build();
+  }
+
+  /**
+   * An element of the panel.
+   * @param {string} id
+   */
+  q(id) { return find(this.root, "#" + id, HTMLElement); }
+
+  /**
+   * An input or select of the panel.
+   * @param {string} id
+   * @returns {HTMLInputElement | HTMLSelectElement}
+   */
+  input(id) {
+    const node = this.q(id);
+    if (!(node instanceof HTMLInputElement || node instanceof HTMLSelectElement)) throw new Error(`#${id} is not a field`);
+    return node;
+  }
+
+  build() {
+    /** @param {string} sel */
+    const $ = (sel) => this.q(sel.slice(1));
+    const algoBoxes = ALGOS.map(([a, on]) => el("label", { class: "algo" }, [
+      el("input", { type: "checkbox", name: "exp-algo", value: a, checked: on }),
+      " " + SERIES[a].label,
+    ]));
+    this.root.append(
+      el("h2", { id: "exp-h", text: "Experiment (the paper's §V), run in this page" }),
+      el("p", { class: "help" }, [
+        "Seeded random maps; every algorithm searches every map; BFS is the reference (a map BFS cannot solve is drawn again). ",
+        "The same settings and seed give the same expansions, deviations and success rates as ",
+        el("code", { id: "exp-cli", text: "cosine-astar experiment" }),
+        "; only the times differ (another machine, another clock).",
+      ]),
+      el("form", { class: "exp-form", id: "exp-form", novalidate: true }, [
+        field("Map side", el("input", { type: "number", id: "exp-size", min: 2, max: 1024, step: 1, value: 80, inputmode: "numeric" }), "cells (the paper: 80)"),
+        field("Obstacle rates", el("input", { type: "text", id: "exp-rates", value: "0.10, 0.15, 0.20, 0.25, 0.30, 0.35" }), "comma-separated, each in [0, 1)"),
+        field("Maps per rate", el("input", { type: "number", id: "exp-maps", min: 1, max: 100000, step: 1, value: 10, inputmode: "numeric" }), "the paper: 100"),
+        field("Seed", el("input", { type: "number", id: "exp-seed", min: 0, step: 1, value: 1, inputmode: "numeric" })),
+        field("Start / goal", select("exp-pairs", [["corners", "corners (0,0) → (N−1,N−1)"], ["random", "random, ≥ half the map apart"]]), ""),
+        field("Tie-break", select("exp-tie", [["fifo", "FIFO (first in)"], ["lifo", "LIFO (last in)"], ["high-g", "high G first"], ["low-g", "low G first"]]), "among equal F, for every A* variant"),
+        field("ω", el("input", { type: "number", id: "exp-omega", min: 0, max: 1000, step: 0.1, value: 1 }), "H₁ = H − ω·cos θ"),
+        field("c_min", el("input", { type: "number", id: "exp-mincos", min: -1, max: 1, step: 0.05, value: 0.5 }), "0.5 = the paper's 60°"),
+        el("fieldset", { class: "exp-algos" }, [el("legend", { text: "Algorithms" }), ...algoBoxes]),
+        el("div", { class: "button-row exp-buttons" }, [
+          el("button", { type: "submit", id: "exp-run", class: "primary", text: "Run experiment" }),
+          el("button", { type: "button", id: "exp-cancel", text: "Cancel", disabled: true }),
+          el("button", { type: "button", id: "exp-csv", text: "Download CSV", disabled: true }),
+        ]),
+      ]),
+      el("div", { class: "exp-progress", id: "exp-progress-box" }, [
+        el("progress", { id: "exp-progress", max: 1, value: 0, "aria-describedby": "exp-progress-text" }),
+        el("output", { id: "exp-progress-text", "aria-live": "polite", text: "Not run yet." }),
+      ]),
+      el("p", { class: "exp-desc", id: "exp-desc" }),
+      el("div", { class: "exp-headline", id: "exp-headline", "aria-live": "polite" }),
+      el("div", { class: "exp-charts", id: "exp-charts" }),
+      el("div", { class: "exp-table-wrap", id: "exp-table" }),
+    );
+    $("#exp-form").addEventListener("submit", (e) => { e.preventDefault(); this.start(); });
+    $("#exp-cancel").addEventListener("click", () => this.cancel());
+    $("#exp-csv").addEventListener("click", () => this.downloadCsv());
+    this.root.addEventListener("input", () => this.updateCli());
+    this.updateCli();
+
+    /**
+     * @param {string} label
+     * @param {HTMLElement} input
+     * @param {string} [help]
+     */
+    function field(label, input, help) {
+      return el("label", { class: "field" }, [el("span", { text: label }), input, help ? el("small", { class: "help", text: help }) : null]);
+    }
+    /**
+     * @param {string} id
+     * @param {[string, string][]} options
+     */
+    function select(id, options) {
+      return el("select", { id }, options.map(([v, t]) => el("option", { value: v, text: t })));
+    }
+  }
+
+  /**
+   * The settings as the core's ExperimentConfig; throws a readable Error on bad input (the
+   * names of pairs, algorithms and tie-breaks are checked by wasm).
+   * @returns {PanelConfig}
+   */
+  config() {
+    /** @param {string} id */
+    const $ = (id) => this.input(id);
+    /** @param {string} id @param {string} name */
+    const int = (id, name) => {
+      const v = Number($(id).value);
+      if (!Number.isInteger(v)) throw new Error(`${name} must be a whole number, got “${$(id).value}”`);
+      return v;
+    };
+    /** @param {string} id @param {string} name */
+    const num = (id, name) => {
+      const v = Number($(id).value);
+      if ($(id).value.trim() === "" || !Number.isFinite(v)) throw new Error(`${name} must be a number, got “${$(id).value}”`);
+      return v;
+    };
+    const rates = $("exp-rates").value.split(/[,\s]+/).filter((s) => s !== "").map((s) => {
+      const v = Number(s);
+      if (!Number.isFinite(v)) throw new Error(`obstacle rates must be numbers, got “${s}”`);
+      return v;
+    });
+    const algorithms = [...this.root.querySelectorAll('input[name="exp-algo"]:checked')].map((b) => /** @type {HTMLInputElement} */ (b).value);
+    return {
+      size: int("exp-size", "map side"),
+      rates,
+      maps: int("exp-maps", "maps per rate"),
+      seed: int("exp-seed", "seed"),
+      pairs: $("exp-pairs").value,
+      algorithms,
+      options: { tie: $("exp-tie").value, omega: num("exp-omega", "ω"), minCos: num("exp-mincos", "c_min") },
+    };
+  }
+
+  /** The CLI command that runs the same experiment, shown so a reader can check the page. */
+  updateCli() {
+    let c;
+    try {
+      c = this.config();
+    } catch {
+      return;
+    }
+    this.q("exp-cli").textContent =
+      `cosine-astar experiment --size ${c.size} --rates ${c.rates.join(",")} --maps ${c.maps} --seed ${c.seed} --pairs ${c.pairs}` +
+      ` --algos ${c.algorithms.join(",") || "…"} --tie ${c.options.tie} --omega ${c.options.omega} --min-cos ${c.options.minCos}`;
+  }
+
+  start() {
+    if (this.running) return;
+    let exp;
+    try {
+      exp = new wasm.Experiment(/** @type {wasm_bindgen.ExperimentConfig} */ (this.config()));
+    } catch (e) {
+      this.setStatus("error", "Cannot run: " + errText(e));
+      message("Experiment: " + errText(e), "error", "experiment");
+      return;
+    }
+    clearMessage("experiment");
+    if (this.exp) this.exp.free();
+    this.exp = exp;
+    this.report = null;
+    this.running = true;
+    this.t0 = performance.now();
+    this.busyMs = 0;
+    this.chunks = 0;
+    this.maxChunkMs = 0;
+    this.lastPaint = 0;
+    this.q("exp-desc").textContent = exp.describe();
+    this.setButtons();
+    this.setStatus("running", `Running: 0 / ${exp.total} maps…`);
+    this.schedule();
+  }
+
+  schedule() { this.channel.port2.postMessage(0); }
+
+  /** One chunk: maps until CHUNK_MS is spent (at least one), then give the page back. */
+  chunk() {
+    if (!this.running || !this.exp) return;
+    const t0 = performance.now();
+    try {
+      do {
+        if (!this.exp.step()) break;
+      } while (performance.now() - t0 < CHUNK_MS);
+    } catch (e) {
+      this.running = false;
+      this.setButtons();
+      this.setStatus("error", "The experiment stopped: " + errText(e));
+      return;
+    }
+    const dt = performance.now() - t0;
+    this.busyMs += dt;
+    this.chunks += 1;
+    this.maxChunkMs = Math.max(this.maxChunkMs, dt);
+    const exp = this.exp;
+    if (exp.finished) {
+      this.running = false;
+      this.report = exp.report();
+      this.elapsedMs = performance.now() - this.t0;
+      this.setButtons();
+      this.setStatus("done", `Done: ${int(exp.total)} maps in ${(this.elapsedMs / 1000).toFixed(1)} s (${this.chunks} chunks, longest ${this.maxChunkMs.toFixed(0)} ms).`);
+      this.show(this.report, false);
+      return;
+    }
+    const el = performance.now() - this.t0;
+    const left = (el / exp.done) * (exp.total - exp.done);
+    this.setStatus("running", `Running: ${int(exp.done)} / ${int(exp.total)} maps, ${(el / 1000).toFixed(1)} s, about ${Math.ceil(left / 1000)} s left…`);
+    if (performance.now() - this.lastPaint > 400) {
+      this.lastPaint = performance.now();
+      this.show(exp.report(), true);
+    }
+    this.schedule();
+  }
+
+  cancel() {
+    const exp = this.exp;
+    if (!this.running || !exp) return;
+    this.running = false;
+    this.report = exp.report();
+    this.setButtons();
+    this.setStatus("cancelled", `Cancelled after ${int(exp.done)} of ${int(exp.total)} maps: the rows below are partial.`);
+    this.show(this.report, true);
+  }
+
+  setButtons() {
+    /** @param {string} id */
+    const $ = (id) => /** @type {HTMLButtonElement} */ (this.q(id));
+    $("exp-run").disabled = this.running;
+    $("exp-cancel").disabled = !this.running;
+    $("exp-csv").disabled = this.running || !this.report;
+    for (const i of this.root.querySelectorAll("#exp-form input, #exp-form select")) /** @type {HTMLInputElement} */ (i).disabled = this.running;
+  }
+
+  setStatus(status, text) {
+    this.status = status;
+    this.root.dataset.status = status;
+    const p = find(this.root, "#exp-progress", HTMLProgressElement);
+    if (this.exp) {
+      p.max = this.exp.total;
+      p.value = this.exp.done;
+    }
+    this.q("exp-progress-text").textContent = text;
+  }
+
+  downloadCsv() {
+    if (!this.exp || !this.report) return;
+    const partial = this.exp.finished ? "" : `# partial: ${this.exp.done} of ${this.exp.total} maps\n`;
+    const text = `# ${this.exp.describe()}\n${partial}${this.exp.csv()}`;
+    download(text, "cosine-astar-experiment.csv", "text/csv");
+    this.csvText = text;
+  }
+
+  /** Headline, charts and table for a report (partial while running or after cancel). */
+  show(report, partial) {
+    const rows = report.rows;
+    const rates = report.rates.filter((r) => r.maps > 0).map((r) => r.rate);
+    const algos = [...new Set(rows.map((r) => r.algorithm))];
+    const by = (a, key, scale) => rates.map((rate) => {
+      const r = rows.find((x) => x.algorithm === a && x.rate === rate);
+      const v = r && r.maps > 0 ? r[key] : null;
+      return [rate, v === null || v === undefined ? null : v * (scale || 1)];
+    });
+    this.showHeadline(report, partial);
+    const charts = this.q("exp-charts");
+    if (!rates.length) {
+      charts.replaceChildren();
+      return;
+    }
+    const series = (key, scale, only) => algos.filter((a) => !only || only(a)).map((a) => ({ key: a, points: by(a, key, scale) }));
+    const times = series("mean_time_us");
+    const tv = times.flatMap((s) => s.points.map((p) => p[1])).filter((v) => v > 0);
+    const spread = tv.length ? Math.max(...tv) / Math.min(...tv) : 1;
+    const fig = (n, title, chart, note) => el("figure", { class: "exp-chart", "data-chart": n }, [chart, el("figcaption", { text: title }), note ? el("small", { class: "help", text: note }) : null]);
+    charts.replaceChildren(
+      fig("time", "Like the paper's Fig. 3: time per search", lineChart({ title: "Mean time per search", yLabel: "µs", unit: "", series: times, rates, log: spread > 30 }),
+        "Clock: performance.now() (wall clock; coarsened to 0.1 ms in most browsers), each search repeated until its batch lasts ≥ 1 ms, fastest of 3 batches."),
+      fig("deviation", "Like the paper's Fig. 4: path length above the BFS optimum", lineChart({ title: "Mean deviation (L − L_BFS) / L_BFS", yLabel: "%", unit: " %", series: series("mean_deviation", 100), rates }),
+        "Over the maps where the algorithm found a path."),
+      fig("expanded", "Cells expanded (ACO: ant moves)", lineChart({ title: "Mean expanded nodes", yLabel: "cells", series: series("mean_expanded"), rates, log: algos.includes("aco") })),
+      fig("success", "Share of maps where a path was found (every map has one)", lineChart({ title: "Success rate", yLabel: "%", unit: " %", series: series("success_rate", 100), rates, yMin: 0, yMax: 100 })),
+      chartLegend(algos),
+    );
+    this.showTable(report);
+  }
+
+  /** What the filter did, said first: how often it fired and what strict cost in success. */
+  showHeadline(report, partial) {
+    const box = this.q("exp-headline");
+    const rows = report.rows;
+    const idx = (a) => rows.map((r, i) => [r, i]).filter(([r]) => r.algorithm === a);
+    const strict = idx("improved-strict"), astar = idx("astar");
+    const items = [];
+    const filterRows = strict.length ? strict : idx("improved-deferred");
+    if (filterRows.length) {
+      const maps = filterRows.reduce((s, [r]) => s + r.maps, 0);
+      const fired = filterRows.reduce((s, [, i]) => s + report.details[i].filterFiredMaps, 0);
+      const name = SERIES[filterRows[0][0].algorithm].label;
+      const perRate = filterRows.filter(([r]) => r.maps > 0).map(([r, i]) => `${Math.round(r.rate * 100)} %: ${report.details[i].filterFiredMaps}/${r.maps}`).join(", ");
+      items.push(el("p", { class: "exp-fired", "data-fired": fired, "data-maps": maps }, [
+        el("strong", { text: `The cosine filter fired on ${int(fired)} of ${int(maps)} maps (${maps ? Math.round((100 * fired) / maps) : 0} %)` }),
+        ` for ${name} (${perRate}).` + (fired === 0 ? " It never rejected a cell: here improved A* differs from A* only through H₁ and its tie-breaking." : ""),
+      ]));
+    }
+    if (strict.length && astar.length) {
+      const sMaps = strict.reduce((s, [r]) => s + r.maps, 0);
+      const sFound = strict.reduce((s, [, i]) => s + report.details[i].found, 0);
+      const aMaps = astar.reduce((s, [r]) => s + r.maps, 0);
+      const aFound = astar.reduce((s, [, i]) => s + report.details[i].found, 0);
+      const pct = (f, m) => (m ? ((100 * f) / m).toFixed(1) : "—");
+      const lost = aFound - sFound;
+      items.push(el("p", { class: "exp-success" + (lost > 0 ? " bad" : "") }, [
+        el("strong", { text: `Success: strict improved A* ${pct(sFound, sMaps)} %, A* ${pct(aFound, aMaps)} %` }),
+        lost > 0
+          ? ` — the strict filter missed the path on ${int(lost)} map${lost === 1 ? "" : "s"} where one exists (the paper's filter makes the search incomplete; “deferred” does not).`
+          : " — strict lost no path on these maps.",
+      ]));
+    }
+    const redraws = report.rates.filter((r) => r.maps > 0).map((r) => `${Math.round(r.rate * 100)} %: ${r.redraws}`).join(", ");
+    if (redraws) items.push(el("p", { class: "help", text: `Maps drawn again because BFS could not reach the goal — ${redraws}.` + (partial ? " (Partial results.)" : "") }));
+    box.replaceChildren(...items);
+  }
+
+  /** @param {wasm_bindgen.ExperimentReport} report */
+  showTable(report) {
+    /** @type {[string, string, ((v: any) => string) | null][]} */
+    const cols = [
+      ["rate", "rate", (v) => `${Math.round(v * 1000) / 10} %`],
+      ["algorithm", "algorithm", (v) => v],
+      ["maps", "maps", int],
+      ["success_rate", "success", (v) => `${(v * 100).toFixed(1)} %`],
+      ["mean_expanded", "mean expanded", (v) => fmt(v, 1)],
+      ["max_expanded", "max expanded", int],
+      ["mean_time_us", "mean µs", (v) => fmt(v, 1)],
+      ["time_ratio_vs_astar", "time vs A*", (v) => fmt(v, 3)],
+      ["mean_deviation", "mean dev %", (v) => (v === null ? "—" : (v * 100).toFixed(4))],
+      ["max_deviation", "max dev %", (v) => (v === null ? "—" : (v * 100).toFixed(3))],
+      ["mean_filtered", "filtered", (v) => fmt(v, 1)],
+      ["fired", "filter fired", null],
+    ];
+    const head = el("tr", {}, cols.map(([, t]) => el("th", { scope: "col", text: t })));
+    const body = report.rows.filter((r) => r.maps > 0).map((r) => {
+      const i = report.rows.indexOf(r);
+      return el("tr", { "data-rate": r.rate, "data-algorithm": r.algorithm }, cols.map(([k, , f]) =>
+        k === "fired"
+          ? el("td", { text: `${report.details[i].filterFiredMaps} / ${r.maps}` })
+          : el("td", { "data-key": k, text: f ? f(/** @type {Record<string, unknown>} */ (/** @type {unknown} */ (r))[k]) : "" })));
+    });
+    const table = el("table", { class: "exp-table" }, [
+      el("caption", { text: "Per rate and algorithm (the CLI's JSON keys; deviations in percent)" }),
+      el("thead", {}, head), el("tbody", {}, body),
+    ]);
+    this.q("exp-table").replaceChildren(table);
+  }
+}
