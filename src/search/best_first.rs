@@ -19,6 +19,8 @@ use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cross_product, Cosine, Heuristic};
 
+mod list;
+
 /// What the cosine filter does with a neighbour whose cos θ is below c_min.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -783,6 +785,9 @@ impl StepSearch for BestFirst {
         self.frame.restart(start, goal)?;
         self.reset_buffers();
         Ok(())
+    }
+    fn open_list(&self, limit: usize) -> Option<super::OpenList> {
+        Some(BestFirst::open_list(self, limit))
     }
     fn path(&self) -> &[u32] {
         &self.path

@@ -201,6 +201,14 @@ impl StepSearch for Bfs {
         self.reset_buffers();
         Ok(())
     }
+    fn open_list(&self, limit: usize) -> Option<super::OpenList> {
+        Some(super::open_list::arrival_list(
+            &self.frame,
+            &self.g,
+            &self.queue[self.head..],
+            limit,
+        ))
+    }
     fn path(&self) -> &[u32] {
         &self.path
     }

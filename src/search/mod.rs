@@ -8,6 +8,7 @@
 pub mod best_first;
 pub mod bfs;
 pub mod bucket;
+pub mod open_list;
 
 use std::sync::Arc;
 
@@ -18,6 +19,7 @@ use crate::grid::{Grid, Point};
 
 pub use best_first::{BestFirst, BestFirstConfig, FilterMode, TieBreak};
 pub use bfs::Bfs;
+pub use open_list::{OpenEntry, OpenList, OpenOrder};
 
 /// Marks "no parent" in parent arrays.
 pub const NO_PARENT: u32 = u32::MAX;
@@ -271,6 +273,13 @@ pub trait StepSearch: Iterator<Item = Event> {
     fn path(&self) -> &[u32];
     /// The path cost, once found.
     fn length(&self) -> Option<f64>;
+
+    /// The cells in OPEN in the order this search will take them (at most `limit`), for
+    /// the planners that have an OPEN (best-first searches, BFS); `None` for the others.
+    /// See [`open_list`].
+    fn open_list(&self, _limit: usize) -> Option<OpenList> {
+        None
+    }
 
     /// The pheromone on each cell, row by row, for searches that lay it (ACO); `None`
     /// for the others.

@@ -11,6 +11,7 @@ pub mod args;
 pub mod experiment;
 pub mod json;
 pub mod milp;
+mod open_list;
 pub mod paint;
 pub mod session;
 
