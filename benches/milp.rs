@@ -7,7 +7,7 @@
 //! `cargo bench --bench milp`
 //!
 //! Under `cargo test` (no `--bench` argument) it runs a quick mode instead: one 24×24
-//! map per neighbourhood, checked against BFS/Dijkstra, so the bench is built and its
+//! map per neighbourhood with a path, checked against BFS/Dijkstra, so the bench is built and its
 //! checks run without the 80×80 solves' half a minute.
 use std::time::Instant;
 
@@ -52,7 +52,8 @@ fn main() {
     let quick = !std::env::args().any(|a| a == "--bench");
     let side = if quick { 24 } else { 80 };
     let (start, goal) = (Point::new(0, 0), Point::new(side - 1, side - 1));
-    let seeds: &[u64] = if quick { &[1] } else { &[1, 3, 4] };
+    // Quick: seed 2 has a path corner to corner on 24×24 (seed 1 does not).
+    let seeds: &[u64] = if quick { &[2] } else { &[1, 3, 4] };
     let mut worst = 0.0f64;
     for nb in [Neighborhood::Four, Neighborhood::Eight] {
         let reference = if nb == Neighborhood::Four {
@@ -95,6 +96,7 @@ fn main() {
                 wall / ref_s
             );
             assert_eq!(out.found, exact.found);
+            assert!(!quick || out.found, "the quick map must have a path");
             assert_eq!(
                 out.length.map(|l| (l * 1e6).round()),
                 exact.length.map(|l| (l * 1e6).round())
