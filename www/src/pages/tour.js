@@ -1,0 +1,57 @@
+// Entry of the tour (www/tour.html → www/dist/tour.js): start the wasm, then build each
+// section's figure into its <figure data-figure="...">. A figure that cannot start says so in
+// its place; the text around it stays. Nothing animates until the reader presses play.
+//
+// `window.CA` is a handle for the browser tests (tests/js/tour.test.mjs) and the console; the
+// tour's own code never reads it.
+import { el } from "../core/dom.js";
+import { errText } from "../core/format.js";
+import { message, showUncaught } from "../core/messages.js";
+import { loadWasm } from "../core/wasm.js";
+import { MAPS } from "../tour/maps.js";
+import { Stepper } from "../tour/stepper.js";
+import { GridFigure } from "../tour/figures/grid.js";
+import { SearchSection } from "../tour/figures/search.js";
+import { OpenSection } from "../tour/figures/open.js";
+import { CosineSection } from "../tour/figures/cosine.js";
+import { FilterSection } from "../tour/figures/filter.js";
+import { FailSection } from "../tour/figures/fail.js";
+
+showUncaught();
+
+/** @type {Record<string, new (root: HTMLElement) => object>} */
+const FIGURES = {
+  grid: GridFigure,
+  search: SearchSection,
+  open: OpenSection,
+  cosine: CosineSection,
+  filter: FilterSection,
+  fail: FailSection,
+};
+
+function start() {
+  /** @type {Record<string, unknown>} */
+  const handle = { MAPS, Stepper, figures: {} };
+  window.CA = handle;
+  try {
+    handle.wasm = loadWasm();
+  } catch (e) {
+    message("The planner could not start, so the figures cannot run: " + errText(e), "error", "wasm");
+    document.body.classList.add("no-wasm");
+    return;
+  }
+  const figures = /** @type {Record<string, object>} */ (handle.figures);
+  for (const root of document.querySelectorAll("figure[data-figure]")) {
+    const name = /** @type {HTMLElement} */ (root).dataset.figure || "";
+    const Make = FIGURES[name];
+    if (!Make) continue;
+    try {
+      figures[name] = new Make(/** @type {HTMLElement} */ (root));
+    } catch (e) {
+      root.prepend(el("p", { class: "fig-error", role: "alert", text: "This figure could not start: " + errText(e) }));
+    }
+  }
+}
+
+if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+else start();

@@ -1,0 +1,208 @@
+// §4 The cosine term (Eq. 6–7): θ between A→G and S→G for the cell under the pointer, cos θ
+// as a heat map, H₁ = H − ω·cos θ; S and G can be dragged. The ω slider runs A* and improved
+// A* (filter off, so only the term acts) to the end and compares them; the F values of A* are
+// checked for their parity, the reason ω = 1 only breaks ties.
+import { el } from "../../core/dom.js";
+import { degrees, fmt } from "../../core/format.js";
+import { wasm } from "../../core/wasm.js";
+import { COLORS } from "../../palette.js";
+import { endpoint, path as pathLine, vector } from "../../view/overlay.js";
+import { live, question, workbenchLink } from "../common.js";
+import { Figure } from "../figure.js";
+import { MAPS, makeGrid } from "../maps.js";
+
+/** @typedef {import("../maps.js").XY} XY */
+
+export const OMEGAS = [0, 0.5, 1, 2, 4, 8, 16, 32, 64];
+
+/**
+ * A colour for cos θ in [−1, 1]: the workbench's OPEN blue towards 1, its filtered purple
+ * towards −1, white at 0.
+ * @param {number} c
+ */
+export function cosColor(c) {
+  const a = Math.min(1, Math.abs(c)) * 0.75;
+  return c >= 0 ? `rgba(0,114,178,${a.toFixed(3)})` : `rgba(204,121,167,${a.toFixed(3)})`;
+}
+
+/**
+ * Drag S and G on a figure: a press on S or G picks it up, moving drags it, and on the
+ * keyboard S or G puts it on the cursor. `moved` is called with the new endpoints.
+ * @param {Figure} fig
+ * @param {{ start: XY, goal: XY, grid: wasm_bindgen.Grid }} state
+ * @param {() => void} moved
+ * @param {(cell: XY) => void} [other] a press elsewhere
+ */
+export function dragEndpoints(fig, state, moved, other) {
+  /** @type {"start" | "goal" | null} */
+  let held = null;
+  const same = (/** @type {XY} */ a, /** @type {XY} */ b) => a.x === b.x && a.y === b.y;
+  const place = (/** @type {"start" | "goal"} */ which, /** @type {XY} */ cell) => {
+    const otherEnd = which === "start" ? state.goal : state.start;
+    if (state.grid.isBlocked(cell.x, cell.y) || same(cell, otherEnd) || same(cell, state[which])) return;
+    state[which] = { ...cell };
+    moved();
+  };
+  fig.onPick = (cell, ev) => {
+    if (ev instanceof KeyboardEvent && ev.key !== "Enter" && ev.key !== " ") return;
+    held = same(cell, state.start) ? "start" : same(cell, state.goal) ? "goal" : null;
+    if (!held && other) other(cell);
+  };
+  fig.onDrag = (cell) => {
+    if (held) place(held, cell);
+  };
+  fig.canvas.addEventListener("pointerup", () => (held = null));
+  fig.canvas.addEventListener("keydown", (ev) => {
+    const k = ev.key.toLowerCase();
+    if ((k === "s" || k === "g") && fig.cursor) {
+      ev.preventDefault();
+      place(k === "s" ? "start" : "goal", fig.cursor);
+    }
+  });
+}
+
+export class CosineSection extends Figure {
+  /** @param {HTMLElement} root */
+  constructor(root) {
+    const spec = MAPS.cosine;
+    super(root, { width: spec.width, height: spec.height, label: "cos θ over the map; drag S or G, point at a cell to see its angle" });
+    this.spec = spec;
+    this.grid = makeGrid(spec);
+    this.start = { ...spec.start };
+    this.goal = { ...spec.goal };
+    this.omega = 1;
+    /** @type {XY | null} */
+    this.hover = { x: 6, y: 2 };
+    this.showPath = true;
+    const w = this.slider("ω", { min: 0, max: OMEGAS.length - 1, value: 2, name: "omega" }, (i) => {
+      this.omega = OMEGAS[i];
+      this.compare();
+    });
+    this.omegaOut = w.out;
+    this.detail = el("p", { class: "cos-detail", "aria-live": "polite" });
+    this.result = el("table", { class: "omega-table" });
+    this.parity = el("p", { class: "parity" });
+    this.side.append(this.detail, this.result, this.parity);
+    this.onHover = (cell) => {
+      if (cell) this.hover = cell;
+      this.explain();
+      this.redraw();
+    };
+    dragEndpoints(this, this, () => this.rebuild(), (cell) => this.onHover && this.onHover(cell));
+    this.qLonger = question(this.side, "s4-longer", "Find a ω for which improved A* returns a longer path than A*.");
+    this.qFewer = question(this.side, "s4-fewer", "Find a ω for which improved A* expands fewer cells than A* with FIFO ties.");
+    this.side.append(el("p", {}, [workbenchLink(spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 1 }])]));
+    this.rebuild();
+  }
+
+  /** S or G moved: new searches. */
+  rebuild() {
+    this.compare();
+  }
+
+  /** Runs A* and improved A* (ω, no filter) to the end and compares them. */
+  compare() {
+    this.omegaOut.textContent = String(this.omega);
+    if (this.probe) this.probe.free();
+    // A search at event 0 answers cos θ, H and ω·cos θ for every cell.
+    this.probe = new wasm.Search(this.grid, this.start.x, this.start.y, this.goal.x, this.goal.y, { algorithm: "improved", filter: "off", omega: this.omega });
+    const { start, goal } = this;
+    const runOne = (/** @type {wasm_bindgen.SearchOptions} */ o) => {
+      const s = new wasm.Search(this.grid, start.x, start.y, goal.x, goal.y, o);
+      const res = s.run();
+      // Every F this search computed, for the parity check.
+      const fs = new Set();
+      if (o.algorithm === "astar") {
+        for (let y = 0; y < this.mapH; y++) for (let x = 0; x < this.mapW; x++) {
+          const f = s.inspect(x, y).f;
+          if (f !== null) fs.add(f);
+        }
+      }
+      s.free();
+      return { found: res.found, length: res.length, expanded: res.counters.expanded, path: res.path, fs };
+    };
+    const a = runOne({ algorithm: "astar", tie: "fifo" });
+    const b = runOne({ algorithm: "improved", filter: "off", omega: this.omega, tie: "fifo" });
+    this.improvedPath = b.path;
+    const row = (/** @type {string} */ name, /** @type {typeof a} */ r, /** @type {string} */ role) =>
+      el("tr", { "data-run": role }, [el("th", { text: name }), el("td", { text: r.found ? `path ${fmt(r.length, 0)}` : "no path" }), el("td", { text: `${r.expanded} expanded` })]);
+    this.result.replaceChildren(
+      el("caption", { text: "Run to the end (FIFO ties)" }),
+      row("A*", a, "astar"),
+      row(`improved, ω = ${this.omega}`, b, "improved"),
+    );
+    const fs = [...a.fs];
+    const even = fs.filter((f) => f % 2 === 0).length;
+    const same = even === 0 || even === fs.length;
+    this.parity.textContent = `A* computed ${fs.length} different F values here: ${fs.sort((p, q) => p - q).join(", ")} — ` +
+      (same ? `all ${even ? "even" : "odd"}, so two different F differ by at least 2.` : "not all of one parity.");
+    this.parity.dataset.sameParity = String(same);
+    live("s4-astar-expanded", a.expanded);
+    live("s4-improved-expanded", b.expanded);
+    if (a.found && b.found && b.length !== null && a.length !== null) {
+      this.qLonger.check(b.length > a.length);
+      this.qFewer.check(b.expanded < a.expanded);
+    }
+    this.explain();
+    this.redraw();
+  }
+
+  /** The numbers of the cell under the pointer (or the keyboard cursor). */
+  explain() {
+    const c = this.hover;
+    if (!c || !this.probe) return;
+    const i = this.probe.inspect(c.x, c.y);
+    const isGoal = c.x === this.goal.x && c.y === this.goal.y;
+    if (i.state === "blocked") {
+      this.detail.textContent = `(${c.x}, ${c.y}) is a wall.`;
+      return;
+    }
+    this.detail.textContent = isGoal
+      ? "At G the angle is undefined: the goal is never filtered (cos θ taken as 1)."
+      : `A = (${c.x}, ${c.y}): θ = ${fmt(degrees(i.cos), 1)}°, cos θ = ${i.cos.toFixed(3)}; H = ${fmt(i.h, 0)}, ` +
+        `ω·cos θ = ${fmt(this.omega * i.cos, 3)}, H₁ = H − ω·cos θ = ${fmt(i.h - this.omega * i.cos, 3)}.`;
+  }
+
+  draw() {
+    const probe = this.probe;
+    if (!probe) return;
+    const r = this.r;
+    r.drawSearch(probe);
+    this.fillCells((x, y) => {
+      if (this.grid.isBlocked(x, y)) return null;
+      return cosColor(probe.inspect(x, y).cos);
+    });
+    if (this.improvedPath && this.improvedPath.length > 1) {
+      pathLine(r, this.improvedPath.map(([x, y]) => y * this.mapW + x), this.mapW);
+    }
+    vector(r, this.start, this.goal);
+    const c = this.hover;
+    if (c && !this.grid.isBlocked(c.x, c.y) && !(c.x === this.goal.x && c.y === this.goal.y)) {
+      vector(r, c, this.goal);
+      // The angle at G between G→A and G→S (the same θ as between A→G and S→G).
+      const [gx, gy] = r.center(this.goal.x, this.goal.y);
+      const [ax, ay] = r.center(c.x, c.y);
+      const [sx, sy] = r.center(this.start.x, this.start.y);
+      const a1 = Math.atan2(ay - gy, ax - gx), a2 = Math.atan2(sy - gy, sx - gx);
+      let d = a2 - a1;
+      while (d > Math.PI) d -= 2 * Math.PI;
+      while (d < -Math.PI) d += 2 * Math.PI;
+      const ctx = r.ctx;
+      ctx.save();
+      ctx.beginPath();
+      ctx.arc(gx, gy, Math.max(r.cell * 1.6, 18 * r.dpr), a1, a1 + d, d < 0);
+      ctx.strokeStyle = "#222";
+      ctx.lineWidth = 2 * r.dpr;
+      ctx.stroke();
+      ctx.restore();
+      const ctx2 = r.ctx;
+      ctx2.save();
+      ctx2.strokeStyle = "#000";
+      ctx2.lineWidth = 2 * r.dpr;
+      ctx2.strokeRect(r.ox + c.x * r.cell, r.oy + c.y * r.cell, r.cell, r.cell);
+      ctx2.restore();
+    }
+    endpoint(r, this.start, COLORS.start, "S");
+    endpoint(r, this.goal, COLORS.goal, "G");
+  }
+}

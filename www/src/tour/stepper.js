@@ -1,0 +1,103 @@
+// One planner on one map, stepped an expansion at a time. The search runs once when it is
+// made, to learn the order in which it expands cells; the figure then moves to "after k
+// expansions" (with the neighbours of the k-th handled) by stepping forward or seeking back.
+// That order is what predict mode checks the reader's pick against: the planner's own.
+import { wasm } from "../core/wasm.js";
+
+/**
+ * @typedef {import("./maps.js").XY} XY
+ * @typedef {{ at: number, cell: number }} Expansion the event index just before an expansion, and its cell
+ */
+
+export class Stepper {
+  /**
+   * @param {wasm_bindgen.Grid} grid
+   * @param {XY} start
+   * @param {XY} goal
+   * @param {wasm_bindgen.SearchOptions} options
+   */
+  constructor(grid, start, goal, options) {
+    this.width = grid.width;
+    this.height = grid.height;
+    this.options = options;
+    this.search = new wasm.Search(grid, start.x, start.y, goal.x, goal.y, options);
+    /** @type {Expansion[]} */
+    this.expansions = [];
+    const s = this.search;
+    let ch;
+    do {
+      const at = s.eventIndex;
+      ch = s.step(1);
+      const e = ch.last;
+      if (ch.events && e && e.kind === "expand" && e.cell !== undefined) this.expansions.push({ at, cell: e.cell });
+    } while (!ch.finished);
+    this.total = s.eventIndex;
+    this.found = !!ch.found;
+    /** The counters at the end. */
+    this.final = s.counters();
+    this.length = this.final.pathLength;
+    this.path = Array.from(s.path());
+    s.reset();
+    /** Expansions done now. */
+    this.k = 0;
+  }
+
+  /** Number of expansions of the whole search. */
+  get steps() {
+    return this.expansions.length;
+  }
+
+  /** Whether the search has ended (every event done). */
+  get finished() {
+    return this.search.eventIndex >= this.total;
+  }
+
+  /**
+   * Moves to the state after `k` expansions (clamped); `k = steps` is the end of the search.
+   * @param {number} k
+   */
+  goTo(k) {
+    k = Math.max(0, Math.min(this.steps, Math.round(k)));
+    const target = k < this.steps ? this.expansions[k].at : this.total;
+    const s = this.search;
+    if (target > s.eventIndex) s.step(target - s.eventIndex);
+    else if (target === 0) s.reset();
+    else if (target < s.eventIndex) s.seek(target);
+    this.k = k;
+  }
+
+  /** The cell the planner expands next (id), or null at the end. */
+  next() {
+    return this.k < this.steps ? this.expansions[this.k].cell : null;
+  }
+
+  /** The cell expanded last (id), or null before the first. */
+  current() {
+    return this.k > 0 ? this.expansions[this.k - 1].cell : null;
+  }
+
+  /** @param {number} id */
+  xy(id) {
+    return { x: id % this.width, y: Math.floor(id / this.width) };
+  }
+
+  /**
+   * The cells in OPEN now, with their G and F (read from the planner), by F then G.
+   * @returns {{ cell: number, x: number, y: number, g: number, f: number }[]}
+   */
+  openCells() {
+    const st = this.search.states();
+    const out = [];
+    for (let i = 0; i < st.length; i++) {
+      if (st[i] !== 2) continue;
+      const p = this.xy(i);
+      const info = this.search.inspect(p.x, p.y);
+      out.push({ cell: i, x: p.x, y: p.y, g: info.g ?? 0, f: info.f ?? 0 });
+    }
+    return out.sort((a, b) => a.f - b.f || a.g - b.g);
+  }
+
+  free() {
+    this.search.free();
+  }
+}
