@@ -16,6 +16,11 @@ import { OpenSection } from "../tour/figures/open.js";
 import { CosineSection } from "../tour/figures/cosine.js";
 import { FilterSection } from "../tour/figures/filter.js";
 import { FailSection } from "../tour/figures/fail.js";
+import { CornerSection } from "../tour/figures/corner.js";
+import { ExperimentSection } from "../tour/figures/experiment.js";
+import { MilpSection } from "../tour/figures/milp.js";
+import { cliCommand } from "../tour/maps.js";
+import { workbenchLink } from "../tour/common.js";
 
 showUncaught();
 
@@ -27,7 +32,29 @@ const FIGURES = {
   cosine: CosineSection,
   filter: FilterSection,
   fail: FailSection,
+  corner: CornerSection,
+  experiment: ExperimentSection,
+  milp: MilpSection,
 };
+
+/** §9: each figure's map in the workbench and on the command line. @type {[string, string, string, Partial<import("../planners.js").PaneOptions>[]][]} */
+const TRY = [
+  ["2 Searching", "search", "astar", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
+  ["3 Ties", "ties", "astar --tie high-g", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "astar", tie: "high-g" }]],
+  ["4 The cosine term", "cosine", "improved --filter off --omega 64", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 64 }]],
+  ["6 When the filter fails", "fail", "improved --filter strict", [{ algorithm: "bfs" }, { algorithm: "improved", filter: "strict" }]],
+  ["7 Corner to corner", "corner", "improved", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]],
+  ["8 The exact model", "milp", "milp", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
+];
+
+function fillTry() {
+  const list = document.getElementById("try-list");
+  if (!list) return;
+  for (const [name, map, algo, panes] of TRY) {
+    const spec = MAPS[map];
+    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, "in the workbench"), el("code", { text: cliCommand(spec, algo) })]));
+  }
+}
 
 function start() {
   /** @type {Record<string, unknown>} */
@@ -51,6 +78,7 @@ function start() {
       root.prepend(el("p", { class: "fig-error", role: "alert", text: "This figure could not start: " + errText(e) }));
     }
   }
+  fillTry();
 }
 
 if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

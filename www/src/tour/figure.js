@@ -41,7 +41,17 @@ export class Figure {
     this.wirePointer();
     this.wireKeys();
     this.lastWidth = 0;
-    new ResizeObserver(() => this.fit()).observe(this.wrap);
+    // Fitted on the next frame: resizing the canvas inside the observer's callback would
+    // re-trigger it (a "ResizeObserver loop" error).
+    let pending = false;
+    new ResizeObserver(() => {
+      if (pending) return;
+      pending = true;
+      requestAnimationFrame(() => {
+        pending = false;
+        this.fit();
+      });
+    }).observe(this.wrap);
   }
 
   /** Sizes the canvas to the column and redraws. */

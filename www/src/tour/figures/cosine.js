@@ -16,13 +16,15 @@ import { MAPS, makeGrid } from "../maps.js";
 export const OMEGAS = [0, 0.5, 1, 2, 4, 8, 16, 32, 64];
 
 /**
- * A colour for cos θ in [−1, 1]: the workbench's OPEN blue towards 1, its filtered purple
- * towards −1, white at 0.
+ * A colour for cos θ, in bands of 30° so the 60° cone shows: the workbench's OPEN blue,
+ * lighter as θ grows, and its filtered purple beyond 90°.
  * @param {number} c
  */
 export function cosColor(c) {
-  const a = Math.min(1, Math.abs(c)) * 0.75;
-  return c >= 0 ? `rgba(0,114,178,${a.toFixed(3)})` : `rgba(204,121,167,${a.toFixed(3)})`;
+  if (c >= Math.cos(Math.PI / 6) - 1e-9) return "rgba(0,114,178,0.62)"; // θ ≤ 30°
+  if (c >= 0.5 - 1e-9) return "rgba(0,114,178,0.36)"; // 30° < θ ≤ 60°: still kept by the filter
+  if (c >= -1e-9) return "rgba(0,114,178,0.12)"; // 60° < θ ≤ 90°
+  return "rgba(204,121,167,0.45)"; // θ > 90°: behind G
 }
 
 /**
@@ -76,6 +78,7 @@ export class CosineSection extends Figure {
     this.showPath = true;
     const w = this.slider("ω", { min: 0, max: OMEGAS.length - 1, value: 2, name: "omega" }, (i) => {
       this.omega = OMEGAS[i];
+      this.touched = true;
       this.compare();
     });
     this.omegaOut = w.out;
@@ -88,9 +91,14 @@ export class CosineSection extends Figure {
       this.explain();
       this.redraw();
     };
-    dragEndpoints(this, this, () => this.rebuild(), (cell) => this.onHover && this.onHover(cell));
+    dragEndpoints(this, this, () => {
+      this.touched = true;
+      this.rebuild();
+    }, (cell) => this.onHover && this.onHover(cell));
     this.qLonger = question(this.side, "s4-longer", "Find a ω for which improved A* returns a longer path than A*.");
-    this.qFewer = question(this.side, "s4-fewer", "Find a ω for which improved A* expands fewer cells than A* with FIFO ties.");
+    this.qMore = question(this.side, "s4-more", "Find a ω for which improved A* expands more cells than A*.");
+    /** Whether the reader changed something (questions are checked only then). */
+    this.touched = false;
     this.side.append(el("p", {}, [workbenchLink(spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 1 }])]));
     this.rebuild();
   }
@@ -139,9 +147,10 @@ export class CosineSection extends Figure {
     this.parity.dataset.sameParity = String(same);
     live("s4-astar-expanded", a.expanded);
     live("s4-improved-expanded", b.expanded);
-    if (a.found && b.found && b.length !== null && a.length !== null) {
+    live("s4-omega", this.omega);
+    if (this.touched && a.found && b.found && b.length !== null && a.length !== null) {
       this.qLonger.check(b.length > a.length);
-      this.qFewer.check(b.expanded < a.expanded);
+      this.qMore.check(b.expanded > a.expanded);
     }
     this.explain();
     this.redraw();

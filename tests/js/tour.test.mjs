@@ -1,0 +1,315 @@
+// The tour (www/tour.html) in headless chromium, from file:// and over HTTP, at a desktop and a
+// phone size: every figure draws its map, nothing logs an error, nothing scrolls sideways, the
+// formulas are MathML, every number quoted in the text is filled in by the live figures, and
+// each figure's claim holds when checked against a planner of our own in the same page
+// (section 6: strict reports no path, BFS finds one, deferred the same length; section 7: the
+// corner map filters nothing; section 8: the MILP's length is BFS's; predict mode accepts the
+// planner's next expansion, for every tie-break, and nothing else). Screenshots of every
+// section go to test-artifacts/.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { existsSync, mkdirSync } from "node:fs";
+import { join } from "node:path";
+import { launchBrowser, serveDir, fileUrl, ROOT_DIR, WWW_DIR } from "./helpers/browser.mjs";
+
+const ARTIFACTS = join(ROOT_DIR, "test-artifacts");
+const SIZES = [
+  ["desktop", 1440, 900],
+  ["phone", 390, 844],
+];
+const FIGURES = ["grid", "search", "open", "cosine", "filter", "fail", "corner", "experiment", "milp"];
+const MAP_FIGURES = FIGURES.filter((f) => f !== "experiment");
+const TIES = ["fifo", "lifo", "high-g", "low-g"];
+
+let browser;
+let server;
+before(async () => {
+  assert.ok(existsSync(join(WWW_DIR, "dist", "tour.js")), "www/dist/tour.js missing: run ./tasks.sh build");
+  mkdirSync(ARTIFACTS, { recursive: true });
+  browser = await launchBrowser();
+  server = await serveDir(WWW_DIR);
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** Opens the tour; returns the page and the list of console errors / page errors seen. */
+async function open(url, width, height) {
+  const page = await browser.newPage({ viewport: { width, height } });
+  const errors = [];
+  page.on("console", (m) => {
+    if (m.type() === "error") errors.push("console: " + m.text());
+  });
+  page.on("pageerror", (e) => errors.push("pageerror: " + e.message));
+  await page.goto(url);
+  await page.waitForFunction((n) => window.CA && window.CA.figures && Object.keys(window.CA.figures).length === n, FIGURES.length);
+  // Each figure fits its canvas on the frame after layout.
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  return { page, errors };
+}
+
+/** The planner's own expansion order for a map of the tour and options (ids). */
+async function expansions(page, map, options) {
+  return page.evaluate(
+    ([map, options]) => {
+      const { wasm, MAPS } = window.CA;
+      const m = MAPS[map];
+      const grid = wasm.Grid.random(m.width, m.height, m.rate, m.seed, m.start.x, m.start.y, m.goal.x, m.goal.y);
+      const s = new wasm.Search(grid, m.start.x, m.start.y, m.goal.x, m.goal.y, options);
+      const out = [];
+      let ch;
+      do {
+        ch = s.step(1);
+        if (ch.events && ch.last && ch.last.kind === "expand") out.push(ch.last.cell);
+      } while (!ch.finished);
+      s.free();
+      grid.free();
+      return out;
+    },
+    [map, options],
+  );
+}
+
+/** A planner of our own run to the end on a tour map: { found, length, expanded, filtered }. */
+async function runOwn(page, map, options) {
+  return page.evaluate(
+    ([map, options]) => {
+      const { wasm, MAPS } = window.CA;
+      const m = MAPS[map];
+      const grid = wasm.Grid.random(m.width, m.height, m.rate, m.seed, m.start.x, m.start.y, m.goal.x, m.goal.y);
+      const s = new wasm.Search(grid, m.start.x, m.start.y, m.goal.x, m.goal.y, options);
+      const r = s.run();
+      const out = { found: r.found, length: r.length, expanded: r.counters.expanded, filtered: r.counters.filtered };
+      s.free();
+      grid.free();
+      return out;
+    },
+    [map, options],
+  );
+}
+
+/** Clicks cell (x, y) of a figure's canvas. */
+async function clickCell(page, fig, x, y) {
+  await page.evaluate((fig) => window.CA.figures[fig].canvas.scrollIntoView({ block: "center" }), fig);
+  const [cx, cy] = await page.evaluate(
+    ([fig, x, y]) => {
+      const f = window.CA.figures[fig];
+      const rect = f.canvas.getBoundingClientRect();
+      const [px, py] = f.r.center(x, y);
+      return [rect.left + (px * rect.width) / f.canvas.width, rect.top + (py * rect.height) / f.canvas.height];
+    },
+    [fig, x, y],
+  );
+  await page.mouse.click(cx, cy);
+}
+
+/** Predict mode on figure `fig`: alternately the planner's next cell (accepted) and another one (refused). */
+async function checkPredict(page, fig, order, width, steps) {
+  const box = `figure[data-figure="${fig}"]`;
+  await page.check(`${box} input[data-role="predict"]`);
+  const k0 = await page.evaluate((fig) => window.CA.figures[fig].stepper.k, fig);
+  assert.equal(k0, 0, `${fig}: predict starts at the first expansion`);
+  const score = async () => (await page.textContent(`${box} [data-role="score"]`)).match(/^Score: (\d+) of (\d+)$/).slice(1).map(Number);
+  const [right0, tries0] = await score();
+  let right = 0;
+  for (let i = 0; i < Math.min(steps, order.length); i++) {
+    const next = order[i];
+    const nx = next % width, ny = Math.floor(next / width);
+    if (i % 2 === 0) {
+      await clickCell(page, fig, nx, ny);
+      right++;
+      assert.match(await page.textContent(`${box} .predict-feedback`), /^Right!/, `${fig}: step ${i}: the planner's next cell (${nx}, ${ny}) is accepted`);
+    } else {
+      // Another cell: an OPEN one with the same F when there is one (a tie), else any other.
+      const other = await page.evaluate(
+        ([fig, next]) => {
+          const s = window.CA.figures[fig].stepper;
+          const open = s.openCells();
+          const it = open.find((c) => c.cell === next);
+          const tied = open.find((c) => c.cell !== next && it && Math.abs(c.f - it.f) < 1e-9);
+          const any = open.find((c) => c.cell !== next);
+          const c = tied || any || { x: next % s.width === 0 ? 1 : 0, y: Math.floor(next / s.width) };
+          return [c.x, c.y];
+        },
+        [fig, next],
+      );
+      await clickCell(page, fig, other[0], other[1]);
+      assert.match(await page.textContent(`${box} .predict-feedback`), new RegExp(`^Not that one: the planner takes \\(${nx}, ${ny}\\)`), `${fig}: step ${i}: (${other}) is refused`);
+    }
+    const k = await page.evaluate((fig) => window.CA.figures[fig].stepper.k, fig);
+    assert.equal(k, i + 1, `${fig}: the figure takes the planner's step after each pick`);
+    assert.deepEqual(await score(), [right0 + right, tries0 + i + 1], `${fig}: the score counts the right picks`);
+  }
+  await page.uncheck(`${box} input[data-role="predict"]`);
+}
+
+for (const mode of ["file", "http"]) {
+  for (const [sizeName, width, height] of SIZES) {
+    test(`tour over ${mode} at ${width}×${height}: figures, MathML, live numbers, no errors, no overflow`, async () => {
+      const url = mode === "file" ? fileUrl(WWW_DIR, "tour.html") : server.url + "tour.html";
+      const { page, errors } = await open(url, width, height);
+      try {
+        // No figure failed to start, every map figure drew a map (wall pixels and more).
+        assert.equal(await page.locator(".fig-error").count(), 0, "no figure reports a start-up error");
+        for (const fig of MAP_FIGURES) {
+          await page.evaluate((fig) => document.querySelector(`figure[data-figure="${fig}"]`).scrollIntoView(), fig);
+          const drawn = await page.evaluate((fig) => {
+            const c = document.querySelector(`figure[data-figure="${fig}"] canvas.map`);
+            if (!c || !c.width || !c.height) return { ok: false, why: "no canvas" };
+            const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+            const colours = new Set();
+            let wall = 0;
+            for (let i = 0; i < d.length; i += 4 * 7) {
+              colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+              if (d[i] === 0x3a && d[i + 1] === 0x3a && d[i + 2] === 0x3a) wall++;
+            }
+            return { ok: colours.size > 4 && wall > 0, colours: colours.size, wall, w: c.getBoundingClientRect().width };
+          }, fig);
+          assert.ok(drawn.ok, `${fig}: the canvas shows a map (${JSON.stringify(drawn)})`);
+          assert.ok(drawn.w <= width, `${fig}: the canvas fits the viewport`);
+        }
+        // MathML, rendered (Chromium lays out <math> natively).
+        const maths = await page.evaluate(() => [...document.querySelectorAll("math")].map((m) => m.getBoundingClientRect().width));
+        assert.ok(maths.length >= 6, `MathML formulas present (${maths.length})`);
+        assert.ok(maths.every((w) => w > 10), "every formula is laid out");
+        // Every number quoted in the text came from a figure.
+        const unfilled = await page.evaluate(() => [...document.querySelectorAll("[data-live]")].filter((n) => !n.textContent || n.textContent === "…").map((n) => n.dataset.live));
+        assert.deepEqual(unfilled, [], "every live number is filled in");
+        // No sideways scrolling.
+        const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+        assert.ok(overflow <= 0, `no horizontal overflow (${overflow} px)`);
+        // The numbers of the text against planners of our own.
+        const num = (key) => page.evaluate((key) => document.querySelector(`[data-live="${key}"]`).textContent, key);
+        for (const a of ["bfs", "dijkstra", "astar"]) {
+          const own = await runOwn(page, "search", a === "bfs" ? { algorithm: a } : { algorithm: a, tie: "fifo" });
+          assert.equal(await num(`s2-${a}-expanded`), String(own.expanded), `§2: ${a} expansions`);
+        }
+        for (const t of TIES) {
+          const own = await runOwn(page, "ties", { algorithm: "astar", tie: t });
+          assert.equal(await num(`s3-${t}-expanded`), String(own.expanded), `§3: A* ${t} expansions`);
+        }
+        if (sizeName === "desktop") {
+          for (const id of ["s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9"]) {
+            await page.locator("#" + id).screenshot({ path: join(ARTIFACTS, `tour-${mode}-${sizeName}-${id}.png`) });
+          }
+        } else {
+          await page.screenshot({ path: join(ARTIFACTS, `tour-${mode}-${sizeName}.png`), fullPage: true });
+        }
+        assert.deepEqual(errors, [], "no console error or page error");
+      } finally {
+        await page.close();
+      }
+    });
+  }
+}
+
+test("§6: strict reports no path, its BFS finds one, deferred finds the same length", async () => {
+  const { page, errors } = await open(fileUrl(WWW_DIR, "tour.html"), 1440, 900);
+  try {
+    const row = (k) => page.evaluate((k) => {
+      const tr = document.querySelector(`figure[data-figure="fail"] tr[data-run="${k}"]`);
+      return { found: tr.dataset.found, length: tr.dataset.length };
+    }, k);
+    const strict = await row("strict"), bfs = await row("bfs"), deferred = await row("deferred");
+    assert.equal(strict.found, "false", "strict improved A* reports no path");
+    assert.equal(bfs.found, "true", "BFS finds a path");
+    assert.equal(deferred.found, "true", "deferred finds a path");
+    assert.equal(deferred.length, bfs.length, "of the same length");
+    // The same on planners of our own.
+    const own = {
+      strict: await runOwn(page, "fail", { algorithm: "improved", filter: "strict", tie: "fifo" }),
+      bfs: await runOwn(page, "fail", { algorithm: "bfs" }),
+      deferred: await runOwn(page, "fail", { algorithm: "improved", filter: "deferred", tie: "fifo" }),
+    };
+    assert.equal(own.strict.found, false);
+    assert.ok(own.strict.filtered > 0, "it filtered something");
+    assert.equal(String(own.bfs.length), bfs.length);
+    assert.equal(own.deferred.length, own.bfs.length);
+    const text = await page.evaluate(() => ({
+      bfs: document.querySelector('[data-live="s6-bfs-length"]').textContent,
+      deferred: document.querySelector('[data-live="s6-deferred-length"]').textContent,
+      filtered: document.querySelector('[data-live="s6-strict-filtered"]').textContent,
+    }));
+    assert.deepEqual(text, { bfs: String(own.bfs.length), deferred: String(own.deferred.length), filtered: String(own.strict.filtered) });
+    // Play starts the strict run; the slider's end shows the failure.
+    await page.click('figure[data-figure="fail"] button[data-role="play"]');
+    await page.waitForFunction(() => window.CA.figures.fail.stepper.k >= 2);
+    await page.$eval('figure[data-figure="fail"] input[data-role="time"]', (input) => {
+      input.value = input.max;
+      input.dispatchEvent(new Event("input"));
+    });
+    assert.ok(await page.evaluate(() => window.CA.figures.fail.stepper.finished));
+    assert.match(await page.textContent('figure[data-figure="fail"] .fig-status'), /no path found/);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("§7: the corner figure filters 0 cells, and the small experiment never fires the filter with corners", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const summary = await page.evaluate(() => document.querySelector('figure[data-figure="corner"] [data-role="summary"]').dataset);
+    assert.equal(summary.filtered, "0");
+    assert.ok(Number(summary.minCos) >= Math.SQRT1_2 - 1e-9, `every free cell within 45° (min cos ${summary.minCos})`);
+    const own = await runOwn(page, "corner", { algorithm: "improved", filter: "strict", tie: "fifo" });
+    assert.deepEqual([own.found, own.filtered], [true, 0]);
+    await page.selectOption('figure[data-figure="experiment"] select[data-role="size"]', "20");
+    await page.selectOption('figure[data-figure="experiment"] select[data-role="maps"]', "3");
+    await page.click('figure[data-figure="experiment"] button[data-role="run"]');
+    await page.waitForSelector('figure[data-figure="experiment"] [data-role="claims"]', { timeout: 120_000 });
+    const fired = await page.$$eval('figure[data-figure="experiment"] td[data-key="fired-corners"]', (tds) => tds.map((t) => t.textContent));
+    assert.equal(fired.length, 6);
+    assert.ok(fired.every((t) => /^0 of 3$/.test(t)), `corners: 0 maps where the filter fired (${fired})`);
+    const claims = await page.$$eval('figure[data-figure="experiment"] [data-claim]', (li) => li.map((l) => [l.dataset.claim, l.dataset.confirmed]));
+    assert.equal(claims.length, 3);
+    assert.ok(await page.locator('figure[data-figure="experiment"] svg.chart').count() >= 4, "the charts are drawn");
+    await page.locator("#s7").screenshot({ path: join(ARTIFACTS, "tour-experiment-run.png") });
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("§8: the MILP's length equals BFS's", async () => {
+  const { page, errors } = await open(fileUrl(WWW_DIR, "tour.html"), 390, 844);
+  try {
+    await page.click('figure[data-figure="milp"] button[data-role="solve"]');
+    const d = await page.evaluate(() => document.querySelector('figure[data-figure="milp"] [data-role="milp-result"]').dataset);
+    const bfs = await runOwn(page, "milp", { algorithm: "bfs" });
+    const milp = await runOwn(page, "milp", { algorithm: "milp" });
+    assert.ok(bfs.found);
+    assert.equal(d.length, String(bfs.length), "the figure's exact length is BFS's");
+    assert.equal(milp.length, bfs.length);
+    const vars = await page.evaluate(() => window.CA.figures.milp.arcs.length);
+    assert.equal(await page.textContent('[data-live="s8-variables"]'), String(vars), "one variable per arrow drawn");
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("predict mode accepts exactly the planner's next expansion (§2, §3 with every tie-break, §5)", async () => {
+  const { page, errors } = await open(fileUrl(WWW_DIR, "tour.html"), 1440, 900);
+  try {
+    const width = 20;
+    // §2, BFS then A*.
+    await checkPredict(page, "search", await expansions(page, "search", { algorithm: "bfs" }), width, 6);
+    await page.selectOption('figure[data-figure="search"] select[data-role="algo"]', "astar");
+    await checkPredict(page, "search", await expansions(page, "search", { algorithm: "astar", tie: "fifo" }), width, 6);
+    // §3, every tie-break: the order differs, and the figure follows the planner's.
+    const orders = {};
+    for (const t of TIES) {
+      await page.selectOption('figure[data-figure="open"] select[data-role="tie"]', t);
+      orders[t] = await expansions(page, "ties", { algorithm: "astar", tie: t });
+      await checkPredict(page, "open", orders[t], width, 10);
+    }
+    assert.notDeepEqual(orders.fifo.slice(0, 20), orders["high-g"].slice(0, 20), "the tie-breaks do expand in different orders");
+    // §5: strict improved A*.
+    await checkPredict(page, "filter", await expansions(page, "ties", { algorithm: "improved", filter: "strict", minCos: 0.5, omega: 1, tie: "fifo" }), width, 6);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
