@@ -231,7 +231,7 @@ test("§6: strict reports no path, its BFS finds one, deferred finds the same le
       deferred: document.querySelector('[data-live="s6-deferred-length"]').textContent,
       filtered: document.querySelector('[data-live="s6-strict-filtered"]').textContent,
     }));
-    assert.deepEqual(text, { bfs: String(own.bfs.length), deferred: String(own.deferred.length), filtered: String(own.strict.filtered) });
+    assert.deepEqual(text, { bfs: String(own.bfs.length), deferred: String(own.deferred.length), filtered: `${own.strict.filtered} cell${own.strict.filtered === 1 ? "" : "s"}` });
     // Play starts the strict run; the slider's end shows the failure.
     await page.click('figure[data-figure="fail"] button[data-role="play"]');
     await page.waitForFunction(() => window.CA.figures.fail.stepper.k >= 2);

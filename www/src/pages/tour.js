@@ -21,6 +21,7 @@ import { ExperimentSection } from "../tour/figures/experiment.js";
 import { MilpSection } from "../tour/figures/milp.js";
 import { cliCommand } from "../tour/maps.js";
 import { workbenchLink } from "../tour/common.js";
+import { markTourSeen } from "../workbench/tour-offer.js";
 
 showUncaught();
 
@@ -57,6 +58,8 @@ function fillTry() {
 }
 
 function start() {
+  // The workbench offers the tour on a first visit until the tour was opened once.
+  markTourSeen();
   /** @type {Record<string, unknown>} */
   const handle = { MAPS, Stepper, figures: {} };
   window.CA = handle;

@@ -199,10 +199,21 @@ export class CosineSection extends Figure {
       const ctx = r.ctx;
       ctx.save();
       ctx.beginPath();
-      ctx.arc(gx, gy, Math.max(r.cell * 1.6, 18 * r.dpr), a1, a1 + d, d < 0);
+      const rad = Math.max(r.cell * 2.4, 26 * r.dpr);
+      ctx.arc(gx, gy, rad, a1, a1 + d, d < 0);
       ctx.strokeStyle = "#222";
-      ctx.lineWidth = 2 * r.dpr;
+      ctx.lineWidth = 2.5 * r.dpr;
       ctx.stroke();
+      // θ, written just outside the arc's middle.
+      const mid = a1 + d / 2, lr = rad + 11 * r.dpr;
+      ctx.font = `700 ${Math.round(14 * r.dpr)}px system-ui, sans-serif`;
+      ctx.textAlign = "center";
+      ctx.textBaseline = "middle";
+      ctx.lineWidth = 3 * r.dpr;
+      ctx.strokeStyle = "rgba(255,255,255,0.9)";
+      ctx.strokeText("θ", gx + lr * Math.cos(mid), gy + lr * Math.sin(mid));
+      ctx.fillStyle = "#111";
+      ctx.fillText("θ", gx + lr * Math.cos(mid), gy + lr * Math.sin(mid));
       ctx.restore();
       const ctx2 = r.ctx;
       ctx2.save();

@@ -9,6 +9,7 @@ import { live, legend, question, workbenchLink } from "../common.js";
 import { MAPS } from "../maps.js";
 import { SearchFigure } from "../search-figure.js";
 import { Stepper } from "../stepper.js";
+import { cells } from "./filter.js";
 
 /** @type {Record<string, wasm_bindgen.SearchOptions>} */
 export const RUNS = {
@@ -56,15 +57,15 @@ export class FailSection extends SearchFigure {
     if (!this.edited) {
       live("s6-bfs-length", r.bfs.length);
       live("s6-deferred-length", r.deferred.length);
-      live("s6-strict-filtered", r.strict.final.filtered);
+      live("s6-strict-filtered", cells(r.strict.final.filtered));
       live("s6-strict-expanded", r.strict.steps);
       // Where the strict search filtered: the cells it dropped, named in the text.
       const s = r.strict;
       s.goTo(s.steps);
       const st = s.search.states();
-      const cells = [];
-      for (let i = 0; i < st.length; i++) if (st[i] === 4) cells.push(`(${i % s.width}, ${Math.floor(i / s.width)})`);
-      live("s6-filtered-cells", cells.join(", "));
+      const dropped = [];
+      for (let i = 0; i < st.length; i++) if (st[i] === 4) dropped.push(`(${i % s.width}, ${Math.floor(i / s.width)})`);
+      live("s6-filtered-cells", dropped.join(", "));
     } else {
       this.qFix.check(r.strict.found);
     }
@@ -84,7 +85,7 @@ export class FailSection extends SearchFigure {
   layers() {
     if (this.run !== "bfs") cone(this.r, this.start, this.goal, 0.5);
     const s = this.stepper;
-    if (!s || !s.finished) return;
+    if (!s) return;
     const st = s.search.states();
     for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), COLORS.filtered, 10);
   }

@@ -2,11 +2,15 @@
 // for c_min; strict improved A* stepped like the other searches, with predict mode.
 import { el } from "../../core/dom.js";
 import { degrees, fmt } from "../../core/format.js";
-import { cone, vector } from "../../view/overlay.js";
+import { COLORS } from "../../palette.js";
+import { cone, ring, vector } from "../../view/overlay.js";
 import { live, legend, question, workbenchLink } from "../common.js";
 import { MAPS } from "../maps.js";
 import { SearchFigure } from "../search-figure.js";
 import { dragEndpoints } from "./cosine.js";
+
+/** @param {number} n */
+export const cells = (n) => `${n} cell${n === 1 ? "" : "s"}`;
 
 export class FilterSection extends SearchFigure {
   /** @param {HTMLElement} root */
@@ -41,7 +45,7 @@ export class FilterSection extends SearchFigure {
       (s.found ? `finds a path of length ${fmt(s.length, 0)}.` : "finds no path.");
     this.summary.dataset.filtered = String(s.final.filtered);
     this.summary.dataset.found = String(s.found);
-    if (this.minCos === 0.5 && this.start.x === this.spec.start.x && this.goal.x === this.spec.goal.x) live("s5-filtered", s.final.filtered);
+    if (this.minCos === 0.5 && this.start.x === this.spec.start.x && this.goal.x === this.spec.goal.x) live("s5-filtered", cells(s.final.filtered));
     this.qNone.check(s.final.filtered === 0);
     this.qFail.check(!s.found);
   }
@@ -49,5 +53,10 @@ export class FilterSection extends SearchFigure {
   layers() {
     cone(this.r, this.start, this.goal, this.minCos);
     vector(this.r, this.start, this.goal);
+    // The dropped cells, ringed so a single one is seen.
+    const s = this.stepper;
+    if (!s) return;
+    const st = s.search.states();
+    for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), COLORS.filtered, 10);
   }
 }

@@ -18,7 +18,7 @@ export class GridFigure extends Figure {
     this.spec = spec;
     this.grid = makeGrid(spec);
     /** @type {XY} */
-    this.focus = { x: 5, y: 2 };
+    this.focus = { x: 4, y: 2 };
     /** @type {boolean | null} what a drag paints: wall (true) or free (false) */
     this.paint = null;
     this.button("Reset map", () => {
@@ -75,8 +75,9 @@ export class GridFigure extends Figure {
     const r = this.r;
     r.drawSearch(this.blank);
     if (this.result.found) {
-      const ids = this.result.path.map(([x, y]) => y * this.mapW + x);
-      pathLine(r, ids, this.mapW);
+      const on = new Set(this.result.path.map(([x, y]) => y * this.mapW + x));
+      this.fillCells((x, y) => (on.has(y * this.mapW + x) ? COLORS.path : null));
+      pathLine(r, [...on], this.mapW);
     }
     // The four neighbours of the focused cell: where one step can go.
     const f = this.focus;

@@ -23,7 +23,7 @@ export class SearchSection extends SearchFigure {
       this.numbers = /** @type {any} */ (v);
       this.redraw();
     }, "numbers");
-    this.side.prepend(legend([["open", "OPEN: found, waiting"], ["closed", "CLOSED: expanded"], ["path", "path"], ["blocked", "wall"]]));
+    this.side.prepend(legend([["open", "OPEN: found, waiting"], ["closed", "CLOSED: expanded"], ["current", "expanded last"], ["path", "path"], ["blocked", "wall"]]));
     // The three planners once to the end, for the numbers in the text.
     for (const [a] of ALGOS) {
       const s = new Stepper(this.grid, this.start, this.goal, { algorithm: /** @type {any} */ (a), tie: "fifo" });
