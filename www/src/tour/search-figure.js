@@ -20,7 +20,7 @@ export class SearchFigure extends Figure {
    * @param {HTMLElement} root
    * @param {MapSpec} spec
    * @param {string} label what the canvas shows, for screen readers
-   * @param {{ predict?: boolean, speed?: number }} [opts]
+   * @param {{ predict?: boolean, speed?: number, numbers?: NumberKind }} [opts]
    */
   constructor(root, spec, label, opts = {}) {
     super(root, { width: spec.width, height: spec.height, label });
@@ -29,7 +29,7 @@ export class SearchFigure extends Figure {
     this.start = { ...spec.start };
     this.goal = { ...spec.goal };
     /** @type {NumberKind} */
-    this.numbers = "none";
+    this.numbers = opts.numbers ?? "none";
     /** @type {Stepper | null} */
     this.stepper = null;
     const play = this.button("▶ Play", () => {}, "play");

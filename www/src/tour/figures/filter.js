@@ -22,11 +22,10 @@ export class FilterSection extends SearchFigure {
       this.run();
     });
     this.cOut = c.out;
-    this.numbers = "none";
     this.summary = el("p", { class: "filter-summary", "data-role": "summary" });
     this.side.prepend(legend([["filtered", "filtered (dropped)"], ["open", "OPEN"], ["closed", "CLOSED"], ["cone", "cone edge"]]), this.summary);
     dragEndpoints(this, this, () => this.run());
-    const drag = this.onPick;
+    const drag = /** @type {((cell: import("../maps.js").XY, ev: PointerEvent | KeyboardEvent) => void) | null} */ (this.onPick);
     this.onPick = (cell, ev) => {
       if (this.predict && this.predict.on) this.predict.pick(cell);
       else if (drag) drag(cell, ev);

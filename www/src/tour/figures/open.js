@@ -10,19 +10,21 @@ import { Stepper } from "../stepper.js";
 /** @type {[string, string][]} */
 export const TIES = [["fifo", "FIFO: first in first"], ["lifo", "LIFO: last in first"], ["high-g", "high G first"], ["low-g", "low G first"]];
 
+/** @type {Record<string, string>} */
+const TIE_NOTE = { fifo: "order of entry (first in first)", lifo: "order of entry (last in first)", "high-g": "larger G", "low-g": "smaller G" };
+
 /** Rows of the OPEN list shown. */
 const ROWS = 8;
 
 export class OpenSection extends SearchFigure {
   /** @param {HTMLElement} root */
   constructor(root) {
-    super(root, MAPS.ties, "A* on a 20 by 12 map with few walls, with its OPEN list", { predict: true });
+    super(root, MAPS.ties, "A* on a 20 by 12 map with few walls, with its OPEN list", { predict: true, numbers: "f" });
     this.tie = "fifo";
     this.select("tie-break", TIES, this.tie, (v) => {
       this.tie = v;
       this.use({ algorithm: "astar", tie: /** @type {any} */ (v) });
     }, "tie");
-    this.numbers = "f";
     this.list = el("ol", { class: "open-list", "aria-label": "OPEN, lowest F first" });
     this.listNote = el("p", { class: "open-note" });
     this.side.prepend(
@@ -47,8 +49,27 @@ export class OpenSection extends SearchFigure {
     super.changed();
     if (!this.list) return;
     const s = this.need();
-    const open = s.openCells();
     const next = s.next();
+    const ordered = s.openList(ROWS);
+    if (ordered) {
+      // The planner's own OPEN, in the order it will take the cells.
+      this.list.replaceChildren(
+        ...ordered.entries.map((c, i) =>
+          el("li", { class: (i === 0 && next === c.cell ? "next " : "") + (c.tied > 1 ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
+            `(${c.x}, ${c.y})  F ${fmt(c.f, 2)}  G ${fmt(c.g, 0)}`,
+            c.tied > 1 ? `  tie ${c.tieRank + 1}/${c.tied}` : "",
+            i === 0 && next === c.cell ? " ← next" : "",
+          ]),
+        ),
+      );
+      const first = ordered.entries[0];
+      this.listNote.textContent = (ordered.open > ROWS ? `… and ${ordered.open - ROWS} more. ` : "") +
+        (first && first.tied > 1 ? `${first.tied} cells share F = ${fmt(first.f, 2)}${first.tieKey === null ? "" : " and G = " + fmt(first.tieKey, 0)}: the ${TIE_NOTE[this.tie]} decides.` : "");
+      return;
+    }
+    // A planner build without openList: OPEN from the cell states, by F then G; the order
+    // among equal F is the planner's secret, but the cell it takes next is marked.
+    const open = s.openCells();
     const minF = open.length ? open[0].f : null;
     const ties = open.filter((c) => c.f === minF).length;
     this.list.replaceChildren(

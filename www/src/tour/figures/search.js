@@ -12,15 +12,14 @@ const ALGOS = [["bfs", "BFS"], ["dijkstra", "Dijkstra"], ["astar", "A*"]];
 export class SearchSection extends SearchFigure {
   /** @param {HTMLElement} root */
   constructor(root) {
-    super(root, MAPS.search, "BFS, Dijkstra or A* searching a 20 by 12 map", { predict: true });
+    super(root, MAPS.search, "BFS, Dijkstra or A* searching a 20 by 12 map", { predict: true, numbers: "g" });
     this.algo = "bfs";
     this.select("planner", ALGOS, this.algo, (v) => {
       this.algo = v;
       this.use({ algorithm: /** @type {any} */ (v), tie: "fifo" });
     }, "algo");
-    this.numbers = "g";
     this.select("numbers", [["g", "G (steps from S)"], ["h", "H (estimate to G)"], ["f", "F = G + H"], ["none", "none"]], "g", (v) => {
-      this.numbers = /** @type {any} */ (v);
+      this.numbers = /** @type {import("../search-figure.js").NumberKind} */ (v);
       this.redraw();
     }, "numbers");
     this.side.prepend(legend([["open", "OPEN: found, waiting"], ["closed", "CLOSED: expanded"], ["current", "expanded last"], ["path", "path"], ["blocked", "wall"]]));
