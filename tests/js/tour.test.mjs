@@ -313,3 +313,26 @@ test("predict mode accepts exactly the planner's next expansion (§2, §3 with e
     await page.close();
   }
 });
+
+test("the workbench links to the tour from its header and offers it on a first visit only", async () => {
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(e.message));
+    await page.goto(server.url + "index.html");
+    await page.waitForFunction(() => window.CA && window.CA.app);
+    assert.equal(await page.getAttribute("#tour-link", "href"), "tour.html");
+    assert.ok(await page.isVisible("#tour-offer"), "a first visit is offered the tour");
+    // Opening the tour ends the offer.
+    await page.click("#tour-offer a");
+    await page.waitForFunction(() => window.CA && window.CA.figures && Object.keys(window.CA.figures).length > 0);
+    await page.goto(server.url + "index.html");
+    await page.waitForFunction(() => window.CA && window.CA.app);
+    assert.equal(await page.locator("#tour-offer").count(), 0, "no offer once the tour was opened");
+    assert.ok(await page.isVisible("#tour-link"), "the header link stays");
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});

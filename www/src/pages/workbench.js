@@ -9,7 +9,8 @@ import { loadWasm } from "../core/wasm.js";
 import { Renderer } from "../view/render.js";
 import { timeRedraw } from "../view/redraw-timing.js";
 import { App } from "../workbench/app.js";
-import { STORAGE_KEY } from "../workbench/persist.js";
+import { loadSaved, STORAGE_KEY } from "../workbench/persist.js";
+import { offerTour } from "../workbench/tour-offer.js";
 
 showUncaught();
 
@@ -25,7 +26,10 @@ function start() {
     document.body.classList.add("no-wasm");
     return;
   }
+  // A first visit (nothing saved, no link state) is told about the tour; read before the app saves.
+  const firstVisit = !loadSaved() && !location.hash;
   handle.app = new App();
+  offerTour(firstVisit);
 }
 
 if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

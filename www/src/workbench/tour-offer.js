@@ -1,5 +1,6 @@
-// The workbench's way to the tour: the header's "Tour" link, which on a first visit (nothing
-// saved yet, no link state, the tour never opened) also says what the tour is for. Opening the
+// The workbench's way to the tour: the header's "The tour" link always, and on a first visit
+// (nothing saved yet, no link state, the tour never opened) a line under the title saying
+// what the tour is for. Opening the
 // tour, following the link or dismissing the note ends the offer for good.
 import { el } from "../core/dom.js";
 
@@ -30,10 +31,13 @@ export function markTourSeen() {
  */
 export function offerTour(firstVisit) {
   const link = document.getElementById("tour-link");
-  if (!link || !firstVisit || seen()) return;
+  const title = document.querySelector(".topbar .title");
+  if (!link || !title || !firstVisit || seen()) return;
   link.addEventListener("click", markTourSeen);
-  const note = el("span", { class: "tour-offer", role: "note" }, [
-    "New to A*? Start here: the paper from zero, one live figure per idea.",
+  const note = el("p", { class: "tour-offer", id: "tour-offer" }, [
+    "New to A*? ",
+    el("a", { href: "tour.html", onclick: markTourSeen, text: "Start with the tour" }),
+    ": the paper from zero, one live figure per idea.",
     el("button", {
       type: "button",
       class: "tour-offer-close",
@@ -45,5 +49,5 @@ export function offerTour(firstVisit) {
       },
     }),
   ]);
-  link.after(note);
+  title.append(note);
 }
