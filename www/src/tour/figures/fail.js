@@ -6,7 +6,7 @@ import { fmt } from "../../core/format.js";
 import { COLORS } from "../../palette.js";
 import { cone, ring } from "../../view/overlay.js";
 import { live, legend, question, workbenchLink } from "../common.js";
-import { MAPS } from "../maps.js";
+import { MAPS, makeGrid } from "../maps.js";
 import { SearchFigure } from "../search-figure.js";
 import { Stepper } from "../stepper.js";
 import { cells } from "./filter.js";
@@ -27,6 +27,13 @@ export class FailSection extends SearchFigure {
       this.run = v;
       this.use(RUNS[v]);
     }, "run");
+    this.button("Reset map", () => {
+      this.grid.free();
+      this.grid = makeGrid(this.spec);
+      this.edited = false;
+      this.results();
+      this.use(RUNS[this.run]);
+    }, "reset-map");
     this.table = el("table", { class: "fail-table", "data-role": "results" });
     this.side.prepend(legend([["filtered", "filtered"], ["open", "OPEN"], ["closed", "CLOSED"], ["path", "path"]]), this.table);
     this.qFix = question(this.side, "s6-fix", "Tap walls away (or add some) until strict improved A* finds a path.");
