@@ -81,6 +81,23 @@ export class Predict {
    * @param {number} next
    */
   why(s, picked, next) {
+    const ordered = s.openList();
+    if (ordered && ordered.order === "f") {
+      // The planner's own OPEN: F, then the tie key, then the order of entry.
+      const it = ordered.entries.find((c) => c.cell === next);
+      const mine = ordered.entries.find((c) => c.cell === picked);
+      if (it) {
+        let text = `Its F = ${fmt(it.f, 2)}, the lowest in OPEN`;
+        if (mine && mine.cell !== next) {
+          if (Math.abs(mine.f - it.f) >= 1e-9) text += `; yours has F = ${fmt(mine.f, 2)}.`;
+          else if (mine.tieKey !== null && mine.tieKey !== it.tieKey) text += `; yours has the same F but G = ${fmt(mine.tieKey, 2)} against ${fmt(it.tieKey, 2)}: ${TIE_WORDS[ordered.tie]}.`;
+          else text += `; yours has the same F${it.tieKey === null ? "" : " and G"}: a tie, and ${TIE_WORDS[ordered.tie]} (yours is number ${mine.tieRank + 1} of ${mine.tied} in that order).`;
+        } else if (!mine && picked !== next) text += "; the cell you picked is not in OPEN.";
+        else if (it.tied > 1) text += `, tied with ${it.tied - 1} other${it.tied > 2 ? "s" : ""}: ${TIE_WORDS[ordered.tie]}.`;
+        else text += ".";
+        return text;
+      }
+    }
     const open = s.openCells();
     const mine = open.find((c) => c.cell === picked);
     const it = open.find((c) => c.cell === next);
