@@ -102,7 +102,8 @@ pub fn max_cross(grid: &Grid, start: Point, goal: Point) -> f64 {
 }
 
 /// The smallest cos θ over the cells of `grid` other than the goal (1 when the grid is
-/// that one cell or start = goal).
+/// that one cell or start = goal), less a few ulps so that it is never above any cell's
+/// computed value.
 ///
 /// Along one row the direction from a cell to the goal turns monotonically through less
 /// than 180°, so θ is largest at an end of the row or next to where the row crosses the
@@ -138,7 +139,9 @@ pub fn min_cos(grid: &Grid, start: Point, goal: Point) -> f64 {
             }
         }
     }
-    least
+    // Cells on one ray from the goal share cos θ exactly but not in rounding: a margin
+    // of a few ulps keeps the answer at or below every cell's computed value.
+    least - 8.0 * f64::EPSILON
 }
 
 /// A "nice" number (1, 2 or 5 × 10ᵏ) at most `x`.
@@ -274,7 +277,8 @@ pub fn admissibility(
                 "--filter off keeps improved A* optimal on this grid; --algo astar is optimal"
                     .to_string()
             };
-            if filter != FilterMode::Off && least < options.min_cos {
+            // cos θ is clamped to [−1, 1], so c_min = −1 never filters.
+            if filter != FilterMode::Off && options.min_cos > -1.0 && least < options.min_cos {
                 let what = match filter {
                     FilterMode::Strict => "drops",
                     _ => "defers",
@@ -359,7 +363,11 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(min_cos(&grid, s, g), scan, "{w}×{h} {s} → {g}");
+            let m = min_cos(&grid, s, g);
+            assert!(
+                m <= scan && scan - m < 1e-14,
+                "{w}×{h} {s} → {g}: {m} vs {scan}"
+            );
         }
     }
 

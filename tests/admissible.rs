@@ -7,9 +7,10 @@
 // Native only: `wasm-pack test` compiles every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
-use cosine_astar::admissible::{admissibility, max_cross, tie_breaker_cross_weight};
+use cosine_astar::admissible::{admissibility, max_cross, min_cos, tie_breaker_cross_weight};
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::heuristic::Heuristic;
+use cosine_astar::heuristic::{cross_product, Cosine};
 use cosine_astar::planner::{solve, Algorithm, PlannerOptions};
 use cosine_astar::search::{FilterMode, TieBreak};
 use proptest::prelude::*;
@@ -186,6 +187,27 @@ fn case() -> impl Strategy<Value = Case> {
 }
 
 proptest! {
+    /// The O(height) shortcuts equal a scan of every cell.
+    #[test]
+    fn min_cos_and_max_cross_equal_a_scan(w in 1u32..40, h in 1u32..40, r in any::<[u32; 4]>()) {
+        let grid = Grid::new(w, h).unwrap();
+        let (s, g) = (Point::new(r[0] % w, r[1] % h), Point::new(r[2] % w, r[3] % h));
+        let cone = Cosine::new(s, g);
+        let (mut least, mut most) = (1.0f64, 0.0f64);
+        for y in 0..h {
+            for x in 0..w {
+                let p = Point::new(x, y);
+                if p != g {
+                    least = least.min(cone.at(p));
+                }
+                most = most.max(cross_product(p, s, g));
+            }
+        }
+        let m = min_cos(&grid, s, g);
+        prop_assert!(m <= least && least - m < 1e-14, "{} vs {}", m, least);
+        prop_assert_eq!(max_cross(&grid, s, g), most);
+    }
+
     /// The guarantee holds wherever it is given: same length as Dijkstra, and a path
     /// exactly when Dijkstra finds one (a strict filter that could fire is never called
     /// optimal, so a guaranteed search is also complete).
