@@ -116,6 +116,11 @@ async function checkPredict(page, fig, order, width, steps) {
   for (let i = 0; i < Math.min(steps, order.length); i++) {
     const next = order[i];
     const nx = next % width, ny = Math.floor(next / width);
+    if (fig === "open") {
+      // The OPEN list beside the map is in the planner's order: its first row is the next expansion.
+      assert.equal(await page.getAttribute(`${box} .open-list li:first-child`, "data-cell"), `${nx},${ny}`, `§3: step ${i}: the list's first row is the planner's next cell`);
+      assert.equal(await page.locator(`${box} .open-list li.next`).count(), 1);
+    }
     if (i % 2 === 0) {
       await clickCell(page, fig, nx, ny);
       right++;
@@ -125,7 +130,7 @@ async function checkPredict(page, fig, order, width, steps) {
       const other = await page.evaluate(
         ([fig, next]) => {
           const s = window.CA.figures[fig].stepper;
-          const open = s.openCells();
+          const open = s.openList().entries;
           const it = open.find((c) => c.cell === next);
           const tied = open.find((c) => c.cell !== next && it && Math.abs(c.f - it.f) < 1e-9);
           const any = open.find((c) => c.cell !== next);
@@ -334,5 +339,60 @@ test("the workbench links to the tour from its header and offers it on a first v
     assert.deepEqual(errors, []);
   } finally {
     await context.close();
+  }
+});
+
+test("check yourself: the questions of §4, §5 and §7 are answered by using the figures", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const done = (id) => page.evaluate((id) => document.querySelector(`[data-question="${id}"]`).classList.contains("done"), id);
+    const slide = (fig, role, value) =>
+      page.$eval(`figure[data-figure="${fig}"] input[data-role="${role}"]`, (input, value) => {
+        input.value = String(value);
+        input.dispatchEvent(new Event("input"));
+      }, value);
+    for (const id of ["s4-longer", "s4-more", "s5-none", "s5-fail", "s7-move"]) assert.equal(await done(id), false, `${id} starts open`);
+    // §4: the largest ω (64) gives a longer path and more expansions than A* on this map.
+    await slide("cosine", "omega", 8);
+    const rows = await page.$$eval('figure[data-figure="cosine"] tr[data-run]', (trs) => trs.map((t) => t.textContent));
+    assert.equal(await done("s4-longer"), true, `longer path at ω = 64 (${rows})`);
+    assert.equal(await done("s4-more"), true, "more expansions at ω = 64");
+    // §5: c_min −1 keeps everything; 0.95 loses the path.
+    await slide("filter", "mincos", -1);
+    assert.equal(await page.getAttribute('figure[data-figure="filter"] [data-role="summary"]', "data-filtered"), "0");
+    assert.equal(await done("s5-none"), true);
+    await slide("filter", "mincos", 0.95);
+    assert.equal(await page.getAttribute('figure[data-figure="filter"] [data-role="summary"]', "data-found"), "false");
+    assert.equal(await done("s5-fail"), true);
+    // §7: drag S out of its corner: now the filter drops cells.
+    const fig = "corner";
+    await page.evaluate(() => window.CA.figures.corner.canvas.scrollIntoView({ block: "center" }));
+    const at = (x, y) =>
+      page.evaluate(([x, y]) => {
+        const f = window.CA.figures.corner;
+        const rect = f.canvas.getBoundingClientRect();
+        const [px, py] = f.r.center(x, y);
+        return [rect.left + (px * rect.width) / f.canvas.width, rect.top + (py * rect.height) / f.canvas.height];
+      }, [x, y]);
+    const target = await page.evaluate(() => {
+      const f = window.CA.figures.corner;
+      for (let y = f.mapH - 3; y > 4; y--) if (!f.grid.isBlocked(0, y)) return [0, y];
+      return null;
+    });
+    assert.ok(target, "a free cell on the left edge");
+    const [sx, sy] = await at(0, 0);
+    const [tx, ty] = await at(target[0], target[1]);
+    await page.mouse.move(sx, sy);
+    await page.mouse.down();
+    await page.mouse.move(tx, ty, { steps: 8 });
+    await page.mouse.up();
+    const moved = await page.evaluate((fig) => window.CA.figures[fig].start, fig);
+    assert.deepEqual([moved.x, moved.y], target, "S followed the drag");
+    const filtered = Number(await page.getAttribute('figure[data-figure="corner"] [data-role="summary"]', "data-filtered"));
+    assert.ok(filtered > 0, `S out of its corner: the filter drops cells (${filtered})`);
+    assert.equal(await done("s7-move"), true);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
   }
 });

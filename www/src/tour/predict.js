@@ -82,39 +82,22 @@ export class Predict {
    */
   why(s, picked, next) {
     const ordered = s.openList();
-    if (ordered && ordered.order === "f") {
-      // The planner's own OPEN: F, then the tie key, then the order of entry.
-      const it = ordered.entries.find((c) => c.cell === next);
-      const mine = ordered.entries.find((c) => c.cell === picked);
-      if (it) {
-        let text = `Its F = ${fmt(it.f, 2)}, the lowest in OPEN`;
-        if (mine && mine.cell !== next) {
-          if (Math.abs(mine.f - it.f) >= 1e-9) text += `; yours has F = ${fmt(mine.f, 2)}.`;
-          else if (mine.tieKey !== null && mine.tieKey !== it.tieKey) text += `; yours has the same F but G = ${fmt(mine.tieKey, 2)} against ${fmt(it.tieKey, 2)}: ${TIE_WORDS[ordered.tie]}.`;
-          else text += `; yours has the same F${it.tieKey === null ? "" : " and G"}: a tie, and ${TIE_WORDS[ordered.tie]} (yours is number ${mine.tieRank + 1} of ${mine.tied} in that order).`;
-        } else if (!mine && picked !== next) text += "; the cell you picked is not in OPEN.";
-        else if (it.tied > 1) text += `, tied with ${it.tied - 1} other${it.tied > 2 ? "s" : ""}: ${TIE_WORDS[ordered.tie]}.`;
-        else text += ".";
-        return text;
-      }
-    }
-    const open = s.openCells();
-    const mine = open.find((c) => c.cell === picked);
-    const it = open.find((c) => c.cell === next);
+    if (!ordered) return "";
+    const it = ordered.entries.find((c) => c.cell === next);
+    const mine = ordered.entries.find((c) => c.cell === picked);
     if (!it) return "";
-    const alg = s.options.algorithm;
-    if (alg === "bfs") {
-      return `BFS takes cells in the order it found them: this one has G = ${fmt(it.g)}` + (mine ? `, yours G = ${fmt(mine.g)}.` : ".");
+    if (ordered.order === "arrival") {
+      return `BFS takes cells in the order it found them: this one has G = ${fmt(it.g)}` + (mine && mine.cell !== next ? `, yours G = ${fmt(mine.g)}, found later.` : ".");
     }
-    const best = open.filter((c) => Math.abs(c.f - it.f) < 1e-9).length;
+    // F, then the tie key, then the order of entry.
     let text = `Its F = ${fmt(it.f, 2)}, the lowest in OPEN`;
     if (mine && mine.cell !== next) {
-      text += Math.abs(mine.f - it.f) < 1e-9 ? `; yours has the same F (G ${fmt(mine.g, 2)} vs ${fmt(it.g, 2)}): a tie, and ${TIE_WORDS[s.options.tie || "fifo"]}.` : `; yours has F = ${fmt(mine.f, 2)}.`;
-    } else if (!mine && picked !== next) {
-      text += "; the cell you picked is not in OPEN.";
-    } else if (best > 1) {
-      text += `, tied with ${best - 1} other${best > 2 ? "s" : ""}: ${TIE_WORDS[s.options.tie || "fifo"]}.`;
-    } else text += ".";
+      if (Math.abs(mine.f - it.f) >= 1e-9) text += `; yours has F = ${fmt(mine.f, 2)}.`;
+      else if (mine.tieKey !== null && mine.tieKey !== it.tieKey) text += `; yours has the same F but G = ${fmt(mine.tieKey, 2)} against ${fmt(it.tieKey, 2)}: ${TIE_WORDS[ordered.tie]}.`;
+      else text += `; yours has the same F${it.tieKey === null ? "" : " and G"}: a tie, and ${TIE_WORDS[ordered.tie]} (yours is number ${mine.tieRank + 1} of ${mine.tied} in that order).`;
+    } else if (!mine && picked !== next) text += "; the cell you picked is not in OPEN.";
+    else if (it.tied > 1) text += `, tied with ${it.tied - 1} other${it.tied > 2 ? "s" : ""}: ${TIE_WORDS[ordered.tie]}.`;
+    else text += ".";
     return text;
   }
 }

@@ -7,8 +7,6 @@ import { wasm } from "../core/wasm.js";
 /**
  * @typedef {import("./maps.js").XY} XY
  * @typedef {{ at: number, cell: number }} Expansion the event index just before an expansion, and its cell
- * @typedef {{ cell: number, x: number, y: number, g: number, h: number, h1: number, f: number, cos: number, tieKey: number | null, tieRank: number, tied: number }} OpenEntry
- * @typedef {{ order: "f" | "arrival", tie: string, open: number, entries: OpenEntry[], waiting: number, deferred: OpenEntry[] }} OpenList
  */
 
 export class Stepper {
@@ -84,31 +82,14 @@ export class Stepper {
   }
 
   /**
-   * The cells in OPEN now, with their G and F (read from the planner), by F then G.
-   * @returns {{ cell: number, x: number, y: number, g: number, f: number }[]}
-   */
-  openCells() {
-    const st = this.search.states();
-    const out = [];
-    for (let i = 0; i < st.length; i++) {
-      if (st[i] !== 2) continue;
-      const p = this.xy(i);
-      const info = this.search.inspect(p.x, p.y);
-      out.push({ cell: i, x: p.x, y: p.y, g: info.g ?? 0, f: info.f ?? 0 });
-    }
-    return out.sort((a, b) => a.f - b.f || a.g - b.g);
-  }
-
-  /**
-   * OPEN in the planner's own pop order, from the wasm Search's `openList` (with each
-   * entry's F, G, tie key and rank among tied cells); null when this build of the planner
-   * has no such call or the planner has no OPEN.
+   * OPEN in the planner's own pop order (the wasm Search's `openList`: each entry's F, G, tie
+   * key and rank among tied cells); entries[0] is the next expansion. Empty for a finished
+   * search; null for planners without OPEN.
    * @param {number} [limit]
-   * @returns {OpenList | null}
+   * @returns {wasm_bindgen.OpenList | null}
    */
   openList(limit) {
-    const s = /** @type {any} */ (this.search);
-    return typeof s.openList === "function" ? s.openList(limit) : null;
+    return this.search.openList(limit);
   }
 
   free() {

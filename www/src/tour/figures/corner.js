@@ -4,27 +4,39 @@
 import { el } from "../../core/dom.js";
 import { wasm } from "../../core/wasm.js";
 import { cone, vector } from "../../view/overlay.js";
-import { live, legend, workbenchLink } from "../common.js";
+import { live, legend, question, workbenchLink } from "../common.js";
 import { MAPS } from "../maps.js";
 import { SearchFigure } from "../search-figure.js";
+import { dragEndpoints } from "./cosine.js";
 
 export class CornerSection extends SearchFigure {
   /** @param {HTMLElement} root */
   constructor(root) {
     super(root, MAPS.corner, "Strict improved A* from corner to corner of a 16 by 16 map");
+    this.summary = el("p", { class: "corner-summary", "data-role": "summary" });
+    this.side.prepend(legend([["open", "OPEN"], ["closed", "CLOSED"], ["filtered", "filtered"], ["cone", "cone edge"]]), this.summary);
+    this.qMove = question(this.side, "s7-move", "Drag S or G away from its corner until the filter drops a cell.");
+    this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }])]));
+    dragEndpoints(this, this, () => this.run());
+    this.run();
+  }
+
+  /** Strict improved A* from S to G, and the smallest cos θ of a free cell (from the planner). */
+  run() {
     const s = this.use({ algorithm: "improved", filter: "strict", tie: "fifo" });
-    // The smallest cos θ over the free cells, from the planner.
     const probe = new wasm.Search(this.grid, this.start.x, this.start.y, this.goal.x, this.goal.y, { algorithm: "improved" });
     let min = 1;
     for (let y = 0; y < this.mapH; y++) for (let x = 0; x < this.mapW; x++) if (!this.grid.isBlocked(x, y)) min = Math.min(min, probe.inspect(x, y).cos);
     probe.free();
-    this.minCos = min;
-    this.summary = el("p", { class: "corner-summary", "data-role": "summary", "data-filtered": String(s.final.filtered), "data-min-cos": String(min) });
-    this.summary.textContent = `Filtered over the whole search: ${s.final.filtered} cells. Smallest cos θ of a free cell: ${min.toFixed(3)} (c_min is 0.5).`;
-    live("s7-corner-filtered", s.final.filtered);
-    live("s7-min-cos", min.toFixed(3));
-    this.side.prepend(legend([["open", "OPEN"], ["closed", "CLOSED"], ["filtered", "filtered (none here)"], ["cone", "cone edge"]]), this.summary);
-    this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }])]));
+    const corners = this.start.x === this.spec.start.x && this.start.y === this.spec.start.y && this.goal.x === this.spec.goal.x && this.goal.y === this.spec.goal.y;
+    this.summary.dataset.filtered = String(s.final.filtered);
+    this.summary.dataset.minCos = String(min);
+    this.summary.textContent = `${corners ? "Corner to corner" : "S and G moved"}: the search filters ${s.final.filtered} cell${s.final.filtered === 1 ? "" : "s"}; the smallest cos θ of a free cell is ${min.toFixed(3)} (c_min is 0.5)` +
+      (s.found ? "." : ", and it finds no path.");
+    if (corners) {
+      live("s7-corner-filtered", s.final.filtered);
+      live("s7-min-cos", min.toFixed(3));
+    } else this.qMove.check(s.final.filtered > 0);
   }
 
   layers() {

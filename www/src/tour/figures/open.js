@@ -1,5 +1,6 @@
-// §3 OPEN is a priority queue: A* with the OPEN list beside the map, sorted as the planner
-// will take it; what a tie is, and how each tie-break changes the order and the work.
+// §3 OPEN is a priority queue: A* with its OPEN list beside the map, in the order the planner
+// will take the cells (Search.openList: F, the tie key, the rank among tied cells); what a
+// tie is, and how each tie-break changes the order and the work.
 import { el } from "../../core/dom.js";
 import { fmt } from "../../core/format.js";
 import { live, legend, workbenchLink } from "../common.js";
@@ -51,38 +52,19 @@ export class OpenSection extends SearchFigure {
     const s = this.need();
     const next = s.next();
     const ordered = s.openList(ROWS);
-    if (ordered) {
-      // The planner's own OPEN, in the order it will take the cells.
-      this.list.replaceChildren(
-        ...ordered.entries.map((c, i) =>
-          el("li", { class: (i === 0 && next === c.cell ? "next " : "") + (c.tied > 1 ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
-            `(${c.x}, ${c.y})  F ${fmt(c.f, 2)}  G ${fmt(c.g, 0)}`,
-            c.tied > 1 ? `  tie ${c.tieRank + 1}/${c.tied}` : "",
-            i === 0 && next === c.cell ? " ← next" : "",
-          ]),
-        ),
-      );
-      const first = ordered.entries[0];
-      this.listNote.textContent = (ordered.open > ROWS ? `… and ${ordered.open - ROWS} more. ` : "") +
-        (first && first.tied > 1 ? `${first.tied} cells share F = ${fmt(first.f, 2)}${first.tieKey === null ? "" : " and G = " + fmt(first.tieKey, 0)}: the ${TIE_NOTE[this.tie]} decides.` : "");
-      return;
-    }
-    // A planner build without openList: OPEN from the cell states, by F then G; the order
-    // among equal F is the planner's secret, but the cell it takes next is marked.
-    const open = s.openCells();
-    const minF = open.length ? open[0].f : null;
-    const ties = open.filter((c) => c.f === minF).length;
+    if (!ordered) return;
+    // The planner's own OPEN, in the order it will take the cells.
     this.list.replaceChildren(
-      ...open.slice(0, ROWS).map((c) =>
-        el("li", { class: (c.cell === next ? "next " : "") + (c.f === minF ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
+      ...ordered.entries.map((c, i) =>
+        el("li", { class: (i === 0 && next === c.cell ? "next " : "") + (c.tied > 1 ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
           `(${c.x}, ${c.y})  F ${fmt(c.f, 2)}  G ${fmt(c.g, 0)}`,
-          c.cell === next ? " ← next" : "",
+          c.tied > 1 ? `  tie ${c.tieRank + 1}/${c.tied}` : "",
+          i === 0 && next === c.cell ? " ← next" : "",
         ]),
       ),
     );
-    this.listNote.textContent = open.length > ROWS ? `… and ${open.length - ROWS} more.` : "";
-    if (next !== null && ties > 1) {
-      this.listNote.textContent += ` ${ties} cells share the lowest F = ${fmt(minF, 0)}: a tie. The tie-break decides which goes next.`;
-    }
+    const first = ordered.entries[0];
+    this.listNote.textContent = (ordered.open > ROWS ? `… and ${ordered.open - ROWS} more. ` : "") +
+      (first && first.tied > 1 ? `${first.tied} cells share F = ${fmt(first.f, 2)}${first.tieKey === null ? "" : " and G = " + fmt(first.tieKey, 0)}: the ${TIE_NOTE[this.tie]} decides.` : "");
   }
 }
