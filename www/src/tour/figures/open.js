@@ -26,11 +26,11 @@ export class OpenSection extends SearchFigure {
       this.tie = v;
       this.use({ algorithm: "astar", tie: /** @type {any} */ (v) });
     }, "tie");
-    this.list = el("ol", { class: "open-list", "aria-label": "OPEN, lowest F first" });
+    this.list = el("ol", { class: "open-list", "aria-label": "OPEN, in the order A* takes it" });
     this.listNote = el("p", { class: "open-note" });
     this.side.prepend(
       legend([["open", "OPEN"], ["closed", "CLOSED"], ["current", "expanded last"]]),
-      el("div", { class: "open-box" }, [el("h4", { text: "OPEN, lowest F first" }), this.list, this.listNote]),
+      el("div", { class: "open-box" }, [el("h4", { text: "OPEN, in the order A* takes it" }), this.list, this.listNote]),
     );
     const counts = el("table", { class: "tie-table" }, [el("caption", { text: "Cells expanded to reach G, by tie-break" })]);
     const body = el("tbody");
@@ -53,10 +53,12 @@ export class OpenSection extends SearchFigure {
     const next = s.next();
     const ordered = s.openList(ROWS);
     if (!ordered) return;
-    // The planner's own OPEN, in the order it will take the cells.
+    // The planner's own OPEN, in the order it will take the cells; the cells tied with the
+    // first are shaded.
+    const head = ordered.entries[0];
     this.list.replaceChildren(
       ...ordered.entries.map((c, i) =>
-        el("li", { class: (i === 0 && next === c.cell ? "next " : "") + (c.tied > 1 ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
+        el("li", { class: (i === 0 && next === c.cell ? "next " : "") + (c.tied > 1 && c.f === head.f && c.tieKey === head.tieKey ? "tied" : ""), "data-cell": `${c.x},${c.y}` }, [
           `(${c.x}, ${c.y})  F ${fmt(c.f, 2)}  G ${fmt(c.g, 0)}`,
           c.tied > 1 ? `  tie ${c.tieRank + 1}/${c.tied}` : "",
           i === 0 && next === c.cell ? " ← next" : "",
