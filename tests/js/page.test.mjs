@@ -169,7 +169,7 @@ test("stepping by expansion lands on the followed pane's expansions, forwards an
   }
   assert.deepEqual(seen.map((s) => s.kind), ["expand", "expand", "expand", "expand", "expand"]);
   assert.deepEqual(seen.map((s) => s.expanded), [1, 2, 3, 4, 5]);
-  assert.match(await page.textContent("#event-line"), /^B: Event \d+: \(\d+, \d+\) has the lowest F \([0-9.]+\) in OPEN/);
+  assert.match(await page.textContent("#event-line"), /^B: Event \d+: \(\d+, \d+\) has the lowest F in OPEN \([0-9.]+\)/);
   await page.keyboard.press("ArrowLeft");
   assert.deepEqual(await at(), seen[3]);
   await page.keyboard.press("ArrowLeft");

@@ -20,6 +20,27 @@ export const STATE_WORDS = {
   path: "on the path",
 };
 
+/** The same states in an ant colony's words (ACO has no OPEN or CLOSED). */
+const ANT_WORDS = {
+  free: "not walked",
+  blocked: "wall",
+  open: "on the current ant's walk",
+  closed: "walked by an ant",
+  filtered: "filtered",
+  path: "on the best ant path",
+};
+
+/**
+ * A cell state in the words of a planner.
+ * @param {string} state
+ * @param {string} algorithm
+ */
+export function stateWord(state, algorithm) {
+  /** @type {Record<string, string>} */
+  const words = algorithm === "aco" ? ANT_WORDS : STATE_WORDS;
+  return words[state] || state;
+}
+
 /**
  * Why a cell is (or would be) kept or filtered by a pane's cosine filter, in words.
  * @param {wasm_bindgen.CellInspection} info
@@ -92,12 +113,13 @@ export class Inspector {
     const table = el("table", { class: "insp" }, [
       el("thead", {}, el("tr", {}, [el("th", { text: "" }), ...live.map((p) => el("th", { scope: "col", text: `${p.letter} · ${PLANNERS[p.opts.algorithm].label}` }))])),
       el("tbody", {}, [
-        row("state", (i) => STATE_WORDS[i.state] || i.state),
+        row("state", (i, o) => stateWord(i.state, o.algorithm)),
         row("G", (i) => fmt(i.g, 3), "Cost from S to this cell along its parent links"),
         row("H", (i) => fmt(i.h, 3), "The base estimate of the distance to G"),
         row("cos θ", (i) => `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→G and S→G (Eq. 6)"),
         row("ω·cos θ", (i, o) => (improved(o) ? fmt(i.cosTerm, 3) : "not used"), "Subtracted from H by improved A* (Eq. 7)"),
-        row("F", (i) => fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H − ω·cos θ)"),
+        row("H₁", (i, o) => (improved(o) ? fmt(i.h - i.cosTerm, 3) : "not used"), "H₁ = H − ω·cos θ: improved A*'s estimate (Eq. 7)"),
+        row("F", (i) => fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H₁)"),
         row("parent", (i) => (i.parent ? `(${i.parent[0]}, ${i.parent[1]})` : "—"), "The cell it was reached from (drawn as a line)"),
       ]),
     ]);

@@ -25,7 +25,10 @@ export function cone(r, start, goal, minCos) {
   const far = (r.canvas.width + r.canvas.height) * 2;
   ctx.save();
   ctx.beginPath();
-  ctx.rect(r.ox, r.oy, r.cell * r.w, r.cell * r.h);
+  // The map and its margin: where the cone covers the whole map (S and E at opposite
+  // corners) its edges are seen leaving E outside the map.
+  const m = r.margin;
+  ctx.rect(r.ox - m, r.oy - m, r.cell * r.w + 2 * m, r.cell * r.h + 2 * m);
   ctx.clip();
   // The filtered region: everything outside the wedge.
   ctx.beginPath();
@@ -161,7 +164,7 @@ export function exactPath(r, path, width) {
 export function endpoint(r, p, color, letter) {
   const ctx = r.ctx;
   const [x, y] = r.center(p.x, p.y);
-  const rad = Math.max(r.cell * 0.48, 7 * r.dpr * r.ui);
+  const rad = Math.min(Math.max(r.cell * 0.48, 7 * r.dpr * r.ui), r.cell * 0.48 + r.margin);
   ctx.save();
   ctx.beginPath();
   ctx.arc(x, y, rad, 0, 2 * Math.PI);

@@ -6,7 +6,7 @@ import { degrees, errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
 import { COLORS } from "../palette.js";
 import { checkOptions, defaultOptions, describe, filters, PLANNERS, tieName, toWasmOptions } from "../planners.js";
-import { STATE_WORDS, whyText } from "./inspector.js";
+import { stateWord, whyText } from "./inspector.js";
 import * as overlay from "./overlay.js";
 import { Renderer } from "./render.js";
 
@@ -63,7 +63,8 @@ export class Pane {
       "aria-keyshortcuts": "ArrowLeft ArrowRight ArrowUp ArrowDown Enter S G",
       "data-pane": index,
     });
-    // The verdict sits over the map, so a failure is seen at a glance without moving anything.
+    // The verdict sits right under the map (never over it: S, E and the cells under it stay
+    // visible and reachable), so a failure is seen at a glance.
     this.calloutText = el("div", { class: "callout-text" });
     this.callout = el("div", { class: "callout", hidden: true, role: "status" }, [
       this.calloutText,
@@ -71,7 +72,7 @@ export class Pane {
     ]);
     // The hover card: the numbers of the cell under the pointer, next to it.
     this.tip = el("div", { class: "tip", hidden: true, "aria-hidden": "true" });
-    this.canvasWrap = el("div", { class: "canvas-wrap" }, [this.canvas, this.callout, this.tip]);
+    this.canvasWrap = el("div", { class: "canvas-wrap" }, [this.canvas, this.tip]);
     this.counters = el("dl", { class: "counters" });
     this.progress = el("p", { class: "pane-progress" });
     this.buildDom();
@@ -96,6 +97,7 @@ export class Pane {
     this.root.replaceChildren(
       el("header", { class: "pane-head" }, [el("div", { class: "pane-head-row" }, [this.title, this.tieBadge]), this.desc]),
       this.canvasWrap,
+      this.callout,
       this.counters,
       this.progress,
     );
@@ -112,7 +114,9 @@ export class Pane {
 
   updateHead() {
     const p = PLANNERS[this.opts.algorithm];
-    this.title.textContent = `${this.letter} · ${p.label}`;
+    // Two improved A* panes differ in their filter: the title says which (lesson 3).
+    const filter = this.opts.algorithm === "improved" ? ` (${this.opts.filter === "off" ? "no filter" : this.opts.filter + " filter"})` : "";
+    this.title.textContent = `${this.letter} · ${p.label}${filter}`;
     this.desc.textContent = describe(this.opts);
     this.desc.title = describe(this.opts);
     this.tieBadge.textContent = "tie-break: " + tieName(this.opts);
@@ -254,8 +258,10 @@ export class Pane {
     const deg = degrees(i.cos);
     const where = model.isStart(cell.x, cell.y) ? " · S" : model.isGoal(cell.x, cell.y) ? " · G" : "";
     const rows = [
-      `<b>(${cell.x}, ${cell.y})${where}</b> ${STATE_WORDS[i.state] || i.state}`,
-      `G ${fmt(i.g, 2)} · H ${fmt(i.h, 2)} · F ${fmt(i.f, 2)}`,
+      `<b>(${cell.x}, ${cell.y})${where}</b> ${stateWord(i.state, this.opts.algorithm)}`,
+      this.opts.algorithm === "improved" && this.opts.cosine
+        ? `G ${fmt(i.g, 2)} · H ${fmt(i.h, 2)} · H₁ ${fmt(i.h - i.cosTerm, 3)} · F ${fmt(i.f, 3)}`
+        : `G ${fmt(i.g, 2)} · H ${fmt(i.h, 2)} · F ${fmt(i.f, 2)}`,
       `cos θ ${i.cos.toFixed(3)} (${deg.toFixed(1)}°)` + (this.opts.algorithm === "improved" ? ` · ω·cos θ ${i.cosTerm.toFixed(3)}` : ""),
     ];
     if (i.parent) rows.push(`parent (${i.parent[0]}, ${i.parent[1]})`);

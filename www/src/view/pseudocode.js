@@ -32,45 +32,121 @@ const LINES = [
 ];
 
 /**
- * The last event of a pane in one sentence (what just happened, with its numbers).
+ * The lines that differ between planners, as each planner runs them (the paper's text is
+ * improved A*'s). Keyed by line number; `null` keeps the paper's text.
+ * @param {PaneOptions | null} opts
+ * @returns {Record<string, string | null>}
+ */
+export function plannerLines(opts) {
+  const a = opts ? opts.algorithm : "";
+  if (a === "bfs") {
+    return {
+      "4": "q ← the oldest node in OPEN (first in, first out)",
+      "10": "(no F: BFS takes nodes in the order they arrive)",
+      "14": "(BFS never updates a node already reached)",
+    };
+  }
+  /** @type {Record<string, string>} */
+  const f = {
+    dijkstra: "compute F = G (H = 0)",
+    astar: "compute F by Eq. (5): G + H",
+    "cp-astar": "compute F = G + H + w·|cross product|",
+  };
+  if (f[a]) return { "10": f[a] };
+  if (a === "improved" && opts && !opts.cosine) return { "10": "compute F = G + H (cosine term off)" };
+  return { "10": null };
+}
+
+/**
+ * The fewest decimals (at least `min`, at most 12) that print `a` and `b` differently;
+ * `min` when they are equal.
+ * @param {number} a
+ * @param {number} b
+ * @param {number} [min]
+ */
+export function digitsApart(a, b, min = 2) {
+  if (!Number.isFinite(a) || !Number.isFinite(b) || a === b) return min;
+  let d = min;
+  while (d < 12 && a.toFixed(d) === b.toFixed(d)) d++;
+  return d;
+}
+
+/** F of the expansions narrated so far, per search (event index → F), for the digits. */
+const expandF = new WeakMap();
+
+/**
+ * The last event of a pane in one sentence (what just happened, with its numbers). The
+ * goal cell is E, as in the paper, so that G is only the cost from S; H₁ = H − ω·cos θ is
+ * named apart from H; F shows the decimals it takes to tell it from the values it was
+ * compared with.
  * @param {Pane} pane
  * @param {number} width the map's
  */
 export function narrate(pane, width) {
   const e = pane.last;
-  if (!pane.search) return "";
+  const search = pane.search;
+  if (!search) return "";
   if (!e) return "Event 0: nothing has happened yet. Step forward (→) or press Play.";
   /** @param {number | null | undefined} id */
   const at = (id) => (id === null || id === undefined ? "?" : `(${id % width}, ${Math.floor(id / width)})`);
   const n = `Event ${int(pane.eventIndex)}: `;
-  /** @param {number | null | undefined} x */
-  const f2 = (x) => fmt(x, 2);
+  /** @param {number | null | undefined} x @param {number} [d] */
+  const fd = (x, d = 2) => fmt(x, d);
+  const o = pane.opts;
+  const cosine = o.algorithm === "improved" && o.cosine && o.omega !== 0;
+  /** G, H (and H₁) and F of an opened or updated cell, H read from the cell. */
+  const numbers = (/** @type {wasm_bindgen.SearchEvent} */ ev) => {
+    if (ev.cell === undefined || ev.g === undefined || ev.f === undefined) return "";
+    if (!cosine) return `G ${fd(ev.g)}, H ${fd(ev.h)}, F ${fd(ev.f)}`;
+    const i = search.inspect(ev.cell % width, Math.floor(ev.cell / width));
+    return `G ${fd(ev.g)}, H ${fd(i.h)}, H₁ = H − ω·cos θ = ${fd(ev.h, 3)}, F = G + H₁ = ${fd(ev.f, 3)}`;
+  };
   switch (e.kind) {
     case "open":
+      if (o.algorithm === "aco") return n + `an ant starts at S ${at(e.cell)}.`;
       return e.parent === null || e.parent === undefined
-        ? n + `S ${at(e.cell)} goes into OPEN (G 0, F ${f2(e.f)}).`
-        : n + `${at(e.cell)} is reached from ${at(e.parent)} and goes into OPEN: G ${f2(e.g)}, H ${f2(e.h)}, F ${f2(e.f)}.`;
-    case "expand":
-      return n + `${at(e.cell)} has the lowest F (${f2(e.f)}) in OPEN: it moves to CLOSED and its neighbours are looked at.`;
+        ? n + `S ${at(e.cell)} goes into OPEN (G 0, F ${fd(e.f)}).`
+        : n + `${at(e.cell)} is reached from ${at(e.parent)} and goes into OPEN: ${numbers(e)}.`;
+    case "expand": {
+      const f = e.f ?? NaN;
+      // The cell taken ties with, or beat, the best one left in OPEN.
+      const list = search.openList(1);
+      const next = list && list.entries.length ? list.entries[0] : null;
+      let hist = expandF.get(search);
+      if (!hist) expandF.set(search, (hist = new Map()));
+      hist.set(pane.eventIndex, f);
+      let prev = null;
+      for (const [k, v] of hist) if (k < pane.eventIndex && (prev === null || k > prev[0])) prev = [k, v];
+      let d = next ? digitsApart(f, next.f) : 2;
+      if (prev) d = Math.max(d, digitsApart(f, prev[1]));
+      const fs = fd(f, d);
+      if (o.algorithm === "bfs") return n + `${at(e.cell)} is the oldest cell in OPEN (BFS: first in, first out): it moves to CLOSED and its neighbours are looked at.`;
+      const cmp = !next ? "; OPEN is now empty"
+        : next.f === f ? `, tied with ${at(next.cell)} (the tie-break, ${list ? list.tie : ""}, took this one first)`
+          : `; next lowest: ${fd(next.f, d)} at ${at(next.cell)}`;
+      return n + `${at(e.cell)} has the lowest F in OPEN (${fs})${cmp}. It moves to CLOSED and its neighbours are looked at.`;
+    }
     case "update":
-      return n + `${at(e.cell)} is cheaper through ${at(e.parent)}: G ${f2(e.g)}, F ${f2(e.f)}; its parent changes.`;
+      return n + `${at(e.cell)} is cheaper through ${at(e.parent)}: ${numbers(e)}; its parent changes.`;
     case "filter": {
       const cos = e.cos ?? NaN, deg = degrees(cos);
-      return n + `${at(e.cell)} is filtered: cos θ = ${cos.toFixed(3)} (θ = ${deg.toFixed(1)}°) < c_min = ${pane.opts.minCos}` +
-        (pane.opts.filter === "deferred" ? "; it waits in the deferred queue." : "; it is dropped for good.");
+      return n + `${at(e.cell)} is filtered: cos θ = ${cos.toFixed(3)} (θ = ${deg.toFixed(1)}°) < c_min = ${o.minCos}` +
+        (o.filter === "deferred" ? "; it waits in the deferred queue." : "; it is dropped for good.");
     }
     case "release":
-      return n + `OPEN is empty: the best deferred cell ${at(e.cell)} (F ${f2(e.f)}) goes back into OPEN.`;
+      return n + `OPEN is empty: the best deferred cell ${at(e.cell)} (F ${fd(e.f)}) goes back into OPEN.`;
     case "found":
-      return n + `G was taken out of OPEN: the path (length ${f2(e.length)}, ${e.cells} cells) is read back along the parents.`;
+      if (o.algorithm === "aco") return n + `the colony is done: its result is the shortest path an ant walked (length ${fd(e.length)}, ${e.cells} cells).`;
+      return n + `E was taken out of OPEN: the path (length ${fd(e.length)}, ${e.cells} cells) is read back along the parents.`;
     case "exhausted":
-      return n + "OPEN is empty and G was never reached: the search reports “no path”.";
+      if (o.algorithm === "aco") return n + "the colony is done and no ant reached E: it reports “no path”.";
+      return n + "OPEN is empty and E was never reached: the search reports “no path”.";
     case "ant-move":
       return n + `ant ${(e.ant ?? 0) + 1} steps to ${at(e.cell)}.`;
     case "ant-done":
-      return n + `ant ${(e.ant ?? 0) + 1} ` + (e.length === null || e.length === undefined ? "got stuck." : `reached G, path length ${f2(e.length)}.`);
+      return n + `ant ${(e.ant ?? 0) + 1} ` + (e.length === null || e.length === undefined ? "got stuck." : `reached E, path length ${fd(e.length)}.`);
     case "iteration":
-      return n + `iteration ${(e.index ?? 0) + 1} done: pheromone evaporates and is laid on the ants' paths; best so far ${e.best === null || e.best === undefined ? "none" : f2(e.best)}.`;
+      return n + `iteration ${(e.index ?? 0) + 1} done: pheromone evaporates and is laid on the ants' paths; best so far ${e.best === null || e.best === undefined ? "none" : fd(e.best)}.`;
     default:
       return n + e.kind;
   }
@@ -93,7 +169,8 @@ export class Pseudocode {
         comment ? el("span", { class: "note", text: comment }) : null,
       ]);
       list.append(li);
-      return { li, events, only };
+      const codeEl = /** @type {HTMLElement} */ (li.querySelector("code"));
+      return { li, events, only, num, code, codeEl };
     });
   }
 
@@ -125,7 +202,10 @@ export class Pseudocode {
     const improved = opts && opts.algorithm === "improved";
     const a0 = opts ? opts.algorithm : "";
     let current = null;
+    const own = plannerLines(opts);
     for (const it of this.items) {
+      const text = own[it.num] || it.code;
+      if (it.codeEl.textContent !== text) it.codeEl.textContent = text;
       const on = kind !== null && it.events.includes(kind);
       it.li.classList.toggle("hl", on);
       if (on && !current) current = it.li;

@@ -30,6 +30,8 @@ export class Renderer {
     this.dpr = 1;
     /** Size of markers and labels relative to normal (larger in large-type mode). */
     this.ui = 1;
+    /** Device pixels kept free round the map (see layout). */
+    this.margin = 0;
   }
 
   /**
@@ -71,7 +73,11 @@ export class Renderer {
   layout() {
     if (!this.w) return;
     const W = this.canvas.width, H = this.canvas.height;
-    this.cell = Math.min(W / this.w, H / this.h);
+    // A margin round the map, as wide as the S and E markers' smallest radius and a bit:
+    // markers on edge cells stay whole, and the cone's edges can be seen leaving the map.
+    this.margin = Math.min(Math.round(9 * this.dpr * this.ui), Math.floor(Math.min(W, H) / 8));
+    const m = this.margin;
+    this.cell = Math.min((W - 2 * m) / this.w, (H - 2 * m) / this.h);
     // Whole device pixels per cell when cells are big, so the grid lines are even.
     if (this.cell >= 3) this.cell = Math.floor(this.cell);
     this.ox = Math.floor((W - this.cell * this.w) / 2);

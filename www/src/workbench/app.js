@@ -77,6 +77,12 @@ export class App {
 
   /** @param {ChangeKind} kind */
   mapChanged(kind) {
+    // A cell under the pointer may not exist on the new map (a smaller size): forget it
+    // until the pointer moves again.
+    if (this.hover && !this.model.contains(this.hover.x, this.hover.y)) {
+      this.hover = null;
+      this.tipAt = null;
+    }
     this.exact.mapChanged();
     this.requestRebuild();
     this.mapPanel.mapChanged(kind);
@@ -89,7 +95,7 @@ export class App {
    * @param {Lesson} l
    */
   applyLesson(l) {
-    guard(`Lesson “${l.title}”`, () => {
+    const ok = guard(`Lesson “${l.title}”`, () => {
       this.compare = true;
       inputById("compare").checked = true;
       this.applyCompare();
@@ -110,8 +116,11 @@ export class App {
       this.timeline.t = 0;
       this.rebuildNow();
       this.persistSoon();
-      message(`${l.title}: ${l.explain} Press Play (Space).`, "info", "lesson");
+      return true;
     }, "lesson");
+    // After guard: a success clears the messages with guard's key, so the announcement has
+    // a key of its own (it used to be removed by the very call that made it).
+    if (ok) message(`${l.title}: ${l.explain} Press Play (Space).`, "info", "lesson-note");
   }
 
   /**
@@ -193,6 +202,9 @@ export class App {
     this.drawPending = false;
     const m = this.model;
     if (!m.grid) return;
+    // Searches built on the previous map are never drawn over the new one (sizes differ).
+    if (this.rebuildPending) this.rebuildNow();
+    if (this.hover && !m.contains(this.hover.x, this.hover.y)) this.hover = null;
     const view = { model: m, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath() };
     for (const p of this.activePanes()) {
       p.draw(view);
@@ -220,8 +232,15 @@ export class App {
     const pct = (x, y) => (y > 0 ? Math.round((100 * (x - y)) / y) : 0);
     const d = pct(cb.expanded, ca.expanded);
     const done = a.finished && b.finished;
-    const parts = [`${done ? "" : "So far "}B expanded <strong>${int(cb.expanded)}</strong> cells, A <strong>${int(ca.expanded)}</strong>` +
-      (ca.expanded ? ` (${d === 0 ? "the same" : (d < 0 ? "−" : "+") + Math.abs(d) + " %"})` : "")];
+    // ACO's ants move, they expand nothing: each pane counts in its own words, and moves
+    // are not compared with expansions.
+    const antsA = a.opts.algorithm === "aco", antsB = b.opts.algorithm === "aco";
+    /** @param {string} who @param {number} k @param {boolean} ants */
+    const did = (who, k, ants) => (ants ? `${who}'s ants made <strong>${int(k)}</strong> moves` : `${who} expanded <strong>${int(k)}</strong> cells`);
+    const parts = [antsA || antsB
+      ? `${done ? "" : "So far "}${did("B", cb.expanded, antsB)}, ${did("A", ca.expanded, antsA)}`
+      : `${done ? "" : "So far "}B expanded <strong>${int(cb.expanded)}</strong> cells, A <strong>${int(ca.expanded)}</strong>` +
+        (ca.expanded ? ` (${d === 0 ? "the same" : (d < 0 ? "−" : "+") + Math.abs(d) + " %"})` : "")];
     if (done) {
       if (a.finalFound && b.finalFound) {
         const dl = Number(b.finalLength) - Number(a.finalLength);
@@ -354,9 +373,11 @@ export class App {
       // Whole device pixels per cell once cells are a few pixels wide, and a canvas that is
       // exactly the map: no margins, even grid lines.
       const dpr = window.devicePixelRatio || 1;
-      let cell = Math.min(boxW / w, boxH / h) * dpr;
+      // The renderer keeps a margin round the map for the S and E markers (Renderer.layout).
+      const margin = Math.round(9 * dpr * (document.documentElement.classList.contains("large") ? 1.5 : 1));
+      let cell = Math.min((boxW * dpr - 2 * margin) / w, (boxH * dpr - 2 * margin) / h);
       if (cell >= 3) cell = Math.floor(cell);
-      p.renderer.resize(Math.max(40, (w * cell) / dpr), Math.max(40, (h * cell) / dpr));
+      p.renderer.resize(Math.max(40, (w * cell + 2 * margin) / dpr), Math.max(40, (h * cell + 2 * margin) / dpr));
     }
     this.requestDraw();
   }

@@ -62,7 +62,8 @@ test("defect 1: resizing the map while the pointer rests on a pane throws nothin
     const shown = await page.$eval("#messages", (m) => m.textContent);
     assert.doesNotMatch(shown, /Unexpected error|outside the|paint needs/, `${from} → ${to}`);
     const after = await rect(page, "#pane-0 canvas");
-    assert.ok(Math.abs(after.width - c.width) < 2, `pane size kept: ${c.width} → ${after.width}`);
+    // Whole pixels per cell may take a few pixels off; the reported defect left it at half.
+    assert.ok(after.width > 0.85 * c.width, `pane size kept: ${c.width} → ${after.width}`);
   }
   await context.close();
 });
@@ -94,8 +95,13 @@ test("defect 3: the sentence names H and H₁ apart, and F shows the digits that
   // An open event of improved A*: the sentence's H₁ is H − ω·cos θ of the inspector's H.
   await stepUntil(page, () => / is reached from /.test(document.querySelector("#event-line").textContent));
   const line = await page.$eval("#event-line", (e) => e.textContent);
-  assert.match(line, /H₁/, line);
-  assert.doesNotMatch(line, /\bH (\d)/, `a bare "H" followed by H₁'s value: ${line}`);
+  // H is the inspector's H (Manhattan: a whole number here), H₁ = H − ω·cos θ is below it.
+  const m = line.match(/H (\d+(?:\.\d+)?), H₁ = H − ω·cos θ = (-?[0-9.]+)/);
+  assert.ok(m, `H and H₁ named apart: ${line}`);
+  const cell = line.match(/: \((\d+), (\d+)\) is reached/);
+  const h = await page.evaluate(([x, y]) => CA.app.panes[1].search.inspect(x, y).h, [Number(cell[1]), Number(cell[2])]);
+  assert.equal(Number(m[1]), h);
+  assert.ok(Number(m[2]) < h, line);
   // Consecutive expansions whose F differ must read differently.
   const seen = [];
   await page.evaluate(() => document.activeElement && document.activeElement.blur());
