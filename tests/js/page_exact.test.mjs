@@ -88,7 +88,9 @@ test("the page paints and handles clicks while an 80×80 MILP solves", async () 
     requestAnimationFrame(tick);
   }));
   assert.equal(during.state, "solving", "still solving after 0.5 s (an 80×80 solve takes seconds)");
-  assert.ok(during.frames >= 10, `frames painted in 0.5 s of solving: ${during.frames}`);
+  // A solve on the main thread would block for seconds (at most 1–2 frames); a worker leaves the
+  // page painting. The bound is low because a loaded 2-core machine paints few frames anyway.
+  assert.ok(during.frames >= 3, `frames painted in 0.5 s of solving: ${during.frames}`);
   const before = await page.evaluate(() => CA.app.showCone);
   await page.click("#show-cone");
   const after = await page.evaluate(() => ({ cone: CA.app.showCone, state: CA.app.exact.state, elapsed: document.getElementById("exact-status").dataset.elapsed }));

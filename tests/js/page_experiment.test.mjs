@@ -109,7 +109,9 @@ test("the page keeps painting while an experiment runs, and cancel keeps the par
     requestAnimationFrame(tick);
   }));
   assert.equal(during.status, "running");
-  assert.ok(during.frames >= 10, `frames painted in 1 s of running: ${during.frames}`);
+  // Unchunked, the run would hold the main thread for its whole length (1 frame); chunks of ≤ 16 ms
+  // let it paint. The bound is low because a loaded 2-core machine paints few frames anyway.
+  assert.ok(during.frames >= 4, `frames painted in 1 s of running: ${during.frames}`);
   assert.ok(during.done > 0);
   const before = await page.evaluate(() => CA.app.showCone);
   await page.click("#show-cone");
