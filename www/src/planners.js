@@ -150,6 +150,32 @@ export const PLANNERS = {
 };
 
 /**
+ * The planner called `name`, or undefined: an own property only, so a name from outside (a
+ * link, saved state) such as "constructor" or "__proto__" is not a planner.
+ * @param {unknown} name
+ * @returns {PlannerSpec | undefined}
+ */
+export function plannerSpec(name) {
+  return typeof name === "string" && Object.prototype.hasOwnProperty.call(PLANNERS, name) ? PLANNERS[name] : undefined;
+}
+
+/**
+ * The option called `name`, or undefined (own properties only, as plannerSpec).
+ * @param {unknown} name
+ * @returns {OptionKey | undefined}
+ */
+export function optionKey(name) {
+  return typeof name === "string" && Object.prototype.hasOwnProperty.call(OPTIONS, name) ? /** @type {OptionKey} */ (name) : undefined;
+}
+
+/**
+ * The most ant walks (ants × iterations) the page runs: the pane runs a search to its end
+ * before showing it, and 200,000 walks on a 1024² map already take seconds. The CLI has no
+ * such limit.
+ */
+export const MAX_ANT_WALKS = 200000;
+
+/**
  * Default options of a planner (every option present, so switching keeps values).
  * @param {string} algorithm
  * @returns {PaneOptions}
@@ -167,7 +193,7 @@ export function defaultOptions(algorithm) {
  * @returns {wasm_bindgen.SearchOptions}
  */
 export function toWasmOptions(opts) {
-  const p = PLANNERS[opts.algorithm];
+  const p = plannerSpec(opts.algorithm);
   if (!p) throw new Error(`unknown planner "${opts.algorithm}"`);
   /** @type {Record<string, unknown>} */
   const out = { algorithm: opts.algorithm };
@@ -200,7 +226,8 @@ export const filters = (opts) => opts.algorithm === "improved" && opts.filter !=
  * @param {PaneOptions} opts
  */
 export function describe(opts) {
-  const p = PLANNERS[opts.algorithm];
+  const p = plannerSpec(opts.algorithm);
+  if (!p) return `unknown planner "${opts.algorithm}"`;
   const parts = [`${opts.neighborhood}-conn`];
   if (p.uses.includes("heuristic")) parts.push("H " + heuristicName(opts));
   if (opts.algorithm === "improved") {
@@ -219,7 +246,8 @@ export function describe(opts) {
  */
 export function tieName(opts) {
   if (opts.algorithm === "aco") return "none (random, seeded)";
-  if (!PLANNERS[opts.algorithm].uses.includes("tie")) return "FIFO queue";
+  const p = plannerSpec(opts.algorithm);
+  if (!p || !p.uses.includes("tie")) return "FIFO queue";
   const v = (OPTIONS.tie.values || []).find((v) => v[0] === opts.tie);
   return v ? v[1] : opts.tie;
 }
@@ -230,19 +258,27 @@ export function tieName(opts) {
  * @param {PaneOptions} opts
  */
 export function checkOptions(opts) {
-  if (!PLANNERS[opts.algorithm]) return `unknown planner "${opts.algorithm}"`;
+  const planner = plannerSpec(opts.algorithm);
+  if (!planner) return `unknown planner "${opts.algorithm}"`;
   if (opts.algorithm === "improved") {
     if (!Number.isFinite(opts.omega) || opts.omega < 0) return `ω must be a number ≥ 0 (got ${opts.omega})`;
     if (!Number.isFinite(opts.minCos) || opts.minCos < -1 || opts.minCos > 1)
       return `c_min must be a number between −1 and 1 (got ${opts.minCos})`;
   }
-  for (const k of PLANNERS[opts.algorithm].uses) {
+  for (const k of planner.uses) {
     const spec = OPTIONS[k];
+    if (spec.type === "select") {
+      if (k === "neighborhood" ? Number(opts[k]) !== 4 && Number(opts[k]) !== 8 : !(spec.values || []).some((x) => x[0] === opts[k]))
+        return `${spec.label} must be one of ${(spec.values || []).map((x) => x[0] === "" ? "auto" : x[0]).join(", ")} (got ${JSON.stringify(opts[k])})`;
+      continue;
+    }
     if (spec.type !== "number" || k === "omega" || k === "minCos") continue;
     const v = Number(opts[k]);
     const ok = Number.isFinite(v) && (!spec.int || Number.isInteger(v)) && (spec.min === undefined || v >= spec.min) && (spec.max === undefined || v <= spec.max);
     if (!ok) return `${spec.label} must be ${spec.int ? "a whole number" : "a number"}${spec.min !== undefined ? " from " + spec.min : ""}${spec.max !== undefined ? " to " + spec.max : ""} (got ${v})`;
   }
+  if (opts.algorithm === "aco" && opts.ants * opts.iterations > MAX_ANT_WALKS)
+    return `ants × iterations is ${opts.ants * opts.iterations}: the page runs at most ${MAX_ANT_WALKS.toLocaleString("en")} ant walks (the CLI has no limit)`;
   return null;
 }
 

@@ -223,6 +223,33 @@ export class MapModel {
   }
 
   /**
+   * Puts start and goal as near the given cells as the map allows: a cell on a wall, outside
+   * the map, or taken by the other endpoint is replaced by the nearest free cell. Returns one
+   * note per endpoint that moved ("" when none did).
+   * @param {XY | null | undefined} start
+   * @param {XY | null | undefined} goal
+   * @returns {string}
+   */
+  placeEndpoints(start, goal) {
+    const g = this.g;
+    /** @type {string[]} */
+    const notes = [];
+    /** @param {XY} p @param {"start" | "goal"} what @param {XY | null} other */
+    const fix = (p, what, other) => {
+      const inside = this.contains(p.x, p.y);
+      if (inside && !g.isBlocked(p.x, p.y) && !(other && same(p, other))) return { x: p.x, y: p.y };
+      const q = nearestFree(g, { x: Math.max(0, p.x), y: Math.max(0, p.y) }, other);
+      const why = !inside ? `is outside the ${this.width}×${this.height} map` : other && same(p, other) ? "is the start's cell" : "is on a wall";
+      notes.push(`${what} (${p.x}, ${p.y}) ${why}: moved to the nearest free cell (${q.x}, ${q.y})`);
+      return q;
+    };
+    const s = fix(start || this.start, "start", null);
+    const e = fix(goal || this.goal, "goal", s);
+    this.setEndpoints(s, e);
+    return notes.join("; ");
+  }
+
+  /**
    * Puts start and goal on the given cells together (either may be left out to keep it), so
    * no order of moves matters: swapping them, or moving the start onto the old goal, works.
    * Throws, changing nothing, when either cannot be there.

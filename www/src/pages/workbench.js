@@ -9,7 +9,7 @@ import { loadWasm } from "../core/wasm.js";
 import { Renderer } from "../view/render.js";
 import { timeRedraw } from "../view/redraw-timing.js";
 import { App } from "../workbench/app.js";
-import { loadSaved, STORAGE_KEY } from "../workbench/persist.js";
+import { hasSaved, STORAGE_KEY } from "../workbench/persist.js";
 import { offerTour } from "../workbench/tour-offer.js";
 
 showUncaught();
@@ -27,8 +27,14 @@ function start() {
     return;
   }
   // A first visit (nothing saved, no link state) is told about the tour; read before the app saves.
-  const firstVisit = !loadSaved() && !location.hash;
-  handle.app = new App();
+  const firstVisit = !hasSaved() && !location.hash;
+  try {
+    handle.app = new App();
+  } catch (e) {
+    // Caught here, where it is thrown: on file:// the window's handler would only see "Script error.".
+    message("The workbench could not start: " + errText(e), "error", "start");
+    console.error(e);
+  }
   offerTour(firstVisit);
 }
 

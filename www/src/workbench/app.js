@@ -9,7 +9,7 @@ import { wasm } from "../core/wasm.js";
 import { Editor } from "../map/editor.js";
 import { MapModel } from "../map/model.js";
 import { buildLegend } from "../palette.js";
-import { defaultOptions, PLANNERS, referenceOptions } from "../planners.js";
+import { defaultOptions, plannerSpec, referenceOptions } from "../planners.js";
 import { Inspector } from "../view/inspector.js";
 import { Pane } from "../view/pane.js";
 import { narrate, Pseudocode } from "../view/pseudocode.js";
@@ -21,7 +21,7 @@ import { ExperimentPanel } from "./experiment.js";
 import { buildLessons } from "./lessons.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
-import { currentTool, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
+import { currentTool, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../view/pane.js").Reference} Reference */
@@ -51,6 +51,8 @@ export class App {
     this.bench = undefined;
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.persistTimer = undefined;
+    /** @type {{ id: string, title: string, hash: string } | null} the lesson on screen, as its link names it */
+    this.lessonMark = null;
     this.timeline = new Timeline(() => this.activePanes(), () => this.requestDraw());
     this.editor = new Editor(this.model, currentTool, (c, e) => this.setHover(c, e));
     for (const p of this.panes) this.editor.attach(p.canvas, p.renderer);
@@ -115,6 +117,7 @@ export class App {
       this.timeline.pause();
       this.timeline.t = 0;
       this.rebuildNow();
+      markLesson(this, l);
       this.persistSoon();
       return true;
     }, "lesson");
@@ -162,7 +165,7 @@ export class App {
       const nb = Number(p.opts.neighborhood);
       if (!this.refs[nb]) this.refs[nb] = this.reference(nb);
       const err = p.build(this.model);
-      if (err) message(`Pane ${p.letter} (${PLANNERS[p.opts.algorithm].label}) cannot run: ${err}`, "error", "pane-" + p.index);
+      if (err) message(`Pane ${p.letter} (${plannerSpec(p.opts.algorithm)?.label ?? p.opts.algorithm}) cannot run: ${err}`, "error", "pane-" + p.index);
       else clearMessage("pane-" + p.index);
     }
     if (!this.compare) this.panes[1].dispose();

@@ -134,14 +134,21 @@ export class ExperimentPanel {
     /** @param {string} id @param {string} name */
     const int = (id, name) => {
       const v = Number($(id).value);
-      if (!Number.isInteger(v)) throw new Error(`${name} must be a whole number, got “${$(id).value}”`);
+      if ($(id).value.trim() === "" || !Number.isInteger(v)) throw new Error(`${name} must be a whole number, got “${$(id).value}”`);
+      return inRange(id, name, v);
+    };
+    /** The limits the input itself states (min, max), enforced. @param {string} id @param {string} name @param {number} v */
+    const inRange = (id, name, v) => {
+      const input = /** @type {HTMLInputElement} */ ($(id));
+      const lo = input.min === "" ? -Infinity : Number(input.min), hi = input.max === "" ? Infinity : Number(input.max);
+      if (v < lo || v > hi) throw new Error(`${name} must be ${Number.isFinite(hi) ? `from ${lo} to ${hi}` : `at least ${lo}`} (got ${v})`);
       return v;
     };
     /** @param {string} id @param {string} name */
     const num = (id, name) => {
       const v = Number($(id).value);
       if ($(id).value.trim() === "" || !Number.isFinite(v)) throw new Error(`${name} must be a number, got “${$(id).value}”`);
-      return v;
+      return inRange(id, name, v);
     };
     const rates = $("exp-rates").value.split(/[,\s]+/).filter((s) => s !== "").map((s) => {
       const v = Number(s);

@@ -75,6 +75,21 @@ export const LESSONS = [
 ];
 
 /**
+ * The lesson a link names: by its number (1–5) or its id ("gap"); undefined when there is no
+ * such lesson. Only the page's own lessons match (no inherited names).
+ * @param {string} name
+ * @returns {Lesson | undefined}
+ */
+export function lessonByName(name) {
+  const n = /^\d{1,3}$/.test(name) ? Number(name) : NaN;
+  if (Number.isInteger(n)) return n >= 1 && n <= LESSONS.length ? LESSONS[n - 1] : undefined;
+  return LESSONS.find((l) => l.id === name);
+}
+
+/** The lessons, said for a message. */
+export const lessonNames = () => LESSONS.map((l, i) => `${i + 1} or ${l.id}`).join(", ");
+
+/**
  * Fills the lessons panel; `apply(lesson)` is called when one is chosen.
  * @param {HTMLElement} root
  * @param {(lesson: Lesson) => void} apply

@@ -1,15 +1,20 @@
 // What the workbench opens with and keeps: at start-up a link wins over what was saved, which
 // wins over the default map; every change is saved (local storage) and mirrored in the URL
-// hash. The storage and hash formats live in persist.js.
+// hash. The storage and hash formats live in persist.js. What was saved is checked field by
+// field; a link that replaces the user's own map keeps that map retrievable.
 import { byId, inputById, selectById } from "../core/dom.js";
 import { errText } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
-import { defaultOptions, PLANNERS } from "../planners.js";
+import { defaultOptions, plannerSpec } from "../planners.js";
 import { sliderToSpeed, speedToSlider } from "../view/timeline.js";
-import { decodeHash, encodeHash, loadSaved, save } from "./persist.js";
+import { lessonByName, lessonNames } from "./lessons.js";
+import { decodeHash, dropPrevious, encodeHash, loadPrevious, loadSaved, MAX_LINK_MAP_CHARS, save, savePrevious, TOOLS } from "./persist.js";
 
 /** @typedef {import("./app.js").App} App */
 /** @typedef {import("./persist.js").LinkState} LinkState */
+/** @typedef {import("./persist.js").SavedState} SavedState */
+/** @typedef {import("./lessons.js").Lesson} Lesson */
+/** @typedef {NonNullable<SavedState["map"]>} SavedMap */
 
 /** The map of a first visit. */
 export const DEFAULT_MAP = { width: 48, height: 48, rate: 0.2, seed: 1 };
@@ -26,16 +31,93 @@ export function setLarge(on) {
 /** The drawing tool chosen in the Map panel. */
 export function currentTool() {
   const r = document.querySelector('input[name="tool"]:checked');
-  return r instanceof HTMLInputElement ? r.value : "auto";
+  return r instanceof HTMLInputElement && TOOLS.includes(r.value) ? r.value : "auto";
+}
+
+/**
+ * Whether a saved map is the user's own work (drawn, edited or loaded), not one the page
+ * makes again from a recipe (a random map, a lesson's map).
+ * @param {SavedMap} map
+ */
+const isUsersOwn = (map) => !map.source || map.source.kind === "edited" || (map.source.kind === "file" && !/^lesson-/.test(map.source.name));
+
+/**
+ * Puts a saved map (text, endpoints, where it came from) on screen. An endpoint on a wall or
+ * outside moves to the nearest free cell; the returned note says so.
+ * @param {App} app
+ * @param {SavedMap} map
+ * @returns {string}
+ */
+function putMap(app, map) {
+  const m = app.model;
+  m.loadText(map.text, map.source && map.source.kind === "file" ? map.source.name : undefined);
+  const note = m.placeEndpoints(map.start, map.goal);
+  m.source = map.source || { kind: "edited" };
+  return note;
+}
+
+/**
+ * The "Your previous map" button of the Map panel: shown while a map the user made is kept
+ * aside (a link replaced it); a click puts it back.
+ * @param {App} app
+ */
+export function showPreviousButton(app) {
+  let b = document.getElementById("previous-map");
+  const prev = loadPrevious();
+  if (!prev) {
+    if (b) b.hidden = true;
+    return;
+  }
+  if (!(b instanceof HTMLButtonElement)) {
+    const saveButton = document.getElementById("save-map");
+    if (!saveButton || !saveButton.parentElement) return;
+    const nb = document.createElement("button");
+    nb.type = "button";
+    nb.id = "previous-map";
+    nb.title = "Your own map from before you opened a link: click to put it back";
+    nb.addEventListener("click", () => restorePrevious(app));
+    saveButton.parentElement.append(nb);
+    b = nb;
+  }
+  const g = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(prev.text);
+  b.textContent = "Your previous map" + (g ? ` (${g[2]} × ${g[1]})` : "");
+  b.hidden = false;
+}
+
+/**
+ * Puts back the map kept aside when a link replaced it.
+ * @param {App} app
+ */
+export function restorePrevious(app) {
+  const prev = loadPrevious();
+  if (!prev) {
+    message("There is no previous map to restore.", "info", "previous");
+    showPreviousButton(app);
+    return;
+  }
+  const note = guard("Your previous map", () => putMap(app, prev), "previous");
+  if (note === undefined) return;
+  dropPrevious();
+  app.lessonMark = null;
+  app.mapPanel.fillMapForm();
+  app.rebuildNow();
+  app.persistSoon();
+  showPreviousButton(app);
+  clearMessage("link-replaced");
+  message("Your previous map is back" + (note ? ` (${note})` : "") + ".", note ? "warning" : "info", "previous");
 }
 
 /**
  * Start-up: the settings, the planners and the map from the link, else from the last visit,
- * else the defaults; then the first build. A bad link or saved map is reported and skipped.
+ * else the defaults; then the first build. Whatever is bad in the link or in what was saved
+ * is reported and skipped, the rest is used, and the page always ends with a drawn map.
  * @param {App} app
  */
 export function restore(app) {
-  const s = loadSaved() || {};
+  const { state: s, dropped } = loadSaved();
+  if (dropped.length) {
+    message(`Some of what this browser kept from the last visit was not valid and is left out: ${dropped.join("; ")}. Everything else is restored.`, "warning", "saved-dropped");
+  }
   /** @type {LinkState} */
   let link = { panes: [null, null] };
   try {
@@ -43,24 +125,29 @@ export function restore(app) {
   } catch (e) {
     message(errText(e) + " — the rest of the link is ignored.", "error", "hash");
   }
-  app.compare = link.compare !== undefined ? link.compare : s.compare !== undefined ? !!s.compare : true;
-  app.showCone = s.showCone !== undefined ? !!s.showCone : true;
+  /** @type {Lesson | undefined} */
+  let lesson;
+  if (link.lesson !== undefined) {
+    lesson = lessonByName(link.lesson);
+    if (!lesson) message(`link: there is no lesson “${link.lesson.slice(0, 40)}” (lessons: ${lessonNames()}) — the link is ignored.`, "error", "hash");
+  }
+  app.compare = link.compare !== undefined ? link.compare : s.compare !== undefined ? s.compare : true;
+  app.showCone = s.showCone !== undefined ? s.showCone : true;
   inputById("compare").checked = app.compare;
   inputById("show-cone").checked = app.showCone;
   inputById("large-type").checked = !!s.largeType;
   setLarge(!!s.largeType);
   if (s.tool) {
-    const r = document.querySelector(`input[name="tool"][value="${s.tool}"]`);
-    if (r instanceof HTMLInputElement) r.checked = true;
+    for (const r of document.querySelectorAll('input[name="tool"]')) if (r instanceof HTMLInputElement && r.value === s.tool) r.checked = true;
   }
   if (s.stepUnit === "expand" || s.stepUnit === "event") selectById("pb-unit").value = s.stepUnit;
   const speedInput = inputById("pb-speed");
-  const speed = Number.isFinite(s.speed) ? Number(s.speed) : sliderToSpeed(Number(speedInput.value));
+  const speed = s.speed !== undefined ? s.speed : sliderToSpeed(Number(speedInput.value));
   app.timeline.speed = speed;
   speedInput.value = String(speedToSlider(speed));
   app.panes.forEach((p, i) => {
     const saved = s.panes && s.panes[i];
-    const opts = link.panes[i] || (saved && saved.algorithm && PLANNERS[saved.algorithm] ? { ...defaultOptions(saved.algorithm), ...saved } : p.opts);
+    const opts = link.panes[i] || (saved && saved.algorithm && plannerSpec(saved.algorithm) ? { ...defaultOptions(saved.algorithm), ...saved } : p.opts);
     p.setOptions(opts);
     app.controls[i].set(opts);
   });
@@ -68,30 +155,56 @@ export function restore(app) {
 
   app.timeline.t = Infinity; // open at the end of the search: both areas visible at once
   const m = app.model;
+  const saved = s.map;
   let done = false;
-  if (link.random) {
+  /** what replaced the saved map, for the message */
+  let replacedBy = "";
+  if (lesson) {
+    const l = lesson;
+    app.applyLesson(l);
+    app.timeline.seek(0); // the first build found an empty timeline "at its end"
+    done = !!m.grid;
+    replacedBy = `the lesson “${l.title}”`;
+  } else if (link.map) {
+    const lm = link.map;
+    done = !!guard("Link", () => {
+      m.loadText(lm.text, "link");
+      const note = m.placeEndpoints(lm.start, lm.goal);
+      m.source = { kind: "edited" };
+      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
+      return true;
+    }, "hash");
+    replacedBy = "the map it carries";
+  } else if (link.random) {
     const r = link.random;
     done = !!guard("Link", () => {
       m.random(r.width, r.height, r.rate, r.seed, r.keep || undefined);
-      m.setEndpoints(r.start, r.goal);
+      const note = m.placeEndpoints(r.start, r.goal);
+      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
       return true;
     }, "hash");
+    replacedBy = "a random map";
   }
-  const map = s.map;
-  if (!done && map && map.text) {
-    done = !!guard("Saved map", () => {
-      m.loadText(map.text, map.source && map.source.kind === "file" ? map.source.name : undefined);
-      if (map.start && map.goal) m.setEndpoints(map.start, map.goal);
-      if (map.source) m.source = map.source;
-      return true;
-    }, "saved");
+  if (done && saved && isUsersOwn(saved) && m.grid && saved.text !== m.toText()) {
+    // A link replaced the user's own map: keep it retrievable, and say so.
+    if (savePrevious(saved)) {
+      message(`This link opened ${replacedBy}. Your own map is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
+        { label: "Restore my map", run: () => restorePrevious(app) });
+    }
+  }
+  if (!done && saved) {
+    const note = guard("Saved map", () => putMap(app, saved), "saved");
+    done = note !== undefined;
+    if (note) message(`Your saved map is kept, but its ${note}.`, "warning", "saved-endpoints");
   }
   if (!done) {
     const d = s.random || DEFAULT_MAP;
-    guard("Default map", () => m.random(d.width, d.height, d.rate, d.seed));
+    done = !!guard("Default map", () => { m.random(d.width, d.height, d.rate, d.seed); return true; });
+    if (!done) m.random(DEFAULT_MAP.width, DEFAULT_MAP.height, DEFAULT_MAP.rate, DEFAULT_MAP.seed);
   }
+  showPreviousButton(app);
   app.mapPanel.fillMapForm();
-  app.rebuildNow();
+  if (!lesson) app.rebuildNow();
 }
 
 /**
@@ -117,11 +230,36 @@ export function persist(app) {
 }
 
 /**
+ * The link for what is on screen: a lesson by name while it is as the lesson put it, else
+ * the map and the planners.
+ * @param {App} app
+ * @returns {{ hash: string, tooLarge: number, lesson: string | null }}
+ */
+export function currentLink(app) {
+  const full = encodeHash(app.model, app.activePanes().map((p) => p.opts), app.compare);
+  const mark = app.lessonMark;
+  if (mark && mark.hash === full.hash) return { hash: "#lesson=" + mark.id, tooLarge: 0, lesson: mark.title };
+  return { ...full, lesson: null };
+}
+
+/**
+ * Remembers that a lesson is on screen as it put it, so the link names the lesson until
+ * something changes.
+ * @param {App} app
+ * @param {Lesson} l
+ */
+export function markLesson(app, l) {
+  const full = encodeHash(app.model, app.activePanes().map((p) => p.opts), app.compare);
+  app.lessonMark = { id: l.id, title: l.title, hash: full.hash };
+  updateHash(app);
+}
+
+/**
  * The URL hash for what is on screen (replaced, so the history does not fill up).
  * @param {App} app
  */
 export function updateHash(app) {
-  const hash = encodeHash(app.model, app.activePanes().map((p) => p.opts), app.compare);
+  const { hash } = currentLink(app);
   if (hash !== location.hash) history.replaceState(null, "", hash);
 }
 
@@ -130,11 +268,20 @@ export function wireShareLink(app) {
   byId("share-link").addEventListener("click", () => {
     updateHash(app);
     const link = location.href;
+    const { tooLarge, lesson } = currentLink(app);
     const src = app.model.source;
-    const done = () => message(src && src.kind === "random"
-      ? "Link copied: it reproduces this random map, its start and goal, and both planners."
-      : "Link copied. It holds the planners only: a drawn or loaded map is not in links (save it as a .map file).", "info", "share");
-    if (navigator.clipboard && navigator.clipboard.writeText) navigator.clipboard.writeText(link).then(done, () => message("The link is in the address bar (copying was not allowed here).", "info", "share"));
-    else message("The link is in the address bar.", "info", "share");
+    const what = lesson
+      ? `Link copied: it opens the lesson “${lesson}” at its first event.`
+      : tooLarge
+        ? `Link copied, without the map: packed, this map takes ${tooLarge.toLocaleString("en")} characters and a link carries at most ${MAX_LINK_MAP_CHARS.toLocaleString("en")}. The link holds the planners only; save the map as a .map file to share it.`
+        : src && src.kind === "random"
+          ? "Link copied: it reproduces this random map, its start and goal, and both planners."
+          : "Link copied: it holds this map (packed into the link), its start and goal, and both planners.";
+    /** @type {"warning" | "info"} */
+    const kind = tooLarge ? "warning" : "info";
+    const done = () => message(what, kind, "share");
+    const here = (/** @type {string} */ why) => message(what.replace(/^Link copied/, "The link is in the address bar" + why), kind, "share");
+    if (navigator.clipboard && navigator.clipboard.writeText) navigator.clipboard.writeText(link).then(done, () => here(" (copying was not allowed here)"));
+    else here("");
   });
 }

@@ -1,0 +1,286 @@
+// Links and stored state under attack (issue 9) and links that reproduce what is on screen
+// (issue 11, defect 5): crafted hashes naming inherited properties, corrupted local storage
+// field by field, the limits the page states, a saved map whose start is on a wall, a link
+// that must not silently replace the user's own map, errors shown with their real message on
+// file://, lessons by name, drawn maps packed into the link.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launchBrowser } from "./helpers/browser.mjs";
+import { PAGE_FILE_URL, requirePkg, openPage, settle, pageState, loadMapText, mapText, screenshot, toEnd, wasmInNode } from "./page_helpers.mjs";
+
+let browser;
+before(async () => {
+  requirePkg();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** The page is alive: a map, both panes searched, something drawn. */
+async function assertAlive(page, what) {
+  const st = await page.evaluate(() => ({
+    grid: !!CA.app.model.grid,
+    searches: CA.app.activePanes().map((p) => !!p.search || !!p.error),
+    events: CA.app.activePanes().map((p) => p.total),
+  }));
+  assert.ok(st.grid, `${what}: there is a map`);
+  assert.ok(st.searches.every(Boolean), `${what}: every pane has a search or names its error`);
+}
+
+/** Texts of the messages shown, by kind. */
+const messages = (page) => page.$$eval(".msg", (ms) => ms.map((m) => ({ kind: [...m.classList].find((c) => c !== "msg"), text: m.querySelector(".msg-text").textContent })));
+
+test("hashes naming inherited properties do not kill start-up", async () => {
+  const cases = [
+    ["#a=constructor", /unknown planner “constructor”/],
+    ["#b=__proto__", /unknown planner “__proto__”/],
+    ["#a=toString&b=astar", /unknown planner “toString”/],
+    ["#b=hasOwnProperty", /unknown planner “hasOwnProperty”/],
+    ["#a=astar&a.tie=constructor", /a\.tie=constructor” is not one of/],
+    ["#a=improved&a.f=__proto__", /a\.f=__proto__” is not one of/],
+    ["#lesson=constructor", /no lesson “constructor”/],
+    ["#lesson=__proto__", /no lesson “__proto__”/],
+    ["#lesson=0", /no lesson “0”/],
+    ["#map=3x3b__&s=0,0&g=1,1", /the packed map is 3×3|bytes/],
+    ["#map=40x40rAAAA", /runs cover/],
+  ];
+  for (const [hash, msg] of cases) {
+    const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + hash);
+    await assertAlive(page, hash);
+    const ms = await messages(page);
+    assert.ok(ms.some((m) => m.kind === "error" && msg.test(m.text)), `${hash}: ${JSON.stringify(ms)}`);
+    assert.ok(!ms.some((m) => /Unexpected|Script error/.test(m.text)), `${hash}: ${JSON.stringify(ms)}`);
+    assert.deepEqual(errors, [], hash);
+    await context.close();
+  }
+});
+
+/** Opens the page with `saved` (an object, or a string as is) in local storage. */
+async function openWithStorage(saved, hash = "") {
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const text = typeof saved === "string" ? saved : JSON.stringify(saved);
+  await context.addInitScript(([t]) => {
+    if (!sessionStorage.getItem("seeded")) {
+      localStorage.setItem("cosine-astar.page.v1", t);
+      sessionStorage.setItem("seeded", "1");
+    }
+  }, [text]);
+  return openPage(browser, PAGE_FILE_URL + hash, { context });
+}
+
+const GOOD_MAP = mapText(["........", ".@@@@...", "........", "...@@...", "........"]);
+
+test("corrupted local storage: every bad field is dropped and named, the rest kept, a map drawn", async () => {
+  const base = () => ({
+    v: 1,
+    map: { text: GOOD_MAP, start: { x: 0, y: 0 }, goal: { x: 7, y: 4 }, source: { kind: "file", name: "mine.map" } },
+    panes: [{ algorithm: "astar", tie: "lifo" }, { algorithm: "improved", omega: 2 }],
+    compare: true, speed: 50, showCone: false, largeType: false, tool: "draw", stepUnit: "event",
+  });
+  const cases = [
+    ["pane algorithm", (s) => { s.panes[0].algorithm = "constructor"; }, /pane A's planner "constructor"/, (st) => assert.equal(st.panes[1].opts.omega, 2)],
+    ["pane __proto__", (s) => { s.panes[1].algorithm = "__proto__"; }, /pane B's planner "__proto__"/, (st) => assert.equal(st.panes[0].opts.tie, "lifo")],
+    ["tie", (s) => { s.panes[0].tie = "bogus"; }, /pane A's Tie-break "bogus"/, (st) => assert.equal(st.panes[0].opts.tie, "fifo")],
+    ["omega", (s) => { s.panes[1].omega = -5; }, /pane B's ω \(weight\) -5/, (st) => assert.equal(st.panes[1].opts.omega, 1)],
+    ["ants", (s) => { s.panes[1] = { algorithm: "aco", ants: 1e9 }; }, /pane B's Ants 1000000000/, (st) => assert.equal(st.panes[1].opts.ants, 10)],
+    ["tool", (s) => { s.tool = '"]'; }, /drawing tool "\\"]"/, null],
+    ["source name", (s) => { s.map.source = { kind: "file", name: { evil: 1 } }; }, /where the map came from/, null],
+    ["random size", (s) => { s.random = { width: 1e9, height: 1e9, rate: 0.2, seed: 1 }; s.map = null; }, /random-map settings/, (st) => assert.match(st.mapText, /height 48\nwidth 48/)],
+    ["speed", (s) => { s.speed = "fast"; }, /speed "fast"/, null],
+    ["step unit", (s) => { s.stepUnit = { x: 1 }; }, /step unit/, null],
+    ["compare", (s) => { s.compare = "yes"; }, /side by side "yes"/, null],
+    ["map text", (s) => { s.map.text = 42; }, /the saved map \(no map text\)/, null],
+    ["start", (s) => { s.map.start = { x: "a", y: 1 }; }, /the map's start/, (st) => assert.equal(st.mapText, GOOD_MAP)],
+  ];
+  for (const [name, spoil, msg, check] of cases) {
+    const s = base();
+    spoil(s);
+    const { page, context, errors } = await openWithStorage(s);
+    await assertAlive(page, name);
+    const ms = await messages(page);
+    const warn = ms.find((m) => m.kind === "warning" && /left out/.test(m.text));
+    assert.ok(warn && msg.test(warn.text), `${name}: ${JSON.stringify(ms)}`);
+    const st = await pageState(page);
+    if (check) check(st);
+    // What was valid is kept: the cone setting and (unless spoilt) the map.
+    assert.equal(await page.isChecked("#show-cone"), false, name);
+    if (name !== "map text" && name !== "random size") assert.equal(st.mapText, GOOD_MAP, name);
+    if (name === "tool") assert.equal(await page.evaluate(() => document.querySelector('input[name="tool"]:checked').value), "auto");
+    else assert.equal(await page.evaluate(() => document.querySelector('input[name="tool"]:checked').value), "draw", name);
+    if (name === "source name") {
+      const [dl] = await Promise.all([page.waitForEvent("download"), page.click("#save-map")]);
+      assert.match(dl.suggestedFilename(), /\.map$/);
+    }
+    if (name === "pane algorithm") await screenshot(page, "page-links-storage-dropped-1440.png");
+    assert.deepEqual(errors, [], name);
+    await context.close();
+  }
+  // Not JSON at all, and not an object: the defaults, said.
+  for (const raw of ["{not json", "[1,2]", '"text"']) {
+    const { page, context, errors } = await openWithStorage(raw);
+    await assertAlive(page, raw);
+    assert.ok((await messages(page)).some((m) => /left out: everything/.test(m.text)), raw);
+    assert.deepEqual(errors, [], raw);
+    await context.close();
+  }
+});
+
+test("a saved map whose start or goal is on a wall or outside is kept; the endpoint moves to the nearest free cell", async () => {
+  for (const [start, goal, expect] of [
+    [{ x: 2, y: 1 }, { x: 7, y: 4 }, { start: { x: 1, y: 0 }, goal: { x: 7, y: 4 } }],
+    [{ x: 0, y: 0 }, { x: 50, y: 3 }, { start: { x: 0, y: 0 }, goal: { x: 7, y: 3 } }],
+    [{ x: 0, y: 0 }, { x: 0, y: 0 }, { start: { x: 0, y: 0 }, goal: { x: 1, y: 0 } }],
+  ]) {
+    const { page, context, errors } = await openWithStorage({ v: 1, map: { text: GOOD_MAP, start, goal, source: { kind: "edited" } } });
+    const st = await pageState(page);
+    assert.equal(st.mapText, GOOD_MAP);
+    assert.deepEqual({ start: st.start, goal: st.goal }, expect);
+    const ms = await messages(page);
+    assert.ok(ms.some((m) => m.kind === "warning" && /Your saved map is kept, but its (start|goal) \(\d+, \d+\) (is on a wall|is outside the 8×5 map|is the start's cell): moved to the nearest free cell/.test(m.text)), JSON.stringify(ms));
+    await assertAlive(page, JSON.stringify(start));
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
+test("the limits the page states are enforced: ACO from a link, the Experiment's map side", async () => {
+  const t0 = Date.now();
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#a=aco&a.ants=10000&a.it=100000&b=astar");
+  const ms = Date.now() - t0;
+  assert.ok(ms < 15000, `the page started in ${ms} ms`);
+  const st = await page.evaluate(() => CA.app.panes[0].error);
+  assert.match(st, /ants × iterations is 1000000000: the page runs at most 200,000 ant walks/);
+  await assertAlive(page, "aco");
+  // The Experiment panel: map side above its input's max is refused, with the limit named.
+  await page.fill("#exp-size", "4096");
+  await page.click("#exp-run");
+  await page.waitForSelector('.msg.error >> text=map side must be from 2 to 1024');
+  assert.equal(await page.evaluate(() => CA.app.experiment.running), false);
+  await page.fill("#exp-size", "20");
+  await page.fill("#exp-maps", "0");
+  await page.click("#exp-run");
+  await page.waitForSelector('.msg.error >> text=maps per rate must be from 1 to 100000');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("on file:// an error thrown by a handler is shown with its real message", async () => {
+  const { page, context } = await openPage(browser, PAGE_FILE_URL);
+  await page.evaluate(() => {
+    CA.app.model.toText = () => { throw new Error("the planner's test failure xyzzy"); };
+  });
+  await page.click("#save-map");
+  await page.waitForSelector(".msg.error");
+  const ms = await messages(page);
+  assert.ok(ms.some((m) => /Unexpected error: .*xyzzy/.test(m.text)), JSON.stringify(ms));
+  assert.ok(!ms.some((m) => /Script error/.test(m.text)), JSON.stringify(ms));
+  await context.close();
+});
+
+test("a shared link does not silently replace the user's own map: it is kept and restorable", async () => {
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await loadMapText(page, GOOD_MAP, "mine.map");
+  await page.waitForFunction((t) => (JSON.parse(localStorage.getItem(CA.STORAGE_KEY) || "{}").map || {}).text === t, GOOD_MAP);
+  const link = await openPage(browser, PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved", { context });
+  const st = await pageState(link.page);
+  assert.match(st.mapText, /height 20\nwidth 30/);
+  const ms = await messages(link.page);
+  assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map is kept/.test(m.text)), JSON.stringify(ms));
+  assert.match(await link.page.textContent("#previous-map"), /Your previous map \(8 × 5\)/);
+  await screenshot(link.page, "page-links-previous-map-1440.png");
+  await link.page.setViewportSize({ width: 390, height: 844 });
+  await settle(link.page);
+  await screenshot(link.page, "page-links-previous-map-390.png");
+  // Still there after a reload (the link's map is now the saved one).
+  await link.page.click("#previous-map");
+  await settle(link.page);
+  const back = await pageState(link.page);
+  assert.equal(back.mapText, GOOD_MAP);
+  assert.equal(await link.page.isHidden("#previous-map"), true);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(link.errors, []);
+  await context.close();
+});
+
+test("a lesson link opens the lesson in a fresh browser; Copy link in a changed lesson carries its map", async () => {
+  const { Grid } = wasmInNode();
+  // By number and by name.
+  for (const hash of ["#lesson=2", "#lesson=gap"]) {
+    const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + hash);
+    const st = await pageState(page);
+    assert.match(st.mapText, /height 31\nwidth 31/);
+    assert.deepEqual([st.start, st.goal], [{ x: 5, y: 28 }, { x: 25, y: 28 }]);
+    assert.deepEqual(st.panes.map((p) => [p.opts.algorithm, p.opts.filter]), [["astar", "strict"], ["improved", "strict"]]);
+    assert.equal(st.t, 0, "a lesson opens at event 0");
+    assert.equal(new URL(page.url()).hash, "#lesson=gap");
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+  // In the lesson, change pane A to BFS, then copy the link: it carries the map.
+  const a = await openPage(browser, PAGE_FILE_URL);
+  await a.page.click("#lesson-gap");
+  await settle(a.page);
+  await a.page.click("#share-link");
+  await a.page.waitForSelector('.msg >> text=opens the lesson');
+  assert.equal(new URL(a.page.url()).hash, "#lesson=gap");
+  await a.page.selectOption("#p0-algorithm", "bfs");
+  await settle(a.page);
+  await a.page.click("#share-link");
+  await a.page.waitForSelector('.msg >> text=packed into the link');
+  const href = a.page.url();
+  assert.match(href, /[#&]map=31x31[rb]/);
+  const want = await pageState(a.page);
+  await toEnd(a.page);
+  const wantEnd = await a.page.evaluate(() => CA.app.activePanes().map((p) => [p.finalFound, p.finalLength]));
+  await screenshot(a.page, "page-links-lesson-copied-1440.png");
+  await a.context.close();
+  const b = await openPage(browser, href);
+  const got = await pageState(b.page);
+  assert.equal(got.mapText, want.mapText);
+  assert.deepEqual([got.start, got.goal], [want.start, want.goal]);
+  assert.deepEqual(got.panes.map((p) => p.opts), want.panes.map((p) => p.opts));
+  const gotEnd = await b.page.evaluate(() => CA.app.activePanes().map((p) => [p.finalFound, p.finalLength]));
+  assert.deepEqual(gotEnd, wantEnd);
+  assert.deepEqual(gotEnd.map((r) => r[0]), [true, false], "BFS finds the way round, strict improved A* does not");
+  assert.deepEqual(b.errors, []);
+  await b.context.close();
+  void Grid;
+});
+
+test("a drawn map travels in the link; above the size links carry, Copy link says so", async () => {
+  const rows = [];
+  for (let y = 0; y < 60; y++) rows.push(Array.from({ length: 90 }, (_, x) => ((x * 7 + y * 13) % 11 === 0 ? "@" : ".")).join(""));
+  rows[0] = "." + rows[0].slice(1);
+  const text = mapText(rows);
+  const a = await openPage(browser, PAGE_FILE_URL);
+  await loadMapText(a.page, text, "drawn.map");
+  await a.page.click("#share-link");
+  await a.page.waitForSelector('.msg >> text=packed into the link');
+  const href = a.page.url();
+  const want = await pageState(a.page);
+  await a.context.close();
+  const b = await openPage(browser, href);
+  const got = await pageState(b.page);
+  assert.equal(got.mapText, text);
+  assert.deepEqual([got.start, got.goal], [want.start, want.goal]);
+  assert.deepEqual(b.errors, []);
+  // A 400×400 map with random walls does not fit: the message says how long and the limit.
+  await b.page.fill("#map-width", "400");
+  await b.page.fill("#map-height", "400");
+  await b.page.fill("#map-rate", "0.3");
+  await b.page.click("#new-map");
+  await settle(b.page);
+  await b.page.evaluate(() => CA.app.model.setWall(1, 1, !CA.app.model.grid.isBlocked(1, 1)) || CA.app.model.setWall(2, 1, !CA.app.model.grid.isBlocked(2, 1)));
+  await settle(b.page);
+  await b.page.click("#share-link");
+  await b.page.waitForSelector(".msg.warning >> text=without the map");
+  const msg = (await messages(b.page)).find((m) => /without the map/.test(m.text)).text;
+  assert.match(msg, /takes [\d,]+ characters and a link carries at most 8,000/);
+  assert.doesNotMatch(b.page.url(), /map=/);
+  await screenshot(b.page, "page-links-too-large-1440.png");
+  await b.page.setViewportSize({ width: 390, height: 844 });
+  await screenshot(b.page, "page-links-too-large-390.png");
+  await b.context.close();
+});
