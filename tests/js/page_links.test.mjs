@@ -167,13 +167,15 @@ test("the limits the page states are enforced: ACO from a link, the Experiment's
 
 test("on file:// an error thrown by a handler is shown with its real message", async () => {
   const { page, context } = await openPage(browser, PAGE_FILE_URL);
+  // Make the page's own code throw (a TypeError inside the bundle, not in test code): Save
+  // .map with a model whose source is not what the page expects.
   await page.evaluate(() => {
-    CA.app.model.toText = () => { throw new Error("the planner's test failure xyzzy"); };
+    CA.app.model.source = { kind: "file", name: 42 };
   });
   await page.click("#save-map");
   await page.waitForSelector(".msg.error");
   const ms = await messages(page);
-  assert.ok(ms.some((m) => /Unexpected error: .*xyzzy/.test(m.text)), JSON.stringify(ms));
+  assert.ok(ms.some((m) => /Unexpected error: .*(replace is not a function)/.test(m.text)), JSON.stringify(ms));
   assert.ok(!ms.some((m) => /Script error/.test(m.text)), JSON.stringify(ms));
   await context.close();
 });
@@ -187,7 +189,7 @@ test("a shared link does not silently replace the user's own map: it is kept and
   const st = await pageState(link.page);
   assert.match(st.mapText, /height 20\nwidth 30/);
   const ms = await messages(link.page);
-  assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map is kept/.test(m.text)), JSON.stringify(ms));
+  assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map \(mine\.map, 8 × 5\) is kept/.test(m.text)), JSON.stringify(ms));
   assert.match(await link.page.textContent("#previous-map"), /Your previous map \(8 × 5\)/);
   await screenshot(link.page, "page-links-previous-map-1440.png");
   await link.page.setViewportSize({ width: 390, height: 844 });

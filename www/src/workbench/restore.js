@@ -188,7 +188,9 @@ export function restore(app) {
   if (done && saved && isUsersOwn(saved) && m.grid && saved.text !== m.toText()) {
     // A link replaced the user's own map: keep it retrievable, and say so.
     if (savePrevious(saved)) {
-      message(`This link opened ${replacedBy}. Your own map is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
+      const size = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(saved.text);
+      const mine = [saved.source && saved.source.kind === "file" ? saved.source.name : "", size ? `${size[2]} × ${size[1]}` : ""].filter(Boolean).join(", ");
+      message(`This link opened ${replacedBy}. Your own map${mine ? ` (${mine})` : ""} is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
         { label: "Restore my map", run: () => restorePrevious(app) });
     }
   }
