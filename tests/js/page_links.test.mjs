@@ -150,7 +150,7 @@ test("the limits the page states are enforced: ACO from a link, the Experiment's
   const ms = Date.now() - t0;
   assert.ok(ms < 15000, `the page started in ${ms} ms`);
   const st = await page.evaluate(() => CA.app.panes[0].error);
-  assert.match(st, /ants × iterations is 1000000000: the page runs at most 200,000 ant walks/);
+  assert.match(st, /1,000,000,000 ant walks \(ants × iterations\) are too many for the page on a 48 × 48 map: it runs at most 10,416 here/);
   await assertAlive(page, "aco");
   // The Experiment panel: map side above its input's max is refused, with the limit named.
   await page.fill("#exp-size", "4096");

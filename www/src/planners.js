@@ -169,11 +169,12 @@ export function optionKey(name) {
 }
 
 /**
- * The most ant walks (ants × iterations) the page runs: the pane runs a search to its end
- * before showing it, and 200,000 walks on a 1024² map already take seconds. The CLI has no
- * such limit.
+ * The most ACO work the page runs, in ants × iterations × (width + height) (an ant walks up
+ * to about width + height cells or more): a pane runs its search to the end before showing
+ * it, and this is about a second on a shared 2-core machine (200 walks on 48², 10 ants × 20
+ * iterations, take about 50 ms; 2,000 walks on 1024² about 2.8 s). The CLI has no such limit.
  */
-export const MAX_ANT_WALKS = 200000;
+export const MAX_ACO_WORK = 1000000;
 
 /**
  * Default options of a planner (every option present, so switching keeps values).
@@ -256,8 +257,9 @@ export function tieName(opts) {
  * Checks options as the controls hold them; returns an error text or null. The wasm checks
  * again (and its message is shown if it disagrees), but this names the field.
  * @param {PaneOptions} opts
+ * @param {{ width: number, height: number }} [map] the map it will run on (for ACO's work limit)
  */
-export function checkOptions(opts) {
+export function checkOptions(opts, map) {
   const planner = plannerSpec(opts.algorithm);
   if (!planner) return `unknown planner "${opts.algorithm}"`;
   if (opts.algorithm === "improved") {
@@ -277,8 +279,11 @@ export function checkOptions(opts) {
     const ok = Number.isFinite(v) && (!spec.int || Number.isInteger(v)) && (spec.min === undefined || v >= spec.min) && (spec.max === undefined || v <= spec.max);
     if (!ok) return `${spec.label} must be ${spec.int ? "a whole number" : "a number"}${spec.min !== undefined ? " from " + spec.min : ""}${spec.max !== undefined ? " to " + spec.max : ""} (got ${v})`;
   }
-  if (opts.algorithm === "aco" && opts.ants * opts.iterations > MAX_ANT_WALKS)
-    return `ants × iterations is ${opts.ants * opts.iterations}: the page runs at most ${MAX_ANT_WALKS.toLocaleString("en")} ant walks (the CLI has no limit)`;
+  if (opts.algorithm === "aco" && map) {
+    const walks = opts.ants * opts.iterations, most = Math.floor(MAX_ACO_WORK / (map.width + map.height));
+    if (walks > most)
+      return `${walks.toLocaleString("en")} ant walks (ants × iterations) are too many for the page on a ${map.width} × ${map.height} map: it runs at most ${most.toLocaleString("en")} here (ants × iterations × (width + height) ≤ ${MAX_ACO_WORK.toLocaleString("en")}, about a second of work); the CLI has no such limit`;
+  }
   return null;
 }
 

@@ -103,6 +103,7 @@ export function caught(fn) {
  * is registered, and an error is caught where it is thrown and shown with its real message.
  */
 export function catchWhereThrown() {
+  if (typeof EventTarget !== "function" || typeof window.requestAnimationFrame !== "function") return;
   /** @type {WeakMap<object, EventListener>} */
   const wrapped = new WeakMap();
   const proto = EventTarget.prototype;
@@ -125,7 +126,10 @@ export function catchWhereThrown() {
   const st = window.setTimeout.bind(window);
   // @ts-ignore: the same signature, handler wrapped
   window.setTimeout = (cb, ms, ...rest) => st(typeof cb === "function" ? caught(cb) : cb, ms, ...rest);
-  for (const P of [MessagePort.prototype, Worker.prototype, FileReader.prototype]) {
+  // Any of these may be missing (a browser without workers, a test that removes them).
+  for (const C of [window.MessagePort, window.Worker, window.FileReader]) {
+    const P = typeof C === "function" ? C.prototype : null;
+    if (!P) continue;
     for (const prop of ["onmessage", "onload", "onerror"]) {
       const d = Object.getOwnPropertyDescriptor(P, prop);
       if (!d || !d.set || !d.get) continue;

@@ -148,7 +148,7 @@ export class Pane {
     this.final = null;
     this.current = null;
     this.mapWidth = model.width;
-    const problem = checkOptions(this.opts);
+    const problem = checkOptions(this.opts, model);
     try {
       if (problem) throw new Error(problem);
       const s = new wasm.Search(model.g, model.start.x, model.start.y, model.goal.x, model.goal.y, toWasmOptions(this.opts));
