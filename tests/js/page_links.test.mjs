@@ -85,8 +85,8 @@ test("corrupted local storage: every bad field is dropped and named, the rest ke
     ["omega", (s) => { s.panes[1].omega = -5; }, /pane B's ω \(weight\) -5/, (st) => assert.equal(st.panes[1].opts.omega, 1)],
     ["ants", (s) => { s.panes[1] = { algorithm: "aco", ants: 1e9 }; }, /pane B's Ants 1000000000/, (st) => assert.equal(st.panes[1].opts.ants, 10)],
     ["tool", (s) => { s.tool = '"]'; }, /drawing tool "\\"]"/, null],
-    ["source name", (s) => { s.map.source = { kind: "file", name: { evil: 1 } }; }, /where the map came from/, null],
-    ["random size", (s) => { s.random = { width: 1e9, height: 1e9, rate: 0.2, seed: 1 }; s.map = null; }, /random-map settings/, (st) => assert.match(st.mapText, /height 48\nwidth 48/)],
+    ["source name", (s) => { s.map.source = { kind: "file", name: { evil: 1 } }; }, /where the map came from \(file name {"evil":1}\)/, null],
+    ["random size", (s) => { s.random = { width: 1e9, height: 1e9, rate: 0.2, seed: 1 }; s.map = null; }, /the random-map settings \(width 1000000000; sides go from 2 to 1024/, (st) => assert.match(st.mapText, /height 48\nwidth 48/)],
     ["speed", (s) => { s.speed = "fast"; }, /speed "fast"/, null],
     ["step unit", (s) => { s.stepUnit = { x: 1 }; }, /step unit/, null],
     ["compare", (s) => { s.compare = "yes"; }, /side by side "yes"/, null],
@@ -150,7 +150,7 @@ test("the limits the page states are enforced: ACO from a link, the Experiment's
   const ms = Date.now() - t0;
   assert.ok(ms < 15000, `the page started in ${ms} ms`);
   const st = await page.evaluate(() => CA.app.panes[0].error);
-  assert.match(st, /1,000,000,000 ant walks \(ants × iterations\) are too many for the page on a 48 × 48 map: it runs at most 10,416 here/);
+  assert.match(st, /10,000 ants × 100,000 iterations is more than the page runs on a 48 × 48 map: at most 10,416 ant walks here/);
   await assertAlive(page, "aco");
   // The Experiment panel: map side above its input's max is refused, with the limit named.
   await page.fill("#exp-size", "4096");

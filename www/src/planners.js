@@ -282,7 +282,7 @@ export function checkOptions(opts, map) {
   if (opts.algorithm === "aco" && map) {
     const walks = opts.ants * opts.iterations, most = Math.floor(MAX_ACO_WORK / (map.width + map.height));
     if (walks > most)
-      return `${walks.toLocaleString("en")} ant walks (ants × iterations) are too many for the page on a ${map.width} × ${map.height} map: it runs at most ${most.toLocaleString("en")} here (ants × iterations × (width + height) ≤ ${MAX_ACO_WORK.toLocaleString("en")}, about a second of work); the CLI has no such limit`;
+      return `${opts.ants.toLocaleString("en")} ants × ${opts.iterations.toLocaleString("en")} iterations is more than the page runs on a ${map.width} × ${map.height} map: at most ${most.toLocaleString("en")} ant walks here (the CLI has no limit)`;
   }
   return null;
 }

@@ -23,7 +23,7 @@ export function message(text, kind, key, action) {
   const k = kind || "error";
   const id = key || text;
   clearMessage(id);
-  const item = el("div", { class: "msg " + k, "data-key": id }, [
+  const item = el("div", { class: "msg " + k + (action ? " with-action" : ""), "data-key": id }, [
     el("span", { class: "msg-kind", text: k === "error" ? "Error" : k === "warning" ? "Note" : "Info" }),
     el("span", { class: "msg-text", text }),
     ...(action ? [el("button", { type: "button", class: "msg-action", text: action.label, onclick: () => { item.remove(); action.run(); } })] : []),

@@ -168,7 +168,11 @@ export function checkSaved(raw) {
   if (own(raw, "random") && raw.random !== undefined) {
     const r = raw.random;
     if (isObject(r) && isSide(r.width) && isSide(r.height) && isRate(r.rate) && isSeed(r.seed)) state.random = { width: r.width, height: r.height, rate: r.rate, seed: r.seed };
-    else dropped.push(`the random-map settings ${shown(r)} (sides 2–${MAX_PAGE_SIDE}, rate 0–${RATE_MAX}, seed ≥ 0)`);
+    else {
+      const o = isObject(r) ? r : {};
+      const bad = !isObject(r) ? shown(r) : !isSide(o.width) ? `width ${shown(o.width)}` : !isSide(o.height) ? `height ${shown(o.height)}` : !isRate(o.rate) ? `rate ${shown(o.rate)}` : `seed ${shown(o.seed)}`;
+      dropped.push(`the random-map settings (${bad}; sides go from 2 to ${MAX_PAGE_SIDE}, the rate from 0 to ${RATE_MAX}, the seed from 0)`);
+    }
   }
   if (own(raw, "panes") && raw.panes !== undefined) {
     if (!Array.isArray(raw.panes)) dropped.push(`the planners ${shown(raw.panes)}`);
@@ -189,7 +193,7 @@ export function checkSaved(raw) {
       if (!start && m.start !== undefined) dropped.push(`the map's start ${shown(m.start)}`);
       if (!goal && m.goal !== undefined) dropped.push(`the map's goal ${shown(m.goal)}`);
       let source = checkSource(m.source);
-      if (!source && m.source !== undefined && m.source !== null) dropped.push(`where the map came from ${shown(m.source)}`);
+      if (!source && m.source !== undefined && m.source !== null) dropped.push(`where the map came from (${isObject(m.source) && m.source.kind === "file" ? `file name ${shown(m.source.name)}` : shown(m.source)})`);
       state.map = { text: m.text, start, goal, source };
     }
   }
