@@ -276,6 +276,8 @@ cmd_test() {
 cmd_bench() {
   cmd_setup
   cargo bench
+  log "bench: benches/whole_process.sh (cosine-astar scen against the pathfinding crate, callgrind, growth)"
+  bash benches/whole_process.sh
   local f benches=()
   shopt -s nullglob
   benches=(benches/*.mjs)

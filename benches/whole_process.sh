@@ -15,14 +15,17 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 QUICK=${QUICK:-0}
 DATA=target/bench-data
-BIN=target/release/cosine-astar
-PEER=target/release/examples/pathfinding_scen
 cargo build --release --quiet --bin cosine-astar --example pathfinding_scen --example make_scenario --example growth
-mkdir -p "$DATA"
+# Run copies, so that a rebuild during the run cannot change what is measured.
+mkdir -p "$DATA/bin"
+cp target/release/cosine-astar target/release/examples/{pathfinding_scen,make_scenario,growth} "$DATA/bin/"
+BIN=$DATA/bin/cosine-astar
+PEER=$DATA/bin/pathfinding_scen
+GROWTH=$DATA/bin/growth
 S80=$DATA/random80-35-5k
 S512=$DATA/random512-10-equiv
-[[ -f $S80.map.scen ]] || target/release/examples/make_scenario 80 0.35 1 pairs 5000 "$S80"
-[[ -f $S512.map.scen ]] || target/release/examples/make_scenario 512 0.1 0 buckets 178 "$S512"
+[[ -f $S80.map.scen ]] || $DATA/bin/make_scenario 80 0.35 1 pairs 5000 "$S80"
+[[ -f $S512.map.scen ]] || $DATA/bin/make_scenario 512 0.1 0 buckets 178 "$S512"
 
 # best_seconds CMD...: the fastest of 3 runs (1 with QUICK=1), user + system time.
 best_seconds() {
@@ -85,9 +88,9 @@ fi
 echo "## Where the work grows: one search (restart + run, default options) against the grid side"
 echo
 if [[ $QUICK == 1 ]]; then
-  target/release/examples/growth quick
+  $GROWTH quick
 else
-  target/release/examples/growth
+  $GROWTH
 fi
 if [[ $QUICK != 1 ]] && command -v valgrind >/dev/null; then
   echo
@@ -98,7 +101,7 @@ if [[ $QUICK != 1 ]] && command -v valgrind >/dev/null; then
       reps=10
       [[ $kind == corner ]] && reps=1
       out=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect='growth::measured' \
-        target/release/examples/growth one "$side" "$kind" "$reps" 2>&1)
+        $GROWTH one "$side" "$kind" "$reps" 2>&1)
       ir=$(awk '/Collected/ {print $4}' <<<"$out")
       ex=$(grep -E '^[0-9]+$' <<<"$out" | tail -1)
       awk -v s="$side" -v k="$kind" -v i="$ir" -v r="$reps" -v e="$ex" \

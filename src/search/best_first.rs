@@ -396,6 +396,7 @@ impl BestFirst {
     }
 
     /// The best live cell of OPEN and its F.
+    #[inline(always)]
     fn pop_open(&mut self) -> Option<(u32, f64)> {
         match &mut self.open {
             Open::Floors(queue) => {
@@ -559,95 +560,48 @@ impl BestFirst {
             && !matches!(self.open, Open::Heap(_))
     }
 
-    /// One neighbour `n` at `p` of the expanded cell `q` (whose g is `gq`), in a search
-    /// without cosine term or filter: exactly what [`relax`](Self::relax) does there,
-    /// without building the event (only counting it).
-    #[inline(always)]
-    fn visit(&mut self, q: u32, gq: f64, n: u32, cost: f64, p: Point) {
-        let state = self.frame.byte(n);
-        if state == CellState::Free as u8 {
-            let ng = gq + cost;
-            self.g[n as usize] = ng;
-            self.parent[n as usize] = q;
-            self.h[n as usize] = self.heuristic(p, 1.0);
-            self.enter_open(n);
-            self.frame.counters.opened += 1;
-            self.frame.counters.events += 1;
-        } else if state == CellState::Open as u8 {
-            let ng = gq + cost;
-            if ng < self.g[n as usize] {
-                self.g[n as usize] = ng;
-                self.parent[n as usize] = q;
-                self.push_open(n);
-                self.frame.counters.updated += 1;
-                self.frame.counters.events += 1;
-            }
-        }
-    }
-
     /// The transitions of [`step`](Self::step) from a pop to the goal's expansion (or
     /// exhaustion), for a search without cosine term or filter ([`plain`](Self::plain)):
-    /// the same pops, the same neighbours in the same order (those of
-    /// [`Grid::neighbors`]), the same g, h, parents, states and counters, in one loop that
-    /// neither builds events nor goes through the phase machine. Tests compare it with
-    /// stepping for every configuration it serves.
+    /// see [`plain_loop`].
     fn run_plain(&mut self) {
         debug_assert!(self.phase == Phase::Pop && self.plain());
-        let grid = Arc::clone(&self.frame.grid);
-        let blocked = grid.cells();
-        let free = |c: u32| !blocked[c as usize];
-        let (w, height) = (grid.width(), grid.height());
-        let goal = grid.id(self.frame.goal);
-        let eight = self.cfg.neighborhood == Neighborhood::Eight;
-        const D: f64 = std::f64::consts::SQRT_2;
-        loop {
-            let Some((q, _)) = self.pop_open() else {
-                // No deferred queue without the filter: the search is exhausted.
-                self.phase = Phase::Done;
-                self.frame.counters.events += 1;
-                return;
-            };
-            self.frame.set(q, CellState::Closed);
-            self.frame.counters.open_size -= 1;
-            self.frame.counters.expanded += 1;
-            self.frame.counters.events += 1;
-            if q == goal {
-                self.phase = Phase::Found;
-                return;
-            }
-            let gq = self.g[q as usize];
-            let (x, y) = (q % w, q / w);
-            let right = x + 1 < w && free(q + 1);
-            let down = y + 1 < height && free(q + w);
-            let left = x > 0 && free(q - 1);
-            let up = y > 0 && free(q - w);
-            if right {
-                self.visit(q, gq, q + 1, 1.0, Point::new(x + 1, y));
-            }
-            if down {
-                self.visit(q, gq, q + w, 1.0, Point::new(x, y + 1));
-            }
-            if left {
-                self.visit(q, gq, q - 1, 1.0, Point::new(x - 1, y));
-            }
-            if up {
-                self.visit(q, gq, q - w, 1.0, Point::new(x, y - 1));
-            }
-            if eight {
-                if down && right && free(q + w + 1) {
-                    self.visit(q, gq, q + w + 1, D, Point::new(x + 1, y + 1));
-                }
-                if down && left && free(q + w - 1) {
-                    self.visit(q, gq, q + w - 1, D, Point::new(x - 1, y + 1));
-                }
-                if up && left && free(q - w - 1) {
-                    self.visit(q, gq, q - w - 1, D, Point::new(x - 1, y - 1));
-                }
-                if up && right && free(q - w + 1) {
-                    self.visit(q, gq, q - w + 1, D, Point::new(x + 1, y - 1));
-                }
-            }
-        }
+        let BestFirst {
+            frame,
+            cfg,
+            g,
+            h,
+            parent,
+            open,
+            seq,
+            phase,
+            ..
+        } = self;
+        let tie = cfg.tie;
+        *phase = match open {
+            Open::Buckets { queue, top } => plain_loop(
+                &mut PlainBuckets {
+                    queue,
+                    top: *top,
+                    tie,
+                },
+                frame,
+                cfg,
+                g,
+                h,
+                parent,
+                seq,
+            ),
+            Open::Floors(queue) => plain_loop(
+                &mut PlainFloors { queue, tie },
+                frame,
+                cfg,
+                g,
+                h,
+                parent,
+                seq,
+            ),
+            Open::Heap(_) => unreachable!("the plain loop never runs on the reference heap"),
+        };
     }
 
     fn step(&mut self) -> Option<Event> {
@@ -799,6 +753,202 @@ impl StepSearch for BestFirst {
             Some(self.g[self.frame.grid.id(self.frame.goal) as usize])
         }
     }
+}
+
+/// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
+/// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
+trait PlainQueue {
+    /// Queues `cell` whose g and h are `g` and `h`; `seq` is its insertion number.
+    fn push(&mut self, cell: u32, g: f64, h: f64, seq: u32);
+    /// The best live cell of OPEN.
+    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32>;
+}
+
+struct PlainBuckets<'a> {
+    queue: &'a mut BucketQueue,
+    top: u32,
+    tie: TieBreak,
+}
+
+impl PlainQueue for PlainBuckets<'_> {
+    #[inline(always)]
+    fn push(&mut self, cell: u32, g: f64, h: f64, _seq: u32) {
+        let sub = match self.tie {
+            TieBreak::HighG => h as u32,
+            TieBreak::LowG => self.top - h as u32,
+            TieBreak::Fifo | TieBreak::Lifo => 0,
+        };
+        self.queue.push((g + h) as u32, sub, cell);
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
+        while let Some((f, cell)) = self.queue.pop() {
+            let c = cell as usize;
+            if state[c] == CellState::Open as u8 && f as f64 == g[c] + h[c] {
+                return Some(cell);
+            }
+        }
+        None
+    }
+}
+
+struct PlainFloors<'a> {
+    queue: &'a mut FloorQueue<Entry>,
+    tie: TieBreak,
+}
+
+impl PlainQueue for PlainFloors<'_> {
+    #[inline(always)]
+    fn push(&mut self, cell: u32, g: f64, h: f64, seq: u32) {
+        let tie = match self.tie {
+            TieBreak::HighG => order_bits(-g),
+            TieBreak::LowG => order_bits(g),
+            TieBreak::Fifo | TieBreak::Lifo => 0,
+        };
+        let seq = if self.tie == TieBreak::Lifo {
+            u32::MAX - seq
+        } else {
+            seq
+        };
+        let f = g + h;
+        let entry = Entry {
+            f: order_bits(f),
+            tie,
+            seq,
+            cell,
+        };
+        self.queue.push(floor_bucket(f), entry);
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
+        while let Some(e) = self.queue.pop() {
+            let c = e.cell as usize;
+            if state[c] == CellState::Open as u8 && e.f == order_bits(g[c] + h[c]) {
+                return Some(e.cell);
+            }
+        }
+        None
+    }
+}
+
+/// The loop of a search without cosine term or filter, from a pop to the goal's
+/// expansion or to exhaustion; returns the phase that follows. It makes exactly the
+/// transitions that stepping makes there — the same pops, the same neighbours in the
+/// same order (those of [`Grid::neighbors`]), the same g, h, parents, states, insertion
+/// numbers and counters — but builds no event and keeps its state in locals. Tests
+/// compare it with stepping for every configuration it serves.
+#[inline(always)]
+fn plain_loop<Q: PlainQueue>(
+    queue: &mut Q,
+    frame: &mut Frame,
+    cfg: &BestFirstConfig,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    const D: f64 = std::f64::consts::SQRT_2;
+    let grid = Arc::clone(&frame.grid);
+    let blocked = grid.cells();
+    let free = |c: u32| !blocked[c as usize];
+    let (w, height) = (grid.width(), grid.height());
+    let (start, goal_point) = (frame.start, frame.goal);
+    let goal = grid.id(goal_point);
+    let eight = cfg.neighborhood == Neighborhood::Eight;
+    let (heuristic, cross) = (cfg.heuristic, cfg.cross);
+    let Frame {
+        state,
+        touched,
+        counters,
+        ..
+    } = frame;
+    let mut c = *counters;
+    let mut s = *seq;
+    let phase = loop {
+        let Some(q) = queue.pop_live(state, g, h) else {
+            // No deferred queue without the filter: the search is exhausted.
+            c.events += 1;
+            break Phase::Done;
+        };
+        state[q as usize] = CellState::Closed as u8;
+        c.open_size -= 1;
+        c.expanded += 1;
+        c.events += 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let gq = g[q as usize];
+        let (x, y) = (q % w, q / w);
+        // What `BestFirst::relax` does for neighbour `n` at `p`, a step of `cost` away
+        // (a macro, so that every call site is inlined).
+        macro_rules! visit {
+            ($n:expr, $cost:expr, $p:expr) => {{
+                let n: u32 = $n;
+                let i = n as usize;
+                let st = state[i];
+                let ng = gq + $cost;
+                if st == CellState::Free as u8 {
+                    let p: Point = $p;
+                    // As `BestFirst::heuristic` with ω = 0.
+                    let mut hn = heuristic.estimate(p, goal_point);
+                    if cross != 0.0 {
+                        hn += cross * cross_product(p, start, goal_point);
+                    }
+                    g[i] = ng;
+                    parent[i] = q;
+                    h[i] = hn;
+                    state[i] = CellState::Open as u8;
+                    touched.push(n);
+                    c.open_size += 1;
+                    c.max_open = c.max_open.max(c.open_size);
+                    c.opened += 1;
+                    c.events += 1;
+                    s += 1;
+                    queue.push(n, ng, hn, s);
+                } else if st == CellState::Open as u8 && ng < g[i] {
+                    g[i] = ng;
+                    parent[i] = q;
+                    c.updated += 1;
+                    c.events += 1;
+                    s += 1;
+                    queue.push(n, ng, h[i], s);
+                }
+            }};
+        }
+        let right = x + 1 < w && free(q + 1);
+        let down = y + 1 < height && free(q + w);
+        let left = x > 0 && free(q - 1);
+        let up = y > 0 && free(q - w);
+        if right {
+            visit!(q + 1, 1.0, Point::new(x + 1, y));
+        }
+        if down {
+            visit!(q + w, 1.0, Point::new(x, y + 1));
+        }
+        if left {
+            visit!(q - 1, 1.0, Point::new(x - 1, y));
+        }
+        if up {
+            visit!(q - w, 1.0, Point::new(x, y - 1));
+        }
+        if eight {
+            if down && right && free(q + w + 1) {
+                visit!(q + w + 1, D, Point::new(x + 1, y + 1));
+            }
+            if down && left && free(q + w - 1) {
+                visit!(q + w - 1, D, Point::new(x - 1, y + 1));
+            }
+            if up && left && free(q - w - 1) {
+                visit!(q - w - 1, D, Point::new(x - 1, y - 1));
+            }
+            if up && right && free(q - w + 1) {
+                visit!(q - w + 1, D, Point::new(x + 1, y - 1));
+            }
+        }
+    };
+    *counters = c;
+    *seq = s;
+    phase
 }
 
 #[cfg(test)]

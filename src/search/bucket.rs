@@ -86,7 +86,7 @@ impl BucketQueue {
     }
 
     /// Queues `cell` under key `(f, sub)`.
-    #[inline]
+    #[inline(always)]
     pub fn push(&mut self, f: u32, sub: u32, cell: u32) {
         let (f, sub) = (f as usize, sub as usize);
         if f >= self.buckets.len() {
@@ -115,7 +115,7 @@ impl BucketQueue {
 
     /// Removes the cell with the smallest `(f, sub)`, first or last in among equals;
     /// returns its `f` and the cell.
-    #[inline]
+    #[inline(always)]
     pub fn pop(&mut self) -> Option<(u32, u32)> {
         if self.len == 0 {
             return None;
