@@ -32,7 +32,8 @@ best_seconds() {
   local best="" t i runs=3
   [[ $QUICK == 1 ]] && runs=1
   for ((i = 0; i < runs; i++)); do
-    t=$( { /usr/bin/time -f '%U %S' "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 | awk '{print $1 + $2}')
+    /usr/bin/time -o "$DATA/time.txt" -f '%U %S' "$@" >/dev/null 2>&1
+    t=$(tail -1 "$DATA/time.txt" | awk '{print $1 + $2}')
     if [[ -z $best ]] || awk -v a="$t" -v b="$best" 'BEGIN{exit !(a < b)}'; then best=$t; fi
   done
   echo "$best"
@@ -51,9 +52,10 @@ for w in "80×80 35 %, 4-connected, 5,000 problems|$S80|4" "512×512 10 % (rando
   $BIN scen "$stem.map.scen" "${ours[@]}" >"$DATA/ours.jsonl" 2>/dev/null
   $BIN scen "$stem.map.scen" "${ours[@]}" --tie high-g >"$DATA/ours-high-g.jsonl" 2>/dev/null
   $PEER "$stem.map" "$stem.map.scen" "$nb" >"$DATA/peer.jsonl" 2>/dev/null
-  # Equal work: the same problems found, with equal lengths.
+  # Equal work: the same problems found, with equal lengths (the peer's integer costs round
+  # √2 to 1.4142, hence the relative tolerance).
   paste -d' ' <(grep -o '"length":[^,]*' "$DATA/ours-high-g.jsonl") <(grep -o '"length":[^,]*' "$DATA/peer.jsonl") |
-    awk -v name="$name" '{split($1, a, ":"); split($2, b, ":"); if ((a[2] == "null") != (b[2] == "null") || (a[2] != "null" && (a[2] - b[2] > 1e-3 || b[2] - a[2] > 1e-3))) {print "length differs on " name ", problem " NR - 1 ": " $0 > "/dev/stderr"; exit 1}}'
+    awk -v name="$name" '{split($1, a, ":"); split($2, b, ":"); if ((a[2] == "null") != (b[2] == "null") || (a[2] != "null" && (a[2] - b[2] > 1e-4 * a[2] + 1e-9 || b[2] - a[2] > 1e-4 * a[2] + 1e-9))) {print "length differs on " name ", problem " NR - 1 ": " $0 > "/dev/stderr"; exit 1}}'
   t_ours=$(best_seconds $BIN scen "$stem.map.scen" "${ours[@]}")
   t_high=$(best_seconds $BIN scen "$stem.map.scen" "${ours[@]}" --tie high-g)
   t_peer=$(best_seconds $PEER "$stem.map" "$stem.map.scen" "$nb")

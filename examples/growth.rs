@@ -1,7 +1,8 @@
 //! Where the work grows: the time of one search (a restart of the reused search plus its
 //! run to the end, default options: A\*, 4-connected, Manhattan, fifo) against the grid
 //! side, for a fixed-length problem (32 steps across the middle) and a corner-to-corner
-//! one, on random maps with 10 % obstacles.
+//! one, on random maps with 10 % obstacles (the first seed from the side on whose map the
+//! problem has a path).
 //!
 //! ```text
 //! cargo run --release --example growth [quick]         # the table (time per search)
@@ -32,13 +33,18 @@ fn problem(side: u32, kind: &str) -> (Point, Point) {
     }
 }
 
+/// The reused search of one row: the first map (seeds from `side` on) on which the
+/// problem has a path, run once to grow the buffers.
 fn setup(side: u32, kind: &str) -> (Box<dyn StepSearch>, Point, Point) {
     let (s, g) = problem(side, kind);
-    let grid = Arc::new(Grid::random(side, side, 0.1, u64::from(side), &[s, g]).expect("map"));
-    let mut search = plan_shared(grid, s, g, &PlannerOptions::default()).expect("endpoints");
-    // The first run grows the buffers; every measured search reuses them.
-    search.run_to_end();
-    (search, s, g)
+    for seed in u64::from(side).. {
+        let grid = Arc::new(Grid::random(side, side, 0.1, seed, &[s, g]).expect("map"));
+        let mut search = plan_shared(grid, s, g, &PlannerOptions::default()).expect("endpoints");
+        if search.run_to_end().found {
+            return (search, s, g);
+        }
+    }
+    unreachable!("some seed gives a path")
 }
 
 /// One measured search: restart and run to the end; returns the cells expanded.

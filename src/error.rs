@@ -35,3 +35,21 @@ impl std::error::Error for Error {}
 
 /// Shorthand for results whose error is [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// Finds the item of `all` called `s`, or an error listing the names. It lives here, at
+/// the bottom of the crate, because every layer names things: the heuristics, the
+/// search's tie-breaks and filter modes, the planners and the experiment.
+pub(crate) fn parse_name<T: Copy>(
+    s: &str,
+    what: &str,
+    all: &[T],
+    name: impl Fn(T) -> &'static str,
+) -> Result<T> {
+    all.iter().copied().find(|&t| name(t) == s).ok_or_else(|| {
+        let names: Vec<&str> = all.iter().map(|&t| name(t)).collect();
+        Error::Parameter(format!(
+            "unknown {what} `{s}`: expected one of {}",
+            names.join(", ")
+        ))
+    })
+}

@@ -69,7 +69,7 @@ impl Heuristic {
 impl std::str::FromStr for Heuristic {
     type Err = crate::Error;
     fn from_str(s: &str) -> crate::Result<Self> {
-        crate::planner::parse_name(s, "heuristic", Heuristic::ALL, |h| h.name())
+        crate::error::parse_name(s, "heuristic", Heuristic::ALL, |h| h.name())
     }
 }
 

@@ -425,8 +425,8 @@ impl Milp {
                     cells: self.path.len() as u32,
                 }
             }
-            Err(message) => {
-                self.status = Status::Failed(message);
+            Err(error) => {
+                self.status = Status::Failed(error.to_string());
                 Event::Exhausted
             }
         }
@@ -442,33 +442,66 @@ fn step_cost(grid: &Grid, a: u32, b: u32) -> f64 {
     }
 }
 
+/// Why a solution could not be read as a path ([`extract_path`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PathError {
+    /// The solution does not have one value per variable of the model.
+    ValueCount {
+        /// Values in the solution.
+        values: usize,
+        /// Variables of the model.
+        variables: usize,
+    },
+    /// The chosen moves stop at `cell` before the goal.
+    DeadEnd {
+        /// The last cell reached.
+        cell: u32,
+    },
+}
+
+impl std::fmt::Display for PathError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PathError::ValueCount { values, variables } => write!(
+                f,
+                "the solution has {values} values for {variables} variables"
+            ),
+            PathError::DeadEnd { cell } => write!(
+                f,
+                "inconsistent solution: the chosen moves stop at cell {cell} before the goal"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for PathError {}
+
 /// Follows p_ij = 1 from the start to the goal in a solution of `model` (one value per
 /// arc) and returns the simple path with the number of chosen moves not on it.
 ///
 /// Each chosen move is used at most once, and a walk that comes back to a cell drops
 /// the loop it closed, so cycles and subtours in the solution cannot hang or panic it.
-/// An inconsistent solution (a dead end before the goal) is an error.
+/// An inconsistent solution (a dead end before the goal) is a [`PathError`].
 ///
 /// ```
 /// use cosine_astar::grid::{Grid, Neighborhood, Point};
-/// use cosine_astar::milp::{extract_path, Model};
+/// use cosine_astar::milp::{extract_path, Model, PathError};
 /// let grid = Grid::new(3, 1).unwrap();
 /// let model = Model::new(&grid, Point::new(0, 0), Point::new(2, 0), Neighborhood::Four).unwrap();
 /// // Arcs: 0→1, 1→2, 1→0, 2→1. Choose 0→1, 1→2.
 /// assert_eq!(extract_path(&model, &[1.0, 1.0, 0.0, 0.0], 3), Ok((vec![0, 1, 2], 0)));
-/// assert!(extract_path(&model, &[1.0, 0.0, 0.0, 0.0], 3).is_err());
+/// assert_eq!(extract_path(&model, &[1.0, 0.0, 0.0, 0.0], 3), Err(PathError::DeadEnd { cell: 1 }));
 /// ```
 pub fn extract_path(
     model: &Model,
     values: &[f64],
     grid_len: usize,
-) -> std::result::Result<(Vec<u32>, usize), String> {
+) -> std::result::Result<(Vec<u32>, usize), PathError> {
     if values.len() != model.arcs.len() {
-        return Err(format!(
-            "the solution has {} values for {} variables",
-            values.len(),
-            model.arcs.len()
-        ));
+        return Err(PathError::ValueCount {
+            values: values.len(),
+            variables: model.arcs.len(),
+        });
     }
     // Chosen moves as singly linked lists per cell: flat arrays, no maps.
     let mut first = vec![NONE; grid_len];
@@ -488,9 +521,7 @@ pub fn extract_path(
     while cur != model.goal {
         let a = first[cur as usize];
         if a == NONE {
-            return Err(format!(
-                "inconsistent solution: the chosen moves stop at cell {cur} before the goal"
-            ));
+            return Err(PathError::DeadEnd { cell: cur });
         }
         first[cur as usize] = next[a as usize];
         cur = model.arcs[a as usize].to;

@@ -6,6 +6,8 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::aco::{Aco, AcoOptions};
+/// Re-exported for the experiment, which names its algorithms the same way.
+pub(crate) use crate::error::parse_name;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::Heuristic;
@@ -64,22 +66,6 @@ impl std::str::FromStr for Algorithm {
     fn from_str(s: &str) -> Result<Self> {
         parse_name(s, "algorithm", Algorithm::ALL, |a| a.name())
     }
-}
-
-/// Finds the item of `all` called `s`, or an error listing the names.
-pub(crate) fn parse_name<T: Copy>(
-    s: &str,
-    what: &str,
-    all: &[T],
-    name: impl Fn(T) -> &'static str,
-) -> Result<T> {
-    all.iter().copied().find(|&t| name(t) == s).ok_or_else(|| {
-        let names: Vec<&str> = all.iter().map(|&t| name(t)).collect();
-        Error::Parameter(format!(
-            "unknown {what} `{s}`: expected one of {}",
-            names.join(", ")
-        ))
-    })
 }
 
 /// The default ω. With ω = 1 the cosine term moves H by at most one step. On a

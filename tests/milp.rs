@@ -8,7 +8,7 @@
 use std::time::Duration;
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};
-use cosine_astar::milp::{extract_path, Milp, Model, Status, MAX_CELLS};
+use cosine_astar::milp::{extract_path, Milp, Model, PathError, Status, MAX_CELLS};
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};
 use cosine_astar::search::{CellState, Event, StepSearch};
 use cosine_astar::Error;
@@ -339,8 +339,18 @@ fn extraction_drops_cycles_and_subtours_without_panicking() {
     // as an error.
     let two = pick(&[(0, 3), (3, 0), (0, 1), (1, 2)]);
     assert_eq!(extract_path(&model, &two, 9).map(|(p, _)| p.len()), Ok(3));
-    assert!(extract_path(&model, &pick(&[(0, 1)]), 9).is_err());
-    assert!(extract_path(&model, &[1.0], 9).is_err());
+    assert_eq!(
+        extract_path(&model, &pick(&[(0, 1)]), 9),
+        Err(PathError::DeadEnd { cell: 1 })
+    );
+    let variables = model.arcs().len();
+    assert_eq!(
+        extract_path(&model, &[1.0], 9),
+        Err(PathError::ValueCount {
+            values: 1,
+            variables
+        })
+    );
 }
 
 #[test]

@@ -54,14 +54,14 @@ impl FilterMode {
 impl std::str::FromStr for FilterMode {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        crate::planner::parse_name(s, "filter mode", FilterMode::ALL, |f| f.name())
+        crate::error::parse_name(s, "filter mode", FilterMode::ALL, |f| f.name())
     }
 }
 
 impl std::str::FromStr for TieBreak {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        crate::planner::parse_name(s, "tie-break", TieBreak::ALL, |t| t.name())
+        crate::error::parse_name(s, "tie-break", TieBreak::ALL, |t| t.name())
     }
 }
 
