@@ -4,7 +4,8 @@
 #   ./tasks.sh setup   install the toolchain pieces (idempotent, seconds when done)
 #   ./tasks.sh build   setup + release wasm for the page in www/pkg/, the page's bundle in www/dist/
 #   ./tasks.sh demo    build + open www/index.html   (demo --serve [PORT]: serve www/ over HTTP)
-#   ./tasks.sh test    every check and test: fmt, clippy, cargo test, wasm-pack test, build, tsc, JS/browser tests
+#   ./tasks.sh test    every check and test: fmt, clippy, the core without features, cargo test,
+#                      wasm-pack test, build, tsc, JS/browser tests
 #   ./tasks.sh bench   cargo bench, then node benches/*.mjs (if any)
 #
 # Everything a fresh machine needs is installed by `setup`; CI (.ci/run) calls `./tasks.sh test`.
@@ -254,6 +255,21 @@ js_tests() {
   node --test "${files[@]}"
 }
 
+# The planner core builds alone: without default features it pulls in neither the wasm stack
+# nor the CLI's clap and libc, and every target that needs no feature compiles so.
+check_features() {
+  local tree bad
+  tree="$(cargo tree -e normal --no-default-features --prefix none)"
+  bad="$(grep -E '^(wasm-bindgen|js-sys|web-sys|serde-wasm-bindgen|tsify-next|clap|libc) ' <<<"$tree" || true)"
+  if [[ -n $bad ]]; then
+    log "cargo tree -e normal --no-default-features still has:"
+    log "$bad"
+    return 1
+  fi
+  log "features: the core alone depends on: $(awk '{print $1}' <<<"$tree" | sort -u | tr '\n' ' ')"
+  cargo check --no-default-features --all-targets
+}
+
 cmd_test() {
   local t0=$SECONDS
   stage setup cmd_setup
@@ -261,6 +277,7 @@ cmd_test() {
   stage clippy cargo clippy --all-targets -- -D warnings
   # The wasm32-only code of the façade (cfg(target_arch = "wasm32")) is linted only here.
   stage clippy-wasm cargo clippy --target "$WASM_TARGET" --lib --tests -- -D warnings
+  stage features check_features
   stage cargo-test cargo test --all-targets
   stage doc-test cargo test --doc
   stage wasm-test wasm-pack test --node

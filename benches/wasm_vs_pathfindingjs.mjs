@@ -35,7 +35,8 @@ const PF = require('pathfinding');
 const quick = process.argv.includes('--quick');
 
 // ---- our wasm, as the page loads it (classic script defining `wasm_bindgen`)
-const pkg = join(root, 'www', 'pkg');
+// COSINE_ASTAR_PKG=dir times another build (e.g. a copy of an older www/pkg) the same way.
+const pkg = process.env.COSINE_ASTAR_PKG || join(root, 'www', 'pkg');
 let glue;
 try {
   glue = readFileSync(join(pkg, 'cosine_astar.js'), 'utf8');

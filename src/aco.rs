@@ -51,6 +51,7 @@ use crate::search::{CellInfo, CellState, Event, Frame, StepSearch};
 /// The parameters of the colony. The paper gives none; these defaults find a path on
 /// most 80×80 maps in a few milliseconds.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(default, rename_all = "camelCase", deny_unknown_fields)]
 pub struct AcoOptions {
     /// Ants per iteration (1..=10 000).
@@ -68,6 +69,7 @@ pub struct AcoOptions {
     /// The pheromone every cell starts with (> 0).
     pub tau0: f64,
     /// Seed of the random stream.
+    #[cfg_attr(feature = "wasm", tsify(type = "number | bigint"))]
     pub seed: u64,
 }
 

@@ -6,6 +6,7 @@ use crate::grid::{Neighborhood, Point};
 
 /// The base estimate H(n) of the distance from a cell to the goal.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum Heuristic {
     /// |dx| + |dy|: exact on an empty 4-connected grid.

@@ -15,6 +15,10 @@
 //!     assert!(b >= a);
 //! }
 //! ```
+//!
+//! Cargo features: `wasm` (the WebAssembly façade, [`wasm`]) and `cli` (what the
+//! `cosine-astar` binary needs), both on by default; with `--no-default-features` the crate
+//! is the planner core alone.
 #![warn(missing_docs)]
 
 pub mod aco;
@@ -27,6 +31,7 @@ pub mod milp;
 pub mod movingai;
 pub mod planner;
 pub mod search;
+#[cfg(feature = "wasm")]
 pub mod wasm;
 
 pub use error::{Error, Result};

@@ -249,6 +249,37 @@ pub struct SolverStats {
     pub off_path_moves: u64,
 }
 
+/// The MILP planner's model size and solver state: the extra keys of the CLI's
+/// `plan --algo milp --format json` and what `search.milp()` gives JavaScript.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
+#[serde(rename = "MilpInfo", rename_all = "camelCase")]
+pub struct MilpSummary {
+    /// Binary variables of the model (one per ordered pair of adjacent free cells).
+    pub variables: usize,
+    /// Constraint rows (one per free cell).
+    pub constraints: usize,
+    /// [`Status::name`]: `solving`, `optimal`, `infeasible` or `failed`.
+    #[cfg_attr(
+        feature = "wasm",
+        tsify(type = "'solving' | 'optimal' | 'infeasible' | 'failed'")
+    )]
+    pub status: &'static str,
+    /// Why the solver failed, when it did.
+    pub message: Option<String>,
+    /// Simplex pivots, root relaxation included.
+    pub lp_iterations: u64,
+    /// Branch & bound nodes solved after the root.
+    pub nodes: u64,
+    /// Wall-clock time inside the solver, in milliseconds.
+    pub solve_ms: f64,
+    /// The objective Σ cost·p of the solution, once solved.
+    pub objective: Option<f64>,
+    /// Moves with p = 1 that are not on the extracted path.
+    pub off_path_moves: u64,
+}
+
 enum Phase {
     Pending,
     Running(Box<SolveOutcome>),
@@ -327,6 +358,39 @@ impl Milp {
     /// Solver statistics so far.
     pub fn stats(&self) -> SolverStats {
         self.stats
+    }
+
+    /// The model size and the solver state so far, in one record.
+    ///
+    /// ```
+    /// use cosine_astar::grid::{Grid, Neighborhood, Point};
+    /// use cosine_astar::milp::Milp;
+    /// use cosine_astar::search::StepSearch;
+    /// let grid = Grid::new(3, 1).unwrap();
+    /// let mut milp = Milp::new(&grid, Point::new(0, 0), Point::new(2, 0), Neighborhood::Four).unwrap();
+    /// let before = milp.summary();
+    /// assert_eq!((before.variables, before.constraints, before.status), (4, 3, "solving"));
+    /// assert_eq!(before.objective, None);
+    /// milp.run_to_end();
+    /// let after = milp.summary();
+    /// assert_eq!((after.status, after.objective), ("optimal", Some(2.0)));
+    /// ```
+    pub fn summary(&self) -> MilpSummary {
+        let st = self.stats;
+        MilpSummary {
+            variables: self.model.variables(),
+            constraints: self.model.constraints(),
+            status: self.status.name(),
+            message: match &self.status {
+                Status::Failed(m) => Some(m.clone()),
+                _ => None,
+            },
+            lp_iterations: st.lp_iterations,
+            nodes: st.nodes,
+            solve_ms: st.solve_ms,
+            objective: st.objective,
+            off_path_moves: st.off_path_moves,
+        }
     }
 
     /// Solves for at most about `budget` (all the way with `None`), then returns the

@@ -16,6 +16,7 @@ use crate::search::{BestFirst, BestFirstConfig, Bfs, FilterMode, Outcome, StepSe
 
 /// The planners of the crate, named as on the command line (`--algo`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum Algorithm {
     /// Breadth-first search: the paper's ground truth (4-connected).
@@ -82,11 +83,14 @@ pub const DEFAULT_MIN_COS: f64 = 0.5;
 
 /// Every option of every planner; each planner reads the ones it uses.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
 #[serde(default, rename_all = "camelCase", deny_unknown_fields)]
 pub struct PlannerOptions {
     /// Which planner.
     pub algorithm: Algorithm,
     /// 4- or 8-connected moves (4 by default, the paper's).
+    #[cfg_attr(feature = "wasm", tsify(type = "4 | 8"))]
     pub neighborhood: Neighborhood,
     /// The base H; `None` picks Manhattan for 4 and octile for 8.
     pub heuristic: Option<Heuristic>,

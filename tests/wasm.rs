@@ -148,10 +148,10 @@ fn record() -> Value {
 fn grid_empty_random_and_cells() {
     let mut g = JsGrid::empty(7.0, 3.0).unwrap();
     assert_eq!((g.width(), g.height(), g.blocked_count()), (7, 3, 0));
-    g.set_blocked(6.0, 2.0, true).unwrap();
+    g.set_blocked(6.0, 2.0, JsValue::TRUE).unwrap();
     assert!(g.is_blocked(6.0, 2.0).unwrap() && !g.is_blocked(5.0, 2.0).unwrap());
-    let copy = g.duplicate();
-    g.set_blocked(6.0, 2.0, false).unwrap();
+    let copy = g.duplicate().unwrap();
+    g.set_blocked(6.0, 2.0, JsValue::FALSE).unwrap();
     assert!(copy.is_blocked(6.0, 2.0).unwrap() && !g.is_blocked(6.0, 2.0).unwrap());
 
     // Same cells as the native build (the record holds the native map text).
@@ -201,8 +201,8 @@ fn grid_errors_are_clear_and_leave_it_usable() {
     assert!(thrown(JsGrid::from_map(JsValue::from(3))).contains("must be a string"));
     let mut g = JsGrid::empty(3.0, 3.0).unwrap();
     assert!(thrown(g.is_blocked(3.0, 0.0)).contains("outside the 3×3 grid"));
-    assert!(thrown(g.set_blocked(-1.0, 0.0, true)).contains("cell x must be an integer"));
-    g.set_blocked(1.0, 1.0, true).unwrap();
+    assert!(thrown(g.set_blocked(-1.0, 0.0, JsValue::TRUE)).contains("cell x must be an integer"));
+    g.set_blocked(1.0, 1.0, JsValue::TRUE).unwrap();
     assert_eq!(g.blocked_count(), 1);
 }
 
@@ -211,7 +211,7 @@ fn grid_errors_are_clear_and_leave_it_usable() {
 #[wasm_bindgen_test]
 fn search_errors_are_clear_and_leave_everything_usable() {
     let mut grid = JsGrid::empty(8.0, 8.0).unwrap();
-    grid.set_blocked(3.0, 3.0, true).unwrap();
+    grid.set_blocked(3.0, 3.0, JsValue::TRUE).unwrap();
     let new =
         |sx: f64, gx: f64, opts: &str| Search::new(&grid, sx, 0.0, gx, 3.0, Some(to_arg(js(opts))));
     assert!(thrown(new(8.0, 7.0, "{}")).contains("start (8, 0) is outside the 8×8 grid"));
@@ -227,7 +227,7 @@ fn search_errors_are_clear_and_leave_everything_usable() {
     assert!(thrown(new(0.0, 7.0, r#"{"neighborhood":6}"#)).contains("must be 4 or 8"));
     assert!(thrown(new(0.0, 7.0, r#"{"minCos":2}"#)).contains("c_min"));
     assert!(thrown(new(0.0, 7.0, r#"{"omega":-1}"#)).contains("ω (omega)"));
-    assert!(thrown(new(0.0, 7.0, r#"[1]"#)).contains("options must be an object"));
+    assert!(thrown(new(0.0, 7.0, r#"[1]"#)).contains("options must be a plain object"));
     let nan = Object::new();
     Reflect::set(&nan, &"omega".into(), &f64::NAN.into()).unwrap();
     let msg = thrown(Search::new(
@@ -238,7 +238,10 @@ fn search_errors_are_clear_and_leave_everything_usable() {
         7.0,
         Some(to_arg(nan.into())),
     ));
-    assert!(msg.contains("ω (omega) must be a finite number"), "{msg}");
+    assert!(
+        msg.contains("`omega` must be a finite number, got NaN"),
+        "{msg}"
+    );
     // Defaults for undefined options.
     let mut s = Search::new(&grid, 0.0, 0.0, 7.0, 7.0, None).unwrap();
     assert!(thrown(s.step(Some(-1.0))).contains("step count"));
@@ -250,7 +253,7 @@ fn search_errors_are_clear_and_leave_everything_usable() {
     let msg = thrown(s.image());
     assert!(msg.contains("browser only"), "{msg}");
     // Still usable after every error above.
-    let run = s.run();
+    let run = s.run().unwrap();
     assert_eq!(get(&run, "found"), JsValue::TRUE);
     assert_eq!(num(&run, "length"), 14.0);
 }
@@ -320,13 +323,13 @@ fn states_view_inspect_counters_and_path() {
     }
     let far = s.inspect(15.0, 0.0).unwrap();
     assert!(get(&far, "g").is_null() && get(&far, "f").is_null());
-    let c = s.counters();
+    let c = s.counters().unwrap();
     assert_eq!(num(&c, "events"), 30.0);
     assert!(num(&c, "expanded") >= 1.0 && num(&c, "openSize") >= 1.0);
     assert!(get(&c, "pathLength").is_null() && get(&c, "found").is_null());
     assert_eq!(get(&c, "finished"), JsValue::FALSE);
     assert_eq!(s.path().length(), 0);
-    let run = s.run();
+    let run = s.run().unwrap();
     let path = s.path().to_vec();
     let pairs = Array::from(&get(&run, "path"));
     assert_eq!(pairs.length() as usize, path.len());
@@ -361,7 +364,7 @@ fn reset_and_seek_replay_the_same_states() {
     );
     let end = s.seek(1e9).unwrap();
     assert_eq!(end, s.event_index());
-    assert_eq!(get(&s.counters(), "finished"), JsValue::TRUE);
+    assert_eq!(get(&s.counters().unwrap(), "finished"), JsValue::TRUE);
     s.reset().unwrap();
     assert_eq!(s.event_index(), 0.0);
     let blank = s.states().to_vec();
@@ -382,7 +385,7 @@ fn paint_options_describe_and_version() {
         Some(to_arg(js(r#"{"tie":"lifo"}"#))),
     )
     .unwrap();
-    s.run();
+    s.run().unwrap();
     let image = Object::new();
     let data = Uint8ClampedArray::new_with_length(3 * 2 * 4);
     Reflect::set(&image, &"width".into(), &3.into()).unwrap();
@@ -438,7 +441,7 @@ fn wasm_replays_the_native_golden_record() {
             golden::path_line(&s.path().to_vec()),
             run["path"].as_str().unwrap()
         );
-        let c = s.counters();
+        let c = s.counters().unwrap();
         for (key, want) in run["counters"].as_object().unwrap() {
             assert_eq!(num(&c, key), want.as_f64().unwrap(), "{options}: {key}");
         }
@@ -460,8 +463,8 @@ fn stepping_one_event_at_a_time_ends_like_run() {
             n += 1;
         }
         let mut whole = search(&grid, options);
-        let run = whole.run();
-        let a = js_sys::JSON::stringify(&stepped.counters()).unwrap();
+        let run = whole.run().unwrap();
+        let a = js_sys::JSON::stringify(&stepped.counters().unwrap()).unwrap();
         let b = js_sys::JSON::stringify(&get(&run, "counters")).unwrap();
         assert_eq!(a, b, "{options}");
         assert_eq!(stepped.path().to_vec(), whole.path().to_vec(), "{options}");
@@ -494,7 +497,7 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         let options = format!(r#"{{"algorithm":"{algorithm}","filter":"deferred","tie":"low-g"}}"#);
         let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, Some(to_arg(js(&options)))).unwrap();
         s.step(Some(10.0)).unwrap();
-        s.run();
+        s.run().unwrap();
     }
     let mut after_warm_up = 0.0;
     let mut found = 0;
@@ -520,7 +523,7 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         s.step(Some(10.0)).unwrap();
         let _ = s.states();
         let _ = s.inspect(1.0, 0.0).unwrap();
-        if get(&s.run(), "found") == JsValue::TRUE {
+        if get(&s.run().unwrap(), "found") == JsValue::TRUE {
             found += 1;
         }
         let _ = s.path();
@@ -539,4 +542,294 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         grown <= 65_536.0,
         "wasm memory grew by {grown} bytes over 9,900 searches after the first 100"
     );
+}
+
+// ---------------------------------------------------------------- hardening (issue 9)
+
+#[wasm_bindgen_test]
+fn set_blocked_takes_only_booleans_and_0_or_1() {
+    let mut g = JsGrid::empty(4.0, 4.0).unwrap();
+    for bad in [
+        JsValue::from_str("yes"),
+        Object::new().into(),
+        Array::new().into(),
+        JsValue::from(2.0),
+        JsValue::from(0.5),
+        JsValue::UNDEFINED,
+        JsValue::NULL,
+        JsValue::from(f64::NAN),
+    ] {
+        let msg = thrown(g.set_blocked(1.0, 1.0, bad.clone()));
+        assert!(
+            msg.contains("setBlocked needs true or false (or 1 or 0)"),
+            "{bad:?}: {msg}"
+        );
+        assert!(!g.is_blocked(1.0, 1.0).unwrap(), "{bad:?} changed the cell");
+    }
+    g.set_blocked(1.0, 1.0, JsValue::from(1.0)).unwrap();
+    assert!(g.is_blocked(1.0, 1.0).unwrap());
+    g.set_blocked(1.0, 1.0, JsValue::from(0.0)).unwrap();
+    assert!(!g.is_blocked(1.0, 1.0).unwrap());
+    g.set_blocked(1.0, 1.0, JsValue::TRUE).unwrap();
+    assert_eq!(g.blocked_count(), 1);
+}
+
+fn with_key(key: &str, value: &JsValue) -> JsValue {
+    let o = Object::new();
+    Reflect::set(&o, &key.into(), value).unwrap();
+    o.into()
+}
+
+#[wasm_bindgen_test]
+fn options_must_be_plain_objects_of_json_data() {
+    let grid = JsGrid::empty(8.0, 8.0).unwrap();
+    let new = |opts: JsValue| Search::new(&grid, 0.0, 0.0, 7.0, 7.0, Some(to_arg(opts)));
+    let map: JsValue = js_sys::Map::new().into();
+    let date: JsValue = js_sys::Date::new_0().into();
+    let regexp: JsValue = js_sys::RegExp::new("a", "").into();
+    for (opts, says) in [
+        (map.clone(), "got a Map"),
+        (date, "got a Date"),
+        (regexp, "got a RegExp"),
+        (JsValue::from_str("astar"), "got a string"),
+        (JsValue::from(4.0), "got a number"),
+        (with_key("aco", &Array::new().into()), "`aco`"),
+        (with_key("aco", &map), "`aco` must be a plain object"),
+        (
+            with_key("omega", &js_sys::Function::new_no_args("")),
+            "`omega`",
+        ),
+        (
+            with_key("omega", &JsValue::from(f64::INFINITY)),
+            "`omega` must be a finite number",
+        ),
+        (with_key("tie", &JsValue::from(1.0)), "`tie`"),
+    ] {
+        let Err(e) = new(opts) else {
+            panic!("{says}: no error")
+        };
+        let msg = thrown::<()>(Err(e));
+        assert!(msg.contains(says), "{says}: {msg}");
+    }
+    // Objects without a prototype are plain too.
+    let bare: Object = Object::create(&JsValue::NULL.unchecked_into::<Object>());
+    Reflect::set(&bare, &"algorithm".into(), &"bfs".into()).unwrap();
+    let s = new(bare.into()).unwrap();
+    assert!(
+        s.describe().to_lowercase().contains("bfs"),
+        "{}",
+        s.describe()
+    );
+}
+
+#[wasm_bindgen_test]
+fn an_undefined_option_names_itself_and_what_it_needs() {
+    let grid = JsGrid::empty(8.0, 8.0).unwrap();
+    let new = |opts: JsValue| Search::new(&grid, 0.0, 0.0, 7.0, 7.0, Some(to_arg(opts)));
+    let msg = thrown(new(with_key("omega", &JsValue::UNDEFINED)));
+    assert!(
+        msg.contains("search option `omega` is undefined: it needs a number (default 1)"),
+        "{msg}"
+    );
+    assert!(!msg.contains("unit value"), "{msg}");
+    let msg = thrown(new(with_key("algorithm", &JsValue::UNDEFINED)));
+    assert!(
+        msg.contains("`algorithm` is undefined") && msg.contains("`improved`"),
+        "{msg}"
+    );
+    let aco = with_key("seed", &JsValue::UNDEFINED);
+    let msg = thrown(new(with_key("aco", &aco)));
+    assert!(msg.contains("`aco.seed` is undefined"), "{msg}");
+    // A BigInt seed is still a seed.
+    let aco = with_key("seed", &js_sys::BigInt::from(7u64).into());
+    let s = new(with_key("aco", &aco)).unwrap();
+    assert_eq!(
+        get(&get(&s.options().unwrap(), "aco"), "seed").as_f64(),
+        Some(7.0)
+    );
+}
+
+/// A small deterministic generator (xorshift64*), so a failure can be replayed.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+    fn pick<'a>(&mut self, xs: &[&'a str]) -> &'a str {
+        xs[self.below(xs.len())]
+    }
+}
+
+const KEYS: [&str; 18] = [
+    "algorithm",
+    "neighborhood",
+    "heuristic",
+    "tie",
+    "omega",
+    "minCos",
+    "cosine",
+    "filter",
+    "aco",
+    "ants",
+    "iterations",
+    "alpha",
+    "rho",
+    "q",
+    "tau0",
+    "seed",
+    "bogus",
+    "__proto__",
+];
+const WORDS: [&str; 12] = [
+    "bfs",
+    "astar",
+    "improved",
+    "aco",
+    "milp",
+    "lifo",
+    "deferred",
+    "octile",
+    "",
+    "constructor",
+    "toString",
+    "x",
+];
+
+fn random_js(rng: &mut Rng, depth: u32) -> JsValue {
+    let numbers = [
+        0.0,
+        1.0,
+        -1.0,
+        0.5,
+        4.0,
+        8.0,
+        3.0,
+        1e9,
+        f64::NAN,
+        f64::INFINITY,
+        10_000.0,
+    ];
+    match rng.below(if depth > 2 { 9 } else { 13 }) {
+        0 => JsValue::UNDEFINED,
+        1 => JsValue::NULL,
+        2 => JsValue::from_bool(rng.below(2) == 1),
+        3 | 4 => JsValue::from(numbers[rng.below(numbers.len())]),
+        5 | 6 => JsValue::from_str(rng.pick(&WORDS)),
+        7 => js_sys::BigInt::from(rng.next() >> rng.below(64)).into(),
+        8 => js_sys::Symbol::for_("s").into(),
+        9 => js_sys::Map::new().into(),
+        10 => js_sys::Date::new_0().into(),
+        11 => {
+            let a = Array::new();
+            for _ in 0..rng.below(3) {
+                a.push(&random_js(rng, depth + 1));
+            }
+            a.into()
+        }
+        _ => random_object(rng, depth + 1),
+    }
+}
+
+fn random_object(rng: &mut Rng, depth: u32) -> JsValue {
+    let o = Object::new();
+    for _ in 0..rng.below(6) {
+        let key = rng.pick(&KEYS);
+        Reflect::set(&o, &key.into(), &random_js(rng, depth)).unwrap();
+    }
+    o.into()
+}
+
+#[wasm_bindgen_test]
+fn random_option_objects_give_a_search_or_a_clear_error() {
+    let cases: u64 = option_env!("WASM_FUZZ_CASES")
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(2_000);
+    let grid = JsGrid::random(12.0, 12.0, 0.2, JsValue::from(5.0), 0.0, 0.0, 11.0, 11.0).unwrap();
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let (mut made, mut refused) = (0, 0);
+    for case in 0..cases {
+        let opts = if rng.below(8) == 0 {
+            random_js(&mut rng, 0)
+        } else {
+            random_object(&mut rng, 0)
+        };
+        let shown = js_sys::JSON::stringify(&opts)
+            .ok()
+            .and_then(|s| s.as_string())
+            .unwrap_or_default();
+        match Search::new(&grid, 0.0, 0.0, 11.0, 11.0, Some(to_arg(opts))) {
+            Ok(mut s) => {
+                made += 1;
+                // Bounded work: a valid colony may have 10⁴ ants × 10⁵ iterations.
+                s.step(Some(200.0)).unwrap();
+                let _ = s.counters().unwrap();
+                let _ = s.options().unwrap();
+            }
+            Err(e) => {
+                refused += 1;
+                let e: JsValue = e.into();
+                let msg = String::from(e.dyn_into::<js_sys::Error>().unwrap().message());
+                assert!(
+                    !msg.is_empty() && !msg.contains("unit value") && !msg.contains("f64"),
+                    "case {case} {shown}: {msg}"
+                );
+            }
+        }
+    }
+    assert!(
+        made > cases / 20 && refused > cases / 4,
+        "{made} made, {refused} refused"
+    );
+}
+
+#[wasm_bindgen_test]
+fn out_of_memory_is_a_clear_error_and_leaves_everything_usable() {
+    let grid = JsGrid::empty(4096.0, 4096.0).unwrap();
+    let mut alive = Vec::new();
+    let msg = loop {
+        match Search::new(
+            &grid,
+            0.0,
+            0.0,
+            4095.0,
+            4095.0,
+            Some(to_arg(js(r#"{"algorithm":"bfs"}"#))),
+        ) {
+            Ok(s) => alive.push(s),
+            Err(e) => break thrown::<()>(Err(e)),
+        }
+        assert!(
+            alive.len() < 64,
+            "4 GB of wasm memory should be exhausted long before"
+        );
+    };
+    assert!(
+        msg.starts_with("out of memory: ") && msg.contains("MB needed"),
+        "{msg}"
+    );
+    assert!(alive.len() >= 2, "only {} searches fitted", alive.len());
+    // The searches made before are still usable, and so is the grid.
+    let last = alive.last_mut().unwrap();
+    assert_eq!(last.step(Some(10.0)).map(|_| ()).ok(), Some(()));
+    assert!(last.event_index() >= 10.0);
+    assert_eq!(grid.width(), 4096);
+    // Freeing them makes room again.
+    alive.clear();
+    let mut s = Search::new(
+        &grid,
+        0.0,
+        0.0,
+        4095.0,
+        4095.0,
+        Some(to_arg(js(r#"{"algorithm":"bfs"}"#))),
+    )
+    .unwrap();
+    s.step(Some(100.0)).unwrap();
 }

@@ -1,4 +1,4 @@
-//! The façade's `Experiment` class and `Search.milp()` under `wasm-pack test --node`:
+//! The façade's `Experiment` class and `Search.milp().unwrap()` under `wasm-pack test --node`:
 //! the same numbers as the core run natively in the same process, clear errors.
 #![cfg(target_arch = "wasm32")]
 
@@ -111,9 +111,12 @@ fn experiment_config_defaults_and_errors() {
     assert_eq!(ExperimentConfig::default().maps, 100);
 
     let e = new_err(js(r#"{"sise": 20}"#));
-    assert!(e.contains("unknown field `sise`"), "{e}");
+    assert!(e.contains("unknown experiment config key `sise`"), "{e}");
     let e = new_err(js(r#"{"options": {"omgea": 2}}"#));
-    assert!(e.contains("unknown field `omgea`"), "{e}");
+    assert!(
+        e.contains("unknown experiment config key `options.omgea`"),
+        "{e}"
+    );
     let e = new_err(js(r#"{"rates": [0.2, 1.2]}"#));
     assert!(e.contains("obstacle rates must be in [0, 1)"), "{e}");
     let e = new_err(js(r#"{"size": 1}"#));
@@ -123,20 +126,32 @@ fn experiment_config_defaults_and_errors() {
     let e = new_err(js(r#"{"algorithms": ["astra"]}"#));
     assert!(e.contains("unknown variant `astra`"), "{e}");
     let e = new_err(js("[1, 2]"));
-    assert!(e.contains("must be an object"), "{e}");
+    assert!(e.contains("must be a plain object"), "{e}");
     let e = new_err(JsValue::from_f64(3.0));
-    assert!(e.contains("must be an object"), "{e}");
+    assert!(e.contains("must be a plain object"), "{e}");
+    let e = new_err(js_sys::Map::new().into());
+    assert!(e.contains("got a Map"), "{e}");
+    let undef = js_sys::Object::new();
+    js_sys::Reflect::set(&undef, &"maps".into(), &JsValue::UNDEFINED).unwrap();
+    let e = new_err(undef.into());
+    assert!(
+        e.contains("experiment config key `maps` is undefined: it needs a number (default 100)"),
+        "{e}"
+    );
+    let e = new_err(js(r#"{"options": {"aco": [1, 2]}}"#));
+    assert!(e.contains("`options.aco`: it needs a plain object"), "{e}");
+    // A BigInt seed is a seed, as for the search options.
     let big = js_sys::Object::new();
     js_sys::Reflect::set(&big, &"seed".into(), &js_sys::BigInt::from(5u64).into()).unwrap();
-    let e = new_err(big.into());
-    assert!(e.contains("no BigInt"), "{e}");
+    let exp = JsExperiment::new(big.into()).unwrap();
+    assert_eq!(get(&exp.config().unwrap(), "seed").as_f64(), Some(5.0));
 }
 
 #[test]
 fn milp_model_size_before_and_status_after_solving() {
     let grid = JsGrid::empty(4.0, 3.0).unwrap();
     let mut s = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, opts(r#"{"algorithm": "milp"}"#)).unwrap();
-    let before = s.milp();
+    let before = s.milp().unwrap();
     assert_eq!(get(&before, "variables").as_f64(), Some(34.0));
     assert_eq!(get(&before, "constraints").as_f64(), Some(12.0));
     assert_eq!(
@@ -144,9 +159,9 @@ fn milp_model_size_before_and_status_after_solving() {
         Some("solving")
     );
     assert!(get(&before, "objective").is_null());
-    let run = s.run();
+    let run = s.run().unwrap();
     assert_eq!(get(&run, "length").as_f64(), Some(5.0));
-    let after = s.milp();
+    let after = s.milp().unwrap();
     assert_eq!(
         get(&after, "status").as_string().as_deref(),
         Some("optimal")
@@ -156,12 +171,14 @@ fn milp_model_size_before_and_status_after_solving() {
     assert!(get(&after, "solveMs").as_f64().unwrap() >= 0.0);
 
     let astar = Search::new(&grid, 0.0, 0.0, 3.0, 2.0, opts(r#"{"algorithm": "astar"}"#)).unwrap();
-    assert!(astar.milp().is_null());
+    assert!(astar.milp().unwrap().is_null());
 
     // A wall with no gap: infeasible, "no path".
     let mut walled = JsGrid::empty(3.0, 3.0).unwrap();
     for y in 0..3 {
-        walled.set_blocked(1.0, f64::from(y), true).unwrap();
+        walled
+            .set_blocked(1.0, f64::from(y), JsValue::TRUE)
+            .unwrap();
     }
     let mut s = Search::new(
         &walled,
@@ -172,9 +189,9 @@ fn milp_model_size_before_and_status_after_solving() {
         opts(r#"{"algorithm": "milp"}"#),
     )
     .unwrap();
-    assert_eq!(get(&s.run(), "found").as_bool(), Some(false));
+    assert_eq!(get(&s.run().unwrap(), "found").as_bool(), Some(false));
     assert_eq!(
-        get(&s.milp(), "status").as_string().as_deref(),
+        get(&s.milp().unwrap(), "status").as_string().as_deref(),
         Some("infeasible")
     );
 

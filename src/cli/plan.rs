@@ -98,8 +98,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let text = match args.format {
         Format::Json => {
             let mut json = plan_json(&outcome, micros, &args.planner.describe(&options), &verdict);
-            if let Some(milp) = search.as_milp() {
-                milp_json(&mut json, milp);
+            if let (Some(milp), Some(out)) = (search.as_milp(), json.as_object_mut()) {
+                if let serde_json::Value::Object(extra) = json!(milp.summary()) {
+                    out.extend(extra);
+                }
             }
             format!("{json}\n")
         }
@@ -146,19 +148,6 @@ fn plan_json(
         "optimality": verdict.reason,
         "alternative": verdict.alternative,
     })
-}
-
-/// The MILP planner's additions: model size and how the solver ended.
-fn milp_json(json: &mut serde_json::Value, milp: &Milp) {
-    let st = milp.stats();
-    json["variables"] = json!(milp.model().variables());
-    json["constraints"] = json!(milp.model().constraints());
-    json["status"] = json!(milp.status().name());
-    if let Status::Failed(message) = milp.status() {
-        json["error"] = json!(message);
-    }
-    json["lpIterations"] = json!(st.lp_iterations);
-    json["nodes"] = json!(st.nodes);
 }
 
 fn text(

@@ -23,6 +23,7 @@ mod list;
 
 /// What the cosine filter does with a neighbour whose cos θ is below c_min.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum FilterMode {
     /// No filter.
@@ -68,6 +69,7 @@ impl std::str::FromStr for TieBreak {
 /// How OPEN orders cells of equal F. This changes which cells are expanded and, for
 /// inconsistent heuristics such as H₁, which path is returned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum TieBreak {
     /// The cell that entered OPEN first (a stable sort of the paper's OPEN list).

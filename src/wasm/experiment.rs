@@ -49,29 +49,19 @@ pub const BROWSER_CLOCK: &str = "wall clock, performance.now()";
 /// let c = parse_config(r#"{"size": 20, "rates": [0.2], "maps": 3, "pairs": "random"}"#).unwrap();
 /// assert_eq!((c.size, c.maps, c.clock.as_str()), (20, 3, BROWSER_CLOCK));
 /// let e = parse_config(r#"{"sise": 20}"#).unwrap_err().to_string();
-/// assert!(e.contains("unknown field `sise`"), "{e}");
+/// assert!(e.contains("unknown experiment config key `sise`"), "{e}");
+/// let e = parse_config(r#"{"options": {"omega": "x"}}"#).unwrap_err().to_string();
+/// assert!(e.contains("`options.omega`"), "{e}");
 /// assert!(parse_config(r#"{"rates": [1.5]}"#).unwrap_err().to_string().contains("[0, 1)"));
 /// ```
 pub fn parse_config(json: &str) -> Result<ExperimentConfig> {
-    let bad = |e: serde_json::Error| {
+    let value: Value = serde_json::from_str(json).map_err(|e| {
         let msg = e.to_string();
         // serde_json adds "at line 1 column N", which means nothing for a JS object.
         let msg = msg.split(" at line ").next().unwrap_or(&msg).to_string();
         Error::Parameter(format!("bad experiment config: {msg}"))
-    };
-    let mut value: Value = serde_json::from_str(json).map_err(bad)?;
-    let Some(object) = value.as_object_mut() else {
-        return Err(Error::Parameter(
-            "the experiment config must be an object such as { size: 80, rates: [0.1, 0.2], maps: 100 }"
-                .into(),
-        ));
-    };
-    if !object.contains_key("clock") {
-        object.insert("clock".into(), Value::String(BROWSER_CLOCK.into()));
-    }
-    let config: ExperimentConfig = serde_json::from_value(value).map_err(bad)?;
-    config.validate()?;
-    Ok(config)
+    })?;
+    config_from_value(value, &[])
 }
 
 /// A running experiment (JS class `Experiment`): call `step()` until `finished`.
@@ -128,9 +118,7 @@ impl JsExperiment {
     /// JSON keys (`rate`, `algorithm`, `success_rate`, `mean_expanded`, …).
     #[wasm_bindgen(unchecked_return_type = "ExperimentReport")]
     pub fn report(&self) -> std::result::Result<JsValue, JsError> {
-        let text = serde_json::to_string(&self.inner.report())
-            .map_err(|e| JsError::new(&format!("cannot write the report: {e}")))?;
-        js_sys::JSON::parse(&text).map_err(|_| JsError::new("cannot read the report back"))
+        super::convert::to_js(&self.inner.report())
     }
 
     /// The report so far as CSV (the CLI's `--format csv`).
@@ -146,28 +134,34 @@ impl JsExperiment {
     /// The configuration in effect, defaults filled in.
     #[wasm_bindgen(unchecked_return_type = "ExperimentConfig")]
     pub fn config(&self) -> std::result::Result<JsValue, JsError> {
-        let text = serde_json::to_string(self.inner.config())
-            .map_err(|e| JsError::new(&format!("cannot write the config: {e}")))?;
-        js_sys::JSON::parse(&text).map_err(|_| JsError::new("cannot read the config back"))
+        super::convert::to_js(self.inner.config())
     }
 }
 
-/// A JS configuration object as JSON text, then parsed and checked.
+/// A JS configuration object read as JSON data ([`super::convert::JsReader`]: plain
+/// objects only, every bad key named), then deserialized and checked.
 fn config_arg(config: &JsValue) -> Result<ExperimentConfig> {
     if config.is_undefined() || config.is_null() {
         return parse_config("{}");
     }
-    if !config.is_object() || js_sys::Array::is_array(config) {
-        return parse_config("[]");
+    let mut reader = super::convert::JsReader::default();
+    let value = reader.read("the experiment config", config)?;
+    config_from_value(value, &reader.undefined)
+}
+
+/// The configuration from JSON data: a missing `clock` names the browser's.
+fn config_from_value(mut value: Value, undefined: &[String]) -> Result<ExperimentConfig> {
+    let Some(object) = value.as_object_mut() else {
+        return Err(Error::Parameter(
+            "the experiment config must be a plain object such as { size: 80, rates: [0.1, 0.2], maps: 100 }"
+                .into(),
+        ));
+    };
+    if !object.contains_key("clock") {
+        object.insert("clock".into(), Value::String(BROWSER_CLOCK.into()));
     }
-    let text = js_sys::JSON::stringify(config)
-        .ok()
-        .and_then(|s| s.as_string())
-        .ok_or_else(|| {
-            Error::Parameter(
-                "the experiment config must hold only numbers, strings, booleans, arrays and objects (no BigInt)"
-                    .into(),
-            )
-        })?;
-    parse_config(&text)
+    let config: ExperimentConfig =
+        super::convert::from_value("experiment config key", value, undefined)?;
+    config.validate()?;
+    Ok(config)
 }

@@ -13,7 +13,9 @@ use crate::search::{CellInfo, Event, Outcome, StepSearch};
 
 /// What the last [`Session::step`] changed. Its buffers are reused from call to call,
 /// so stepping allocates nothing once they have grown.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, tsify_next::Tsify)]
+#[serde(rename_all = "camelCase")]
+#[tsify(missing_as_null)]
 pub struct StepRecord {
     /// Events done by the last call.
     pub events: u32,

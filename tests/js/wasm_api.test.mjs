@@ -31,7 +31,7 @@ test("bad input throws a clear Error and leaves every instance usable", () => {
   throwsError(() => Grid.empty("ten", 4), /width must be an integer.*NaN/);
   throwsError(() => Grid.fromMap("type octile\nheight 1\nwidth 2\nmap\n.x\n"), /^line 5: /);
   throwsError(() => new Search({}, 0, 0, 1, 1), /Grid/);
-  throwsError(() => new Search(grid, 0, 0, 19, 19, { omega: NaN, algorithm: "improved" }), /ω \(omega\) must be a finite number/);
+  throwsError(() => new Search(grid, 0, 0, 19, 19, { omega: NaN, algorithm: "improved" }), /`omega` must be a finite number, got NaN/);
   throwsError(() => new Search(grid, 0, 0, 19, 19, { tieBreak: "lifo" }), /unknown search option `tieBreak`/);
   throwsError(() => new Search(grid, 20, 0, 19, 19), /start \(20, 0\) is outside the 20×20 grid/);
   throwsError(() => s.step("many"), /step count must be an integer/);
@@ -107,11 +107,99 @@ test("the .d.ts is typed", () => {
     "counters(): SearchCounters;",
     "states(): Uint8Array;",
     "options?: SearchOptions | null",
-    "export interface SearchOptions",
+    "export type SearchOptions = PlannerOptions;",
+    "export interface PlannerOptions",
     "readonly last: SearchEvent | null;",
+    "setBlocked(x: number, y: number, blocked: boolean | 0 | 1): void;",
   ]) {
     assert.ok(dts.includes(sig), `missing in the .d.ts: ${sig}`);
   }
+});
+
+// The keys an interface of the .d.ts declares (generated from the Rust types by tsify).
+function declaredKeys(dts, name) {
+  const m = dts.match(new RegExp(`export interface ${name} \\{([\\s\\S]*?)\\n\\s*\\}`));
+  assert.ok(m, `no interface ${name} in the .d.ts`);
+  const body = m[1].replace(/\/\*\*[\s\S]*?\*\//g, "");
+  return [...body.matchAll(/^\s*(\w+)\??:/gm)].map((k) => k[1]).sort();
+}
+
+test("the .d.ts declares exactly the keys the results have", () => {
+  const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
+  const s = new Search(Grid.empty(5, 5), 0, 0, 4, 4, { algorithm: "astar" });
+  const changes = s.step(3);
+  assert.deepEqual(Object.keys(changes.toJSON()).sort(), declaredKeys(dts, "StepRecord"));
+  const run = s.run();
+  assert.deepEqual(Object.keys(run).sort(), declaredKeys(dts, "RunResult"));
+  assert.deepEqual(Object.keys(s.counters()).sort(), declaredKeys(dts, "SearchCounters"));
+  assert.deepEqual(Object.keys(s.inspect(1, 1)).sort(), declaredKeys(dts, "CellInspection"));
+  assert.deepEqual(Object.keys(s.options()).sort(), declaredKeys(dts, "PlannerOptions"));
+  assert.deepEqual(Object.keys(s.options().aco).sort(), declaredKeys(dts, "AcoOptions"));
+  const milp = new Search(Grid.empty(3, 3), 0, 0, 2, 2, { algorithm: "milp" });
+  assert.deepEqual(Object.keys(milp.milp()).sort(), declaredKeys(dts, "MilpInfo"));
+  s.free();
+  milp.free();
+});
+
+test("setBlocked takes only booleans (or 0 and 1)", () => {
+  const g = Grid.empty(4, 4);
+  for (const bad of ["yes", {}, [], 2, undefined, null, "true"]) {
+    throwsError(() => g.setBlocked(1, 1, bad), /setBlocked needs true or false \(or 1 or 0\)/);
+    assert.equal(g.isBlocked(1, 1), false, `${JSON.stringify(bad)} changed the cell`);
+  }
+  g.setBlocked(1, 1, 1);
+  assert.equal(g.isBlocked(1, 1), true);
+  g.setBlocked(1, 1, false);
+  g.setBlocked(2, 2, true);
+  assert.equal(g.blockedCount(), 1);
+  g.free();
+});
+
+test("options that are not a plain object of JSON data are refused, naming the key", () => {
+  const g = Grid.empty(8, 8);
+  class Options { constructor() { this.algorithm = "bfs"; } }
+  for (const [opts, says] of [
+    [new Map([["algorithm", "bfs"]]), /got a Map/],
+    [new Date(), /got a Date/],
+    [/astar/, /got a RegExp/],
+    [new Options(), /got a Options/],
+    [{ aco: [] }, /`aco`/],
+    [{ aco: new Map() }, /`aco` must be a plain object/],
+    [{ omega: () => 1 }, /`omega`/],
+    [{ omega: undefined }, /search option `omega` is undefined: it needs a number \(default 1\)/],
+    [{ algorithm: undefined }, /`algorithm` is undefined: it needs one of `bfs`/],
+    [{ aco: { ants: "10" } }, /bad search option `aco.ants`/],
+  ]) {
+    throwsError(() => new Search(g, 0, 0, 7, 7, opts), says);
+  }
+  const s = new Search(g, 0, 0, 7, 7, Object.assign(Object.create(null), { algorithm: "bfs" }));
+  assert.equal(s.run().found, true);
+  s.free();
+  g.free();
+});
+
+test("running out of wasm memory throws a clear Error and leaves every object usable and freeable", () => {
+  const grid = Grid.empty(4096, 4096);
+  const alive = [];
+  let error;
+  while (!error) {
+    try {
+      alive.push(new Search(grid, 0, 0, 4095, 4095, { algorithm: "bfs" }));
+    } catch (e) {
+      error = e;
+    }
+    assert.ok(alive.length < 64, "4 GB of wasm memory should be exhausted long before");
+  }
+  assert.ok(error instanceof Error);
+  assert.match(error.message, /^out of memory: \d+ MB needed for the search/);
+  assert.ok(alive.length >= 2, `only ${alive.length} searches fitted`);
+  const last = alive[alive.length - 1];
+  assert.equal(last.step(10).events, 10);
+  for (const s of alive) s.free();
+  const s = new Search(grid, 0, 0, 4095, 4095, { algorithm: "bfs" });
+  assert.equal(s.step(100).events, 100);
+  s.free();
+  grid.free();
 });
 
 test("in a browser, image() and paint() give the Okabe-Ito pixels that putImageData draws", async () => {

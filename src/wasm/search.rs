@@ -1,0 +1,368 @@
+//! JS classes `Search` (a step-wise search over a copy of a grid) and `StepChanges`
+//! (what its last `step()` changed).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use js_sys::{Reflect, Uint32Array, Uint8Array, Uint8ClampedArray};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::{Clamped, JsCast};
+
+use super::convert::{self, CellInspection, RunResult, SearchCounters};
+use super::grid::JsGrid;
+use super::session::{Session, StepRecord};
+use super::{args, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
+use crate::planner::PlannerOptions;
+
+/// What the last `step()` changed (JS class `StepChanges`).
+///
+/// `step()` returns the same object every time, refreshed in place, so stepping
+/// allocates nothing: read what you need before the next `step`, `seek`, `reset` or
+/// `run`. The arrays are fresh copies made when read; `toJSON()` gives a plain snapshot.
+#[wasm_bindgen]
+pub struct StepChanges {
+    record: Rc<RefCell<StepRecord>>,
+}
+
+#[wasm_bindgen]
+impl StepChanges {
+    /// Events done by the last call.
+    #[wasm_bindgen(getter)]
+    pub fn events(&self) -> u32 {
+        self.record.borrow().events
+    }
+
+    /// The cell expanded most recently in the search (null before the first expansion).
+    #[wasm_bindgen(getter, unchecked_return_type = "number | null")]
+    pub fn current(&self) -> JsValue {
+        or_null(self.record.borrow().current)
+    }
+
+    /// Cells that entered OPEN.
+    #[wasm_bindgen(getter)]
+    pub fn opened(&self) -> Uint32Array {
+        Uint32Array::from(&self.record.borrow().opened[..])
+    }
+
+    /// Cells that entered CLOSED.
+    #[wasm_bindgen(getter)]
+    pub fn closed(&self) -> Uint32Array {
+        Uint32Array::from(&self.record.borrow().closed[..])
+    }
+
+    /// Cells rejected by the cosine filter.
+    #[wasm_bindgen(getter)]
+    pub fn filtered(&self) -> Uint32Array {
+        Uint32Array::from(&self.record.borrow().filtered[..])
+    }
+
+    /// Cells that got a cheaper g.
+    #[wasm_bindgen(getter)]
+    pub fn updated(&self) -> Uint32Array {
+        Uint32Array::from(&self.record.borrow().updated[..])
+    }
+
+    /// Cells handed back to OPEN by the deferred queue.
+    #[wasm_bindgen(getter)]
+    pub fn released(&self) -> Uint32Array {
+        Uint32Array::from(&self.record.borrow().released[..])
+    }
+
+    /// The last event of the search so far (null before the first).
+    #[wasm_bindgen(getter, unchecked_return_type = "SearchEvent | null")]
+    pub fn last(&self) -> Result<JsValue, JsError> {
+        match self.record.borrow().last.as_ref() {
+            Some(e) => convert::to_js(e),
+            None => Ok(JsValue::NULL),
+        }
+    }
+
+    /// Whether the search has ended.
+    #[wasm_bindgen(getter)]
+    pub fn finished(&self) -> bool {
+        self.record.borrow().finished
+    }
+
+    /// Null while running, then whether a path was found.
+    #[wasm_bindgen(getter, unchecked_return_type = "boolean | null")]
+    pub fn found(&self) -> JsValue {
+        or_null(self.record.borrow().found)
+    }
+
+    /// A plain-object snapshot of every field, cell lists as plain arrays (also what
+    /// `JSON.stringify` uses).
+    #[wasm_bindgen(js_name = toJSON, unchecked_return_type = "StepRecord")]
+    pub fn to_json(&self) -> Result<JsValue, JsError> {
+        convert::to_js(&*self.record.borrow())
+    }
+}
+
+/// A step-wise search over a copy of a grid (JS class `Search`).
+#[wasm_bindgen]
+pub struct Search {
+    pub(super) session: Session,
+    record: Rc<RefCell<StepRecord>>,
+    changes: Option<JsValue>,
+    rgba: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl Search {
+    /// A search from (sx, sy) to (gx, gy) on a copy of `grid`; `options` as the core's
+    /// PlannerOptions in camelCase (missing fields take defaults; unknown keys, values
+    /// of the wrong type and anything but a plain object throw).
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        grid: &JsGrid,
+        sx: f64,
+        sy: f64,
+        gx: f64,
+        gy: f64,
+        options: Option<OptionsArg>,
+    ) -> Result<Search, JsError> {
+        let start = point_arg(sx, sy, "start").map_err(js_err)?;
+        let goal = point_arg(gx, gy, "goal").map_err(js_err)?;
+        let options = options.map_or(JsValue::UNDEFINED, Into::into);
+        let options: PlannerOptions =
+            convert::options_from_js("search option", &options).map_err(js_err)?;
+        let cells = grid.core().len() as u64;
+        memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)?;
+        let session = Session::new(grid.core(), start, goal, options).map_err(js_err)?;
+        Ok(Search {
+            session,
+            record: Rc::default(),
+            changes: None,
+            rgba: Vec::new(),
+        })
+    }
+
+    /// Does up to `n` events (default 1; fewer when the search ends) and returns what
+    /// changed: this search's `StepChanges` object, refreshed in place.
+    #[wasm_bindgen(unchecked_return_type = "StepChanges")]
+    pub fn step(&mut self, n: Option<f64>) -> Result<JsValue, JsError> {
+        let n = args::count("step count", n.unwrap_or(1.0)).map_err(js_err)?;
+        self.session.step(n, &mut self.record.borrow_mut());
+        Ok(self.changes())
+    }
+
+    /// Runs to the end and returns the result; `micros` is the time this call took
+    /// inside wasm, by `performance.now()`.
+    #[wasm_bindgen(unchecked_return_type = "RunResult")]
+    pub fn run(&mut self) -> Result<JsValue, JsError> {
+        let t0 = now_ms();
+        let outcome = self.session.run(&mut self.record.borrow_mut());
+        let micros = (now_ms() - t0) * 1000.0;
+        convert::to_js(&RunResult::of(&outcome, self.session.search(), micros))
+    }
+
+    /// A zero-copy view of the per-cell state bytes (0 free, 1 blocked, 2 open,
+    /// 3 closed, 4 filtered, 5 path), row by row. It is live: it shows each later step
+    /// without being taken again, until wasm memory grows (the view then has length 0)
+    /// or `reset`/`seek` back rebuilds the search (the view then shows stale memory).
+    /// Taking it again is cheap: do so after any such call. Treat it as read-only.
+    pub fn states(&self) -> Uint8Array {
+        let states = self.session.search().states();
+        // SAFETY: the view aliases `states`, which lives as long as this search's
+        // current planner. Creating it allocates nothing in wasm, so the slice is valid
+        // when the view is made; afterwards the view is only read by JS between calls,
+        // while no Rust reference to the bytes is alive. Memory growth detaches the
+        // view (length 0) instead of leaving it dangling; a rebuilt planner (reset,
+        // seek back) leaves it pointing at freed bytes, which is why the docs tell
+        // callers to re-take it after those calls.
+        unsafe { Uint8Array::view(states) }
+    }
+
+    /// Everything known about the cell at (x, y) now.
+    #[wasm_bindgen(unchecked_return_type = "CellInspection")]
+    pub fn inspect(&self, x: f64, y: f64) -> Result<JsValue, JsError> {
+        let p = point_arg(x, y, "cell").map_err(js_err)?;
+        let info = self.session.inspect(p.x, p.y).map_err(js_err)?;
+        convert::to_js(&CellInspection::from(&info))
+    }
+
+    /// The counters now.
+    #[wasm_bindgen(unchecked_return_type = "SearchCounters")]
+    pub fn counters(&self) -> Result<JsValue, JsError> {
+        let search = self.session.search();
+        convert::to_js(&SearchCounters::of(&search.counters(), search))
+    }
+
+    /// The path found, as cell ids from start to goal (empty until found).
+    pub fn path(&self) -> Uint32Array {
+        Uint32Array::from(self.session.search().path())
+    }
+
+    /// Number of events done so far.
+    #[wasm_bindgen(getter, js_name = eventIndex)]
+    pub fn event_index(&self) -> f64 {
+        self.session.event_index() as f64
+    }
+
+    /// Back to before the first event, same grid and options.
+    pub fn reset(&mut self) -> Result<(), JsError> {
+        self.reserve_replan()?;
+        self.session
+            .reset(&mut self.record.borrow_mut())
+            .map_err(js_err)
+    }
+
+    /// The state after exactly `k` events (or the end if there are fewer); returns the
+    /// event index reached. Going back replays from the start.
+    pub fn seek(&mut self, k: f64) -> Result<f64, JsError> {
+        let k = args::int_in("event index", k, 0, u32::MAX).map_err(js_err)?;
+        if u64::from(k) < self.session.event_index() {
+            self.reserve_replan()?;
+        }
+        let at = self
+            .session
+            .seek(u64::from(k), &mut self.record.borrow_mut())
+            .map_err(js_err)?;
+        Ok(at as f64)
+    }
+
+    /// Paints the cell states into `image` (an ImageData of the grid's size, or any
+    /// `{ width, height, data: Uint8ClampedArray }`) and returns it; with no argument,
+    /// returns `image()`.
+    #[wasm_bindgen(unchecked_return_type = "ImageData")]
+    pub fn paint(&mut self, image: Option<ImageArg>) -> Result<JsValue, JsError> {
+        let Some(image) = image.map(JsValue::from) else {
+            return self.image().map(Into::into);
+        };
+        let (w, h) = (self.session.grid().width(), self.session.grid().height());
+        let get = |k: &str| Reflect::get(&image, &JsValue::from_str(k)).ok();
+        let size = (
+            get("width").and_then(|v| v.as_f64()),
+            get("height").and_then(|v| v.as_f64()),
+        );
+        if size != (Some(f64::from(w)), Some(f64::from(h))) {
+            return Err(JsError::new(&format!(
+                "paint needs an ImageData of the grid's size {w}×{h}"
+            )));
+        }
+        let data = get("data")
+            .and_then(|d| d.dyn_into::<Uint8ClampedArray>().ok())
+            .filter(|d| d.length() as usize == w as usize * h as usize * 4)
+            .ok_or_else(|| {
+                JsError::new("paint needs an ImageData whose data is a Uint8ClampedArray")
+            })?;
+        self.fill_rgba()?;
+        data.copy_from(&self.rgba);
+        Ok(image)
+    }
+
+    /// A new ImageData (1 px per cell) showing the cell states; browser only (throws
+    /// where there is no ImageData, e.g. in Node). It is a view of this search's pixel
+    /// buffer: put it on the canvas right away (`putImageData` copies it).
+    pub fn image(&mut self) -> Result<web_sys::ImageData, JsError> {
+        self.fill_rgba()?;
+        let (w, h) = (self.session.grid().width(), self.session.grid().height());
+        web_sys::ImageData::new_with_u8_clamped_array_and_sh(Clamped(&self.rgba), w, h).map_err(
+            |e| {
+                JsError::new(&format!(
+                    "cannot make an ImageData here (browser only; use paint(imageData) elsewhere): {}",
+                    convert::js_message(&e)
+                ))
+            },
+        )
+    }
+
+    /// One line naming the planner, its options and its tie-break.
+    pub fn describe(&self) -> String {
+        self.session.options().describe()
+    }
+
+    /// The options in effect, defaults filled in.
+    #[wasm_bindgen(unchecked_return_type = "SearchOptions")]
+    pub fn options(&self) -> Result<JsValue, JsError> {
+        convert::to_js(self.session.options())
+    }
+
+    /// Number of columns of the grid searched.
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> u32 {
+        self.session.grid().width()
+    }
+
+    /// Number of rows of the grid searched.
+    #[wasm_bindgen(getter)]
+    pub fn height(&self) -> u32 {
+        self.session.grid().height()
+    }
+
+    /// The start as [x, y].
+    #[wasm_bindgen(getter, unchecked_return_type = "[number, number]")]
+    pub fn start(&self) -> JsValue {
+        point_js(self.session.start())
+    }
+
+    /// The goal as [x, y].
+    #[wasm_bindgen(getter, unchecked_return_type = "[number, number]")]
+    pub fn goal(&self) -> JsValue {
+        point_js(self.session.goal())
+    }
+}
+
+impl Drop for Search {
+    /// Frees this search's `StepChanges` now: left to JS, its Rust side would live until
+    /// the garbage collector runs its finalizers, which a busy loop never lets happen.
+    fn drop(&mut self) {
+        if let Some(changes) = self.changes.take() {
+            // If JS already freed it, `free` does nothing.
+            let _ = changes.unchecked_into::<Freeable>().free();
+        }
+    }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// The options argument, typed `SearchOptions` in the `.d.ts` (generated from
+    /// `PlannerOptions`).
+    #[wasm_bindgen(typescript_type = "SearchOptions")]
+    pub type OptionsArg;
+    /// An ImageData or look-alike, typed for the `.d.ts` (checked by hand).
+    #[wasm_bindgen(
+        typescript_type = "ImageData | { width: number; height: number; data: Uint8ClampedArray }"
+    )]
+    pub type ImageArg;
+    /// Any wasm-bindgen object, seen through its `free()` method.
+    type Freeable;
+    #[wasm_bindgen(method, catch)]
+    fn free(this: &Freeable) -> Result<(), JsValue>;
+}
+
+impl Search {
+    fn changes(&mut self) -> JsValue {
+        let record = &self.record;
+        self.changes
+            .get_or_insert_with(|| {
+                JsValue::from(StepChanges {
+                    record: Rc::clone(record),
+                })
+            })
+            .clone()
+    }
+
+    /// A reset or a step back plans the search again: check the room first.
+    fn reserve_replan(&self) -> Result<(), JsError> {
+        let cells = self.session.grid().len() as u64;
+        memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)
+    }
+
+    fn fill_rgba(&mut self) -> Result<(), JsError> {
+        let grid = self.session.grid();
+        let need = grid.len() * 4;
+        if self.rgba.capacity() < need {
+            self.rgba
+                .try_reserve_exact(need - self.rgba.len())
+                .map_err(|_| {
+                    js_err(crate::error::Error::Parameter(format!(
+                        "out of memory: {} MB needed for the picture",
+                        (need as u64).div_ceil(1 << 20)
+                    )))
+                })?;
+        }
+        let (s, g) = (grid.id(self.session.start()), grid.id(self.session.goal()));
+        paint::paint(self.session.search().states(), s, g, &mut self.rgba);
+        Ok(())
+    }
+}
