@@ -254,7 +254,7 @@ pub struct SolverStats {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[cfg_attr(feature = "wasm", tsify(missing_as_null))]
-#[serde(rename = "MilpInfo", rename_all = "camelCase")]
+#[serde(rename_all = "camelCase")]
 pub struct MilpSummary {
     /// Binary variables of the model (one per ordered pair of adjacent free cells).
     pub variables: usize,

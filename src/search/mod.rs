@@ -27,7 +27,7 @@ pub const NO_PARENT: u32 = u32::MAX;
 /// What a cell is at some moment of a search. Stored as one byte a cell.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
-#[serde(rename = "CellStateName", rename_all = "kebab-case")]
+#[serde(rename_all = "kebab-case")]
 #[repr(u8)]
 pub enum CellState {
     /// Free and not yet reached.
@@ -62,7 +62,8 @@ impl CellState {
 /// One step of a search. Cells are ids (`y * width + x`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
-#[serde(rename = "SearchEvent", tag = "kind", rename_all = "kebab-case")]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
+#[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum Event {
     /// `cell` left OPEN and entered CLOSED (Algorithm 1, lines 4–6).
     Expand {

@@ -93,6 +93,12 @@ pub fn js_shown(v: &JsValue) -> String {
 const TS_ALIASES: &'static str = r#"
 /** The options of `new Search(…)`: the core's PlannerOptions; missing keys take defaults. */
 export type SearchOptions = PlannerOptions;
+/** One event of a search (the core's Event); which fields it has depends on `kind`. */
+export type SearchEvent = Event;
+/** The name of a cell state; the byte in `states()` is its index in this list. */
+export type CellStateName = CellState;
+/** What `search.milp()` gives: the core's MilpSummary. */
+export type MilpInfo = MilpSummary;
 "#;
 
 /// The counters of a search as JavaScript sees them (`search.counters()`).
@@ -244,8 +250,10 @@ where
             json_kind(&value)
         )));
     }
-    if let Ok(default) = serde_json::to_value(T::default()) {
-        check_records(what, &value, &default, "")?;
+    if has_array(&value) {
+        if let Ok(default) = serde_json::to_value(T::default()) {
+            check_records(what, &value, &default, "")?;
+        }
     }
     // `undefined` is refused even where null is fine (`heuristic`): it is almost always a
     // variable that was never set. Unknown keys are left to serde, which names them.
@@ -274,6 +282,14 @@ where
                 format!("bad {what} `{path}`: {inner}")
             }))
         }
+    }
+}
+
+fn has_array(v: &Value) -> bool {
+    match v {
+        Value::Array(_) => true,
+        Value::Object(o) => o.values().any(has_array),
+        _ => false,
     }
 }
 
@@ -456,10 +472,12 @@ impl JsReader {
             return Ok(Value::Array(out));
         }
         let object: &js_sys::Object = v.unchecked_ref();
+        // Plain: made by `{ … }` or `Object.create(null)`, so its prototype is null or an
+        // `Object.prototype`, the one object whose own prototype is null. (Comparing with
+        // this realm's `Object.prototype` would refuse objects from another realm: a
+        // worker's message, a `vm` context.)
         let proto: JsValue = js_sys::Object::get_prototype_of(v).into();
-        let object_prototype: JsValue =
-            js_sys::Object::get_prototype_of(&js_sys::Object::new()).into();
-        let plain = proto.is_null() || proto == object_prototype;
+        let plain = proto.is_null() || js_sys::Object::get_prototype_of(&proto).is_null();
         if !plain {
             let kind = js_sys::Reflect::get(&proto, &JsValue::from_str("constructor"))
                 .ok()
@@ -473,9 +491,21 @@ impl JsReader {
             )));
         }
         let mut out = serde_json::Map::new();
-        for key in js_sys::Object::keys(object).iter() {
-            let key = key.as_string().unwrap_or_default();
-            let item = js_sys::Reflect::get(v, &JsValue::from_str(&key)).map_err(|e| {
+        // Reflect.ownKeys, not Object.keys: it is caught if a Proxy throws (an exception
+        // going through wasm would leave the grid argument borrowed for good).
+        let keys = js_sys::Reflect::own_keys(object).map_err(|e| {
+            Error::Parameter(format!(
+                "{}: listing its keys threw: {}",
+                at(path),
+                js_message(&e)
+            ))
+        })?;
+        for key_js in keys.iter() {
+            // Symbol keys are not data.
+            let Some(key) = key_js.as_string() else {
+                continue;
+            };
+            let item = js_sys::Reflect::get(v, &key_js).map_err(|e| {
                 Error::Parameter(format!(
                     "{}: reading `{key}` threw: {}",
                     at(path),

@@ -14,27 +14,62 @@ use wasm_bindgen::prelude::*;
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, ExperimentConfig};
 
+// Written by hand (the experiment's types live in the core's experiment module); one key a
+// line, so that tests/js/wasm_api.test.mjs can check these keys against what the calls return.
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
 /** The core's ExperimentConfig in camelCase; missing fields take the paper's defaults. */
 export interface ExperimentConfig {
-  size?: number; rates?: number[]; maps?: number; seed?: number;
+  size?: number;
+  rates?: number[];
+  maps?: number;
+  seed?: number | bigint;
   pairs?: 'corners' | 'random';
   algorithms?: ('bfs' | 'dijkstra' | 'astar' | 'cp-astar' | 'improved-strict' | 'improved-deferred' | 'improved-off' | 'aco')[];
-  options?: SearchOptions; sweep?: { param: 'omega' | 'min-cos'; values: number[] } | null;
-  minBatchUs?: number; maxRepeats?: number; clock?: string; batches?: number;
+  options?: SearchOptions;
+  sweep?: ExperimentSweep | null;
+  minBatchUs?: number;
+  maxRepeats?: number;
+  clock?: string;
+  batches?: number;
+}
+/** A sweep of one parameter over values. */
+export interface ExperimentSweep {
+  param: 'omega' | 'min-cos';
+  values: number[];
 }
 /** One row, with the keys of the CLI's `experiment --format json`. */
 export interface ExperimentRow {
-  rate: number; algorithm: string; maps: number; success_rate: number;
-  mean_expanded: number; max_expanded: number; mean_time_us: number | null;
-  mean_deviation: number | null; max_deviation: number | null;
-  time_ratio_vs_astar: number | null; mean_filtered: number; omega?: number; min_cos?: number;
+  rate: number;
+  algorithm: string;
+  maps: number;
+  success_rate: number;
+  mean_expanded: number;
+  max_expanded: number;
+  mean_time_us: number | null;
+  mean_deviation: number | null;
+  max_deviation: number | null;
+  time_ratio_vs_astar: number | null;
+  mean_filtered: number;
+  omega?: number;
+  min_cos?: number;
+}
+/** Per row: on how many maps the filter fired, and how many were solved. */
+export interface ExperimentRowDetail {
+  filterFiredMaps: number;
+  found: number;
+}
+/** Per obstacle rate: maps drawn and redraws of unsolvable ones. */
+export interface ExperimentRateSummary {
+  rate: number;
+  maps: number;
+  redraws: number;
 }
 export interface ExperimentReport {
-  description: string; rows: ExperimentRow[];
-  details: { filterFiredMaps: number; found: number }[];
-  rates: { rate: number; maps: number; redraws: number }[];
+  description: string;
+  rows: ExperimentRow[];
+  details: ExperimentRowDetail[];
+  rates: ExperimentRateSummary[];
 }
 "#;
 

@@ -136,9 +136,31 @@ test("the .d.ts declares exactly the keys the results have", () => {
   assert.deepEqual(Object.keys(s.options()).sort(), declaredKeys(dts, "PlannerOptions"));
   assert.deepEqual(Object.keys(s.options().aco).sort(), declaredKeys(dts, "AcoOptions"));
   const milp = new Search(Grid.empty(3, 3), 0, 0, 2, 2, { algorithm: "milp" });
-  assert.deepEqual(Object.keys(milp.milp()).sort(), declaredKeys(dts, "MilpInfo"));
+  assert.deepEqual(Object.keys(milp.milp()).sort(), declaredKeys(dts, "MilpSummary"));
   s.free();
   milp.free();
+});
+
+test("the hand-written experiment types have the keys the experiment gives", () => {
+  const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
+  const exp = new w.Experiment({ size: 12, rates: [0.2], maps: 1, algorithms: ["bfs", "improved-strict"],
+    sweep: { param: "omega", values: [1] }, minBatchUs: 0, batches: 1 });
+  const config = exp.config();
+  assert.deepEqual(Object.keys(config).sort(), declaredKeys(dts, "ExperimentConfig"));
+  assert.deepEqual(Object.keys(config.sweep).sort(), declaredKeys(dts, "ExperimentSweep"));
+  while (exp.step());
+  const report = exp.report();
+  assert.deepEqual(Object.keys(report).sort(), declaredKeys(dts, "ExperimentReport"));
+  const row = report.rows.find((r) => r.omega !== undefined);
+  assert.ok(row, "a sweep row has omega");
+  assert.deepEqual([...Object.keys(row), "min_cos"].sort(), declaredKeys(dts, "ExperimentRow"));
+  assert.deepEqual(Object.keys(report.details[0]).sort(), declaredKeys(dts, "ExperimentRowDetail"));
+  assert.deepEqual(Object.keys(report.rates[0]).sort(), declaredKeys(dts, "ExperimentRateSummary"));
+  // Every algorithm name the type lists is one the experiment takes.
+  const names = dts.match(/algorithms\?: \(([^)]*)\)\[\]/)[1].match(/'[^']+'/g).map((n) => n.slice(1, -1));
+  assert.ok(names.length >= 8);
+  for (const name of names) new w.Experiment({ size: 12, rates: [0.2], maps: 1, algorithms: [name] }).free();
+  exp.free();
 });
 
 test("setBlocked takes only booleans (or 0 and 1)", () => {
@@ -175,6 +197,13 @@ test("options that are not a plain object of JSON data are refused, naming the k
   const s = new Search(g, 0, 0, 7, 7, Object.assign(Object.create(null), { algorithm: "bfs" }));
   assert.equal(s.run().found, true);
   s.free();
+  // A plain object from another realm (a vm context, a worker's message) is plain too.
+  const foreign = vm.runInNewContext("({ algorithm: 'bfs', aco: { ants: 3 } })");
+  assert.notEqual(Object.getPrototypeOf(foreign), Object.prototype);
+  const t = new Search(g, 0, 0, 7, 7, foreign);
+  assert.equal(t.options().aco.ants, 3);
+  t.free();
+  throwsError(() => new Search(g, 0, 0, 7, 7, vm.runInNewContext("new Map()")), /got a Map/);
   g.free();
 });
 
