@@ -47,6 +47,8 @@ use crate::search::FilterMode;
 
 /// The verdict on one planner, grid and pair of endpoints.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
 #[serde(rename_all = "camelCase")]
 pub struct Admissibility {
     /// Whether the planner is guaranteed to return a shortest path (when it finds one).

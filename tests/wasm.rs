@@ -833,3 +833,34 @@ fn out_of_memory_is_a_clear_error_and_leaves_everything_usable() {
     .unwrap();
     s.step(Some(100.0)).unwrap();
 }
+
+#[wasm_bindgen_test]
+fn results_say_whether_the_path_is_guaranteed_shortest() {
+    let verdict = |w: f64, h: f64, opts: &str| {
+        let grid = JsGrid::empty(w, h).unwrap();
+        let mut s = Search::new(&grid, 0.0, 0.0, w - 1.0, h - 1.0, Some(to_arg(js(opts)))).unwrap();
+        let a = s.admissibility().unwrap();
+        let run = s.run().unwrap();
+        assert_eq!(get(&run, "admissible"), get(&a, "admissible"), "{opts}");
+        let reason = get(&a, "reason").as_string().unwrap();
+        assert!(!reason.is_empty(), "{opts}");
+        (
+            get(&a, "admissible").as_bool().unwrap(),
+            get(&a, "alternative"),
+        )
+    };
+    assert_eq!(verdict(20.0, 20.0, r#"{"algorithm":"astar"}"#).0, true);
+    assert_eq!(verdict(20.0, 20.0, r#"{"algorithm":"bfs"}"#).0, true);
+    let (ok, alternative) = verdict(20.0, 20.0, r#"{"algorithm":"aco"}"#);
+    assert!(!ok && alternative.as_string().is_some());
+    let (ok, _) = verdict(
+        20.0,
+        20.0,
+        r#"{"algorithm":"astar","neighborhood":8,"heuristic":"manhattan"}"#,
+    );
+    assert!(!ok, "Manhattan overestimates on 8-connected grids");
+    // CP-A*'s 0.001·|cross| outgrows a tie-breaker on a large grid.
+    assert!(!verdict(400.0, 400.0, r#"{"algorithm":"cp-astar"}"#).0);
+    let (ok, alternative) = verdict(20.0, 20.0, r#"{"algorithm":"dijkstra"}"#);
+    assert!(ok && alternative.is_null());
+}

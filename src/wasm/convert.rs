@@ -165,12 +165,17 @@ pub struct RunResult {
     pub counters: SearchCounters,
     /// Time of the run inside wasm, by `performance.now()`, in µs.
     pub micros: f64,
+    /// Whether this planner is guaranteed to return a shortest path on this grid
+    /// (`search.admissibility()` says why, and what would be).
+    pub admissible: bool,
 }
 
 impl RunResult {
-    /// The result of `outcome`, reached by `search` in `micros` µs.
-    pub fn of(outcome: &Outcome, search: &dyn StepSearch, micros: f64) -> Self {
+    /// The result of `outcome`, reached by `search` in `micros` µs; `admissible` as
+    /// [`crate::admissible::admissibility`] decided it.
+    pub fn of(outcome: &Outcome, search: &dyn StepSearch, micros: f64, admissible: bool) -> Self {
         RunResult {
+            admissible,
             found: outcome.found,
             length: outcome.length,
             path: outcome.path.iter().map(|p| [p.x, p.y]).collect(),

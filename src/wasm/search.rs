@@ -12,6 +12,7 @@ use super::convert::{self, CellInspection, RunResult, SearchCounters};
 use super::grid::JsGrid;
 use super::session::{Session, StepRecord};
 use super::{args, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
+use crate::admissible::{admissibility, Admissibility};
 use crate::planner::PlannerOptions;
 
 /// What the last `step()` changed (JS class `StepChanges`).
@@ -101,6 +102,7 @@ impl StepChanges {
 #[wasm_bindgen]
 pub struct Search {
     pub(super) session: Session,
+    admissibility: Admissibility,
     record: Rc<RefCell<StepRecord>>,
     changes: Option<JsValue>,
     rgba: Vec<u8>,
@@ -129,6 +131,7 @@ impl Search {
         memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)?;
         let session = Session::new(grid.core(), start, goal, options).map_err(js_err)?;
         Ok(Search {
+            admissibility: admissibility(grid.core(), start, goal, session.options()),
             session,
             record: Rc::default(),
             changes: None,
@@ -152,7 +155,21 @@ impl Search {
         let t0 = now_ms();
         let outcome = self.session.run(&mut self.record.borrow_mut());
         let micros = (now_ms() - t0) * 1000.0;
-        convert::to_js(&RunResult::of(&outcome, self.session.search(), micros))
+        let admissible = self.admissibility.admissible;
+        convert::to_js(&RunResult::of(
+            &outcome,
+            self.session.search(),
+            micros,
+            admissible,
+        ))
+    }
+
+    /// Whether this planner is guaranteed to return a shortest path (when it finds one)
+    /// on this grid between these endpoints, why, and when it is not, a cheap choice that
+    /// is (`alternative`, in the CLI's words). Known before the first step.
+    #[wasm_bindgen(unchecked_return_type = "Admissibility")]
+    pub fn admissibility(&self) -> Result<JsValue, JsError> {
+        convert::to_js(&self.admissibility)
     }
 
     /// A zero-copy view of the per-cell state bytes (0 free, 1 blocked, 2 open,

@@ -135,6 +135,12 @@ test("the .d.ts declares exactly the keys the results have", () => {
   assert.deepEqual(Object.keys(s.inspect(1, 1)).sort(), declaredKeys(dts, "CellInspection"));
   assert.deepEqual(Object.keys(s.options()).sort(), declaredKeys(dts, "PlannerOptions"));
   assert.deepEqual(Object.keys(s.options().aco).sort(), declaredKeys(dts, "AcoOptions"));
+  assert.deepEqual(Object.keys(s.admissibility()).sort(), declaredKeys(dts, "Admissibility"));
+  assert.equal(run.admissible, true);
+  const aco = new Search(Grid.empty(5, 5), 0, 0, 4, 4, { algorithm: "aco" });
+  assert.equal(aco.run().admissible, false);
+  assert.match(aco.admissibility().reason, /no optimality guarantee/);
+  aco.free();
   const milp = new Search(Grid.empty(3, 3), 0, 0, 2, 2, { algorithm: "milp" });
   assert.deepEqual(Object.keys(milp.milp()).sort(), declaredKeys(dts, "MilpSummary"));
   s.free();

@@ -233,7 +233,7 @@ export class Pane {
     }
     // The cell the last event was about (a neighbour being opened, updated or filtered).
     const e = this.last;
-    const about = e && e.cell !== undefined && (e.kind === "open" || e.kind === "update" || e.kind === "filter") ? e.cell : null;
+    const about = e && (e.kind === "open" || e.kind === "update" || e.kind === "filter") ? e.cell : null;
     if (!this.finished && e && about !== null && about !== cur) {
       const color = e.kind === "filter" ? COLORS.filtered : COLORS.open;
       overlay.ring(r, { x: about % m.width, y: Math.floor(about / m.width) }, color, 6);

@@ -148,7 +148,8 @@ export function narrate(pane, width) {
     case "iteration":
       return n + `iteration ${(e.index ?? 0) + 1} done: pheromone evaporates and is laid on the ants' paths; best so far ${e.best === null || e.best === undefined ? "none" : fd(e.best)}.`;
     default:
-      return n + e.kind;
+      // Every kind is handled above (SearchEvent is a union generated from the Rust enum).
+      return n + /** @type {{ kind: string }} */ (e).kind;
   }
 }
 
@@ -194,7 +195,7 @@ export class Pseudocode {
   show(last, opts, finished, found) {
     /** @type {string | null} */
     let kind = last ? last.kind : null;
-    if (last && kind === "open" && (last.parent === null || last.parent === undefined)) kind = "start";
+    if (last && last.kind === "open" && (last.parent === null || last.parent === undefined)) kind = "start";
     // Nothing to do when the same kind of event follows itself (most frames while playing).
     const key = [kind, opts && opts.algorithm, opts && opts.filter, opts && opts.cosine, opts && opts.omega, finished, found].join("|");
     if (key === this.key) return;
