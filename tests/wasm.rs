@@ -849,8 +849,8 @@ fn results_say_whether_the_path_is_guaranteed_shortest() {
             get(&a, "alternative"),
         )
     };
-    assert_eq!(verdict(20.0, 20.0, r#"{"algorithm":"astar"}"#).0, true);
-    assert_eq!(verdict(20.0, 20.0, r#"{"algorithm":"bfs"}"#).0, true);
+    assert!(verdict(20.0, 20.0, r#"{"algorithm":"astar"}"#).0);
+    assert!(verdict(20.0, 20.0, r#"{"algorithm":"bfs"}"#).0);
     let (ok, alternative) = verdict(20.0, 20.0, r#"{"algorithm":"aco"}"#);
     assert!(!ok && alternative.as_string().is_some());
     let (ok, _) = verdict(

@@ -217,7 +217,6 @@ impl Search {
 
     /// Back to before the first event, same grid and options.
     pub fn reset(&mut self) -> Result<(), JsError> {
-        self.reserve_replan()?;
         self.session
             .reset(&mut self.record.borrow_mut())
             .map_err(js_err)
@@ -227,9 +226,6 @@ impl Search {
     /// event index reached. Going back replays from the start.
     pub fn seek(&mut self, k: f64) -> Result<f64, JsError> {
         let k = args::int_in("event index", k, 0, u32::MAX).map_err(js_err)?;
-        if u64::from(k) < self.session.event_index() {
-            self.reserve_replan()?;
-        }
         let at = self
             .session
             .seek(u64::from(k), &mut self.record.borrow_mut())
@@ -357,12 +353,6 @@ impl Search {
                 })
             })
             .clone()
-    }
-
-    /// A reset or a step back plans the search again: check the room first.
-    fn reserve_replan(&self) -> Result<(), JsError> {
-        let cells = self.session.grid().len() as u64;
-        memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)
     }
 
     fn fill_rgba(&mut self) -> Result<(), JsError> {
