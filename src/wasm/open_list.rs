@@ -3,7 +3,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::{args, js_err, Search};
+use super::{args, convert, js_err, Search};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_OPEN_LIST: &'static str = r#"
@@ -51,8 +51,7 @@ impl Search {
         let Some(list) = self.session.search().open_list(limit) else {
             return Ok(JsValue::NULL);
         };
-        // A missing tie key is `null`, not `undefined`.
-        let out = serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true);
-        serde::Serialize::serialize(&list, &out).map_err(|e| JsError::new(&e.to_string()))
+        // One JSON text, like every result (a missing tie key is `null`).
+        convert::to_js(&list)
     }
 }
