@@ -95,7 +95,7 @@ export function narrate(pane, width) {
   const o = pane.opts;
   const cosine = o.algorithm === "improved" && o.cosine && o.omega !== 0;
   /** G, H (and H₁) and F of an opened or updated cell, H read from the cell. */
-  const numbers = (/** @type {wasm_bindgen.SearchEvent} */ ev) => {
+  const numbers = (/** @type {{ cell: number, g: number, h: number, f: number }} */ ev) => {
     if (ev.cell === undefined || ev.g === undefined || ev.f === undefined) return "";
     if (!cosine) return `G ${fd(ev.g)}, H ${fd(ev.h)}, F ${fd(ev.f)}`;
     const i = search.inspect(ev.cell % width, Math.floor(ev.cell / width));
