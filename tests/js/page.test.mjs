@@ -259,16 +259,19 @@ test("walls, start and goal can be edited from the keyboard on a focused map", a
   await context.close();
 });
 
-test("a tap on a touch screen toggles a wall", async () => {
+test("a tap on a touch screen draws and erases a wall with the Draw and Erase tools", async () => {
   const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, hasTouch: true });
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
   await page.fill("#map-rate", "0");
   await page.click("#new-map");
   await settle(page);
+  // (With the Toggle tool a tap inspects the cell: tests/js/page_phone.test.mjs.)
+  await page.check('input[name="tool"][value="draw"]');
   const p = await cellPoint(page, 1, 5, 5);
   await page.touchscreen.tap(p.x, p.y);
   await settle(page);
   assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(5, 5)), true);
+  await page.check('input[name="tool"][value="erase"]');
   await page.touchscreen.tap(p.x, p.y);
   await settle(page);
   assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(5, 5)), false);

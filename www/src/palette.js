@@ -32,7 +32,7 @@ export const LEGEND = [
   ["filtered", "filtered by cos θ"],
   ["path", "path"],
   ["start", "start S"],
-  ["goal", "goal G"],
+  ["goal", "goal E"],
   ["current", "current node"],
   ["exact", "exact path (MILP), dashed"],
 ];
@@ -49,5 +49,5 @@ export function buildLegend(root) {
     root.append(el("span", { class: "legend-item" }, [sw, label]));
   }
   const cone = el("span", { class: "swatch swatch-cone", "aria-hidden": "true" });
-  root.append(el("span", { class: "legend-item" }, [cone, "c_min cone (improved A*)"]));
+  root.append(el("span", { class: "legend-item" }, [cone, "shaded: outside the c_min cone, where improved A* filters neighbours"]));
 }

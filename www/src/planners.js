@@ -55,7 +55,7 @@ export const OPTIONS = {
   },
   heuristic: {
     label: "Heuristic H",
-    explain: "Estimate of the distance to G. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
+    explain: "Estimate of the distance to the goal E. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
     type: "select",
     values: [["", "auto"], ["manhattan", "Manhattan"], ["octile", "octile"], ["euclidean", "Euclidean"]],
     def: "",
@@ -69,7 +69,7 @@ export const OPTIONS = {
   },
   cosine: {
     label: "Cosine term",
-    explain: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→G get a smaller F.",
+    explain: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→E get a smaller F.",
     type: "checkbox",
     def: true,
   },
@@ -99,7 +99,7 @@ export const OPTIONS = {
     def: "strict",
   },
   // ACO (the paper's other control). Sent to wasm nested as { aco: { ants, ... } }.
-  ants: { label: "Ants", explain: "Ants per iteration; each walks from S until it reaches G or gets stuck.", type: "number", min: 1, max: 10000, step: 1, def: 10, aco: "ants", int: true },
+  ants: { label: "Ants", explain: "Ants per iteration; each walks from S until it reaches E or gets stuck.", type: "number", min: 1, max: 10000, step: 1, def: 10, aco: "ants", int: true },
   iterations: { label: "Iterations", explain: "Rounds of ants; pheromone evaporates and is laid after each round.", type: "number", min: 1, max: 100000, step: 1, def: 20, aco: "iterations", int: true },
   alpha: { label: "α (pheromone)", explain: "Weight of the pheromone τ in an ant's choice τ^α · η^β.", type: "number", min: 0, max: 20, step: 0.5, def: 1, aco: "alpha" },
   beta: { label: "β (heuristic)", explain: "Weight of η = 1 / (1 + H): how strongly ants head for G.", type: "number", min: 0, max: 20, step: 0.5, def: 3, aco: "beta" },
@@ -130,7 +130,7 @@ export const PLANNERS = {
   "cp-astar": {
     label: "CP-A*",
     name: "A* with the cross-product tie-breaker",
-    explain: "Adds 0.001·|cross(P−G, S−G)| to H to prefer cells near the line S→G. Only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
+    explain: "Adds 0.001·|cross(P−E, S−E)| to H to prefer cells near the line S→E. Only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
     uses: ["neighborhood", "heuristic", "tie"],
   },
   improved: {
@@ -142,7 +142,7 @@ export const PLANNERS = {
   aco: {
     label: "ACO",
     name: "Ant colony optimisation",
-    explain: "Ants walk at random, biased by pheromone and by distance to G; the best path of all ants wins. No optimality guarantee.",
+    explain: "Ants walk at random, biased by pheromone and by distance to E; the best path of all ants wins. No optimality guarantee.",
     uses: ["neighborhood", "ants", "iterations", "alpha", "beta", "rho", "acoSeed"],
     // ACO counts work in ant moves and has no OPEN list.
     counters: { expanded: "ant moves", openSize: null },

@@ -11,7 +11,7 @@ import { clearMessage, message } from "../core/messages.js";
 /** @typedef {import("../view/render.js").Renderer} Renderer */
 /** @typedef {"auto" | "draw" | "erase"} Tool */
 /**
- * @typedef {{ mode: "wall", blocked: boolean, last: XY, pointerId: number }
+ * @typedef {{ mode: "wall", blocked: boolean, last: XY, pointerId: number, pending?: boolean }
  *   | { mode: "start" | "goal", last: XY, pointerId: number }} Drag
  */
 
@@ -44,7 +44,8 @@ export class Editor {
     canvas.addEventListener("pointermove", (e) => this.move(e, renderer));
     canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
     canvas.addEventListener("pointercancel", () => { this.drag = null; });
-    canvas.addEventListener("pointerleave", () => { if (!this.drag) this.onHover(null); });
+    // A finger lifted leaves the canvas at once: what it tapped stays inspected.
+    canvas.addEventListener("pointerleave", (e) => { if (!this.drag && e.pointerType !== "touch") this.onHover(null); });
     canvas.addEventListener("keydown", (e) => this.key(e));
     canvas.addEventListener("blur", () => { if (!this.drag) this.onHover(null); });
   }
@@ -68,7 +69,7 @@ export class Editor {
       if (m.isStart(at.x, at.y) || m.isGoal(at.x, at.y)) {
         message("Start and goal cells cannot become walls; press S or G on another cell to move them.", "warning", "endpoint");
       } else m.setWall(at.x, at.y, !m.g.isBlocked(at.x, at.y));
-    } else if (key === "s" || key === "g") {
+    } else if (key === "s" || key === "e" || key === "g") {
       this.cursor = at;
       try {
         m.moveEndpoint(key === "s" ? "start" : "goal", at.x, at.y);
@@ -99,8 +100,11 @@ export class Editor {
     else {
       const tool = this.tool();
       const blocked = tool === "draw" ? true : tool === "erase" ? false : !m.g.isBlocked(c.x, c.y);
-      this.drag = { mode: "wall", blocked, last: c, pointerId: e.pointerId };
-      m.setWall(c.x, c.y, blocked);
+      // Touch with the Toggle tool: a tap inspects the cell, a drag draws (from its first cell).
+      const pending = e.pointerType === "touch" && tool === "auto";
+      this.drag = { mode: "wall", blocked, last: c, pointerId: e.pointerId, pending };
+      if (pending) this.onHover(c, e);
+      else m.setWall(c.x, c.y, blocked);
     }
     canvas.classList.toggle("dragging-endpoint", this.drag.mode !== "wall");
   }
@@ -119,6 +123,10 @@ export class Editor {
     const d = this.drag, m = this.model;
     if (c.x === d.last.x && c.y === d.last.y) return;
     if (d.mode === "wall") {
+      if (d.pending) {
+        d.pending = false;
+        m.setWall(d.last.x, d.last.y, d.blocked);
+      }
       for (const p of lineCells(d.last, c)) m.setWall(p.x, p.y, d.blocked);
     } else if (!m.g.isBlocked(c.x, c.y) && !(d.mode === "start" ? m.isGoal(c.x, c.y) : m.isStart(c.x, c.y))) {
       // Endpoints follow the pointer over free cells and wait at the last free one.

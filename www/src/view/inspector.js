@@ -95,7 +95,7 @@ export class Inspector {
     const isGoal = model.isGoal(cell.x, cell.y), isStart = model.isStart(cell.x, cell.y);
     const head = el("p", { class: "insp-cell" }, [
       el("strong", { text: `(${cell.x}, ${cell.y})` }),
-      isStart ? " start S" : isGoal ? " goal G" : "",
+      isStart ? " start S" : isGoal ? " goal E" : "",
       el("span", { class: "insp-src", text: source === "current" ? " · current node" : " · under the pointer" }),
     ]);
     if (!live.length) {
@@ -114,9 +114,9 @@ export class Inspector {
       el("thead", {}, el("tr", {}, [el("th", { text: "" }), ...live.map((p) => el("th", { scope: "col", text: `${p.letter} · ${PLANNERS[p.opts.algorithm].label}` }))])),
       el("tbody", {}, [
         row("state", (i, o) => stateWord(i.state, o.algorithm)),
-        row("G", (i) => fmt(i.g, 3), "Cost from S to this cell along its parent links"),
-        row("H", (i) => fmt(i.h, 3), "The base estimate of the distance to G"),
-        row("cos θ", (i) => `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→G and S→G (Eq. 6)"),
+        row("G", (i) => fmt(i.g, 3), "G: the cost from S to this cell so far, along its parent links (G is never the goal: that is E)"),
+        row("H", (i) => fmt(i.h, 3), "The base estimate of the distance to the goal E"),
+        row("cos θ", (i) => `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→E and S→E (Eq. 6)"),
         row("ω·cos θ", (i, o) => (improved(o) ? fmt(i.cosTerm, 3) : "not used"), "Subtracted from H by improved A* (Eq. 7)"),
         row("H₁", (i, o) => (improved(o) ? fmt(i.h - i.cosTerm, 3) : "not used"), "H₁ = H − ω·cos θ: improved A*'s estimate (Eq. 7)"),
         row("F", (i) => fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H₁)"),

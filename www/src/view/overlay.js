@@ -7,8 +7,8 @@ import { COLORS } from "../palette.js";
 
 
 /**
- * The c_min cone: improved A* keeps a neighbour A when the angle between A→G and S→G is at
- * most arccos(c_min), i.e. A lies in the cone with apex G, axis towards S and that
+ * The c_min cone: improved A* keeps a neighbour A when the angle between A→E and S→E is at
+ * most arccos(c_min), i.e. A lies in the cone with apex E, axis towards S and that
  * half-angle. Shades the outside (where neighbours are filtered) and draws the two edges.
  * @param {Renderer} r
  * @param {XY} start
@@ -61,7 +61,7 @@ export function cone(r, start, goal, minCos) {
 }
 
 /**
- * The vector S→G as an arrow.
+ * The vector S→E as an arrow.
  * @param {Renderer} r
  * @param {XY} start
  * @param {XY} goal

@@ -8,6 +8,7 @@ import { COLORS } from "../palette.js";
 import { checkOptions, defaultOptions, describe, filters, PLANNERS, tieName, toWasmOptions } from "../planners.js";
 import { stateWord, whyText } from "./inspector.js";
 import * as overlay from "./overlay.js";
+import { OpenListView } from "./open-list.js";
 import { Renderer } from "./render.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
@@ -75,6 +76,8 @@ export class Pane {
     this.canvasWrap = el("div", { class: "canvas-wrap" }, [this.canvas, this.tip]);
     this.counters = el("dl", { class: "counters" });
     this.progress = el("p", { class: "pane-progress" });
+    /** The live OPEN list beside the map. */
+    this.openView = new OpenListView();
     this.buildDom();
     this.renderer = new Renderer(this.canvas);
   }
@@ -100,6 +103,7 @@ export class Pane {
       this.callout,
       this.counters,
       this.progress,
+      this.openView.root,
     );
   }
 
@@ -244,7 +248,7 @@ export class Pane {
       overlay.ring(r, view.hover, "#444", 6);
     }
     overlay.endpoint(r, m.start, COLORS.start, "S");
-    overlay.endpoint(r, m.goal, COLORS.goal, "G");
+    overlay.endpoint(r, m.goal, COLORS.goal, "E");
   }
 
   /**
@@ -256,7 +260,7 @@ export class Pane {
     if (!this.search) return;
     const i = this.search.inspect(cell.x, cell.y);
     const deg = degrees(i.cos);
-    const where = model.isStart(cell.x, cell.y) ? " · S" : model.isGoal(cell.x, cell.y) ? " · G" : "";
+    const where = model.isStart(cell.x, cell.y) ? " · S" : model.isGoal(cell.x, cell.y) ? " · E (goal)" : "";
     const rows = [
       `<b>(${cell.x}, ${cell.y})${where}</b> ${stateWord(i.state, this.opts.algorithm)}`,
       this.opts.algorithm === "improved" && this.opts.cosine
@@ -344,7 +348,7 @@ export class Pane {
           `The strict filter dropped ${int(c.filtered)} neighbours, every way around the walls among them: ` +
           `the paper's filter makes A* <em>incomplete</em>. Try filter “deferred”.`);
       } else if (this.opts.algorithm === "aco") {
-        say("fail", `<strong>No ant reached G</strong>, but ${refName} finds a path of length ${fmt(ref.length, 2)}. More ants or iterations, or a larger β, help.`);
+        say("fail", `<strong>No ant reached E</strong>, but ${refName} finds a path of length ${fmt(ref.length, 2)}. More ants or iterations, or a larger β, help.`);
       } else {
         say("fail", `<strong>No path found, but ${refName} finds one</strong> (length ${fmt(ref.length, 2)}).`);
       }

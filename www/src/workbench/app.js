@@ -33,6 +33,8 @@ export class App {
   constructor() {
     this.model = new MapModel();
     this.panes = [new Pane(0, byId("pane-0")), new Pane(1, byId("pane-1"))];
+    // A row of an OPEN list under the pointer marks its cell on both maps, as the map does.
+    for (const p of this.panes) p.openView.onHover = (c) => this.setHover(c);
     this.controls = this.panes.map((p, i) => new PlannerControls(byId(`planner-${i}`), i, (opts) => this.setPaneOptions(i, opts)));
     this.compare = true;
     this.showCone = true;
@@ -212,6 +214,7 @@ export class App {
     for (const p of this.activePanes()) {
       p.draw(view);
       p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
+      p.openView.update(p.search, p.opts, this.hover);
     }
     this.placeTips();
     this.updateCompareLine();
@@ -371,8 +374,11 @@ export class App {
       const boxW = p.canvasWrap.clientWidth;
       const top = p.canvasWrap.getBoundingClientRect().top + window.scrollY;
       // Leave room below for the counters (and keep a sensible minimum).
-      const below = p.counters.offsetHeight + p.progress.offsetHeight + 28;
-      const boxH = Math.max(200, window.innerHeight - Math.max(top, 0) - below);
+      // ... and for the head and first rows of the OPEN list, so that it is seen with the map.
+      const below = p.counters.offsetHeight + p.progress.offsetHeight + 28 + (p.openView.root.open ? 110 : 24);
+      let boxH = Math.max(200, window.innerHeight - Math.max(top, 0) - below);
+      // Phones: the panes are stacked and scroll; the map takes the width.
+      if (window.innerWidth <= 600) boxH = Math.max(boxH, boxW);
       // Whole device pixels per cell once cells are a few pixels wide, and a canvas that is
       // exactly the map: no margins, even grid lines.
       const dpr = window.devicePixelRatio || 1;

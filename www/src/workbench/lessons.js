@@ -34,7 +34,7 @@ export const LESSONS = [
   {
     id: "open",
     title: "1 · Open field",
-    explain: "No walls. FIFO A* fills the whole S–G rectangle (all F tie); the cosine term pulls improved A* along S→G.",
+    explain: "No walls. FIFO A* fills the whole S–E rectangle (all F tie); the cosine term pulls improved A* along S→E.",
     random: { width: 48, height: 48, rate: 0, seed: 1 },
     panes: [{ algorithm: "astar" }, { algorithm: "improved" }],
   },
@@ -59,14 +59,14 @@ export const LESSONS = [
   {
     id: "tie",
     title: "4 · Tie-breaking decides",
-    explain: "Same open field, both with “high G first”. Plain A* now walks almost straight to G and expands far fewer cells than improved A*.",
+    explain: "Same open field, both with “high G first”. Plain A* now walks almost straight to E and expands far fewer cells than improved A*.",
     random: { width: 48, height: 48, rate: 0, seed: 1 },
     panes: [{ algorithm: "astar", tie: "high-g" }, { algorithm: "improved", tie: "high-g" }],
   },
   {
     id: "corners",
     title: "5 · Corner to corner: the filter never fires",
-    explain: "The paper's set-up, S and G at opposite corners of 80×80: every cell is inside the 60° cone, so nothing is filtered.",
+    explain: "The paper's set-up, S and E at opposite corners of 80×80: every cell is inside the 60° cone, so nothing is filtered.",
     random: { width: 80, height: 80, rate: 0.2, seed: 1 },
     start: { x: 0, y: 0 },
     goal: { x: 79, y: 79 },

@@ -1,0 +1,90 @@
+// Phones and tablets (issue 11): at 390×844 nothing scrolls sideways, the panes are stacked
+// at full width, text is at least 14 px, and a tap inspects a cell (a drag draws); at
+// 1024×768 the panes sit side by side.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launchBrowser } from "./helpers/browser.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, cellPoint, screenshot } from "./page_helpers.mjs";
+
+let browser;
+before(async () => {
+  requirePkg();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+});
+
+const box = (page, sel) => page.$eval(sel, (e) => { const r = e.getBoundingClientRect(); return { left: r.left, right: r.right, top: r.top, bottom: r.bottom, width: r.width }; });
+
+test("390×844: no horizontal overflow, stacked panes, text ≥ 14 px, every lesson", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  for (const id of ["open", "gap", "deferred", "tie", "corners"]) {
+    await page.click(`#lesson-${id}`);
+    await settle(page);
+    await page.evaluate(() => document.activeElement && document.activeElement.blur());
+    await page.keyboard.press("End");
+    await settle(page);
+    const [sw, iw] = await page.evaluate(() => [document.documentElement.scrollWidth, innerWidth]);
+    assert.ok(sw <= iw, `lesson ${id}: page is ${sw} px wide in a ${iw} px window`);
+    const a = await box(page, "#pane-0"), b = await box(page, "#pane-1");
+    assert.ok(b.top >= a.bottom - 1, `lesson ${id}: panes stacked`);
+    assert.ok(a.width > 0.9 * iw, `lesson ${id}: pane A is ${a.width} px of ${iw}`);
+  }
+  await screenshot(page, "class-phone-390.png");
+  // Text people read is at least 14 px (pseudo-code, notes, help, counters, OPEN list).
+  const small = await page.evaluate(() => {
+    const out = [];
+    for (const sel of [".help", "ol.code li code", "ol.code .note", ".counter dt", ".counter dd", ".open-table td", ".pane-desc", ".compare-line", "#event-line", ".legend"]) {
+      for (const e of document.querySelectorAll(sel)) {
+        if (!e.getClientRects().length) continue;
+        const px = parseFloat(getComputedStyle(e).fontSize);
+        if (px < 14) out.push(`${sel}: ${px}px`);
+      }
+    }
+    return [...new Set(out)];
+  });
+  assert.deepEqual(small, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a tap inspects a cell; a touch drag draws a wall", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  await page.$eval("#pane-0 canvas", (c) => c.scrollIntoView({ block: "center" }));
+  const p = await cellPoint(page, 0, 6, 7);
+  await page.touchscreen.tap(p.x, p.y);
+  await settle(page);
+  assert.deepEqual(await page.evaluate(() => CA.app.hover), { x: 6, y: 7 });
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(6, 7)), false, "a tap does not draw");
+  assert.match(await page.$eval("#pane-0 .tip", (t) => t.textContent), /\(6, 7\)/);
+  // A drag draws (CDP touch events: down, move across cells, up).
+  const q = await cellPoint(page, 0, 10, 7);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: p.x, y: p.y }] });
+  for (let k = 1; k <= 6; k++) await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: p.x + ((q.x - p.x) * k) / 6, y: p.y }] });
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await settle(page);
+  const walls = await page.evaluate(() => [6, 7, 8, 9, 10].map((x) => CA.app.model.grid.isBlocked(x, 7)));
+  assert.deepEqual(walls, [true, true, true, true, true]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("1024×768: the panes side by side, no horizontal overflow", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1024, height: 768 } });
+  await page.click("#lesson-open");
+  await settle(page);
+  const a = await box(page, "#pane-0"), b = await box(page, "#pane-1");
+  assert.ok(b.left >= a.right - 1 && Math.abs(a.top - b.top) < 2, "side by side");
+  const [sw, iw] = await page.evaluate(() => [document.documentElement.scrollWidth, innerWidth]);
+  assert.ok(sw <= iw, `${sw} > ${iw}`);
+  await screenshot(page, "class-tablet-1024.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
