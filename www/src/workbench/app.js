@@ -47,6 +47,8 @@ export class App {
     this.drawPending = false;
     this.rebuildPending = false;
     this.layoutPending = false;
+    /** When the OPEN lists were last refreshed (ms, performance.now). */
+    this.openShownAt = 0;
     /** @type {number | undefined} */
     this.rebuildMs = undefined;
     /** @type {{ median: number, max: number, runs: number } | undefined} */
@@ -211,11 +213,15 @@ export class App {
     if (this.rebuildPending) this.rebuildNow();
     if (this.hover && !m.contains(this.hover.x, this.hover.y)) this.hover = null;
     const view = { model: m, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath() };
+    const now = performance.now();
     for (const p of this.activePanes()) {
       p.draw(view);
       p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
-      p.openView.update(p.search, p.opts, this.hover);
+      // While playing, the lists follow at most 5 times a second (they cost a queue copy and
+      // a table each); stepped or paused, every frame.
+      if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) p.openView.update(p.search, p.opts, this.hover);
     }
+    if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) this.openShownAt = now;
     this.placeTips();
     this.updateCompareLine();
     this.playback.update();
