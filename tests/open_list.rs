@@ -85,10 +85,15 @@ fn check_entries(list: &OpenList, c: &Case) -> Result<(), TestCaseError> {
             let (a, b) = (&pair[0], &pair[1]);
             prop_assert!(a.f <= b.f, "{:?} before {:?}", a, b);
             if a.f == b.f {
+                // The tie key is the G the entry was queued with (an ulp off today's G
+                // when a cheaper G rounded to the same F).
                 match list.tie {
-                    TieBreak::HighG => prop_assert!(a.g >= b.g),
-                    TieBreak::LowG => prop_assert!(a.g <= b.g),
+                    TieBreak::HighG => prop_assert!(a.tie_key >= b.tie_key),
+                    TieBreak::LowG => prop_assert!(a.tie_key <= b.tie_key),
                     TieBreak::Fifo | TieBreak::Lifo => {}
+                }
+                if let (Some(k), TieBreak::HighG | TieBreak::LowG) = (a.tie_key, list.tie) {
+                    prop_assert!((k - a.g).abs() <= 1e-9 * a.g.abs().max(1.0));
                 }
             }
         }

@@ -9,13 +9,16 @@ use crate::search::open_list::{entries, OpenList, OpenOrder, Popped};
 use crate::search::CellState;
 
 impl Open {
-    /// Takes out the entry that comes next, live or stale: the order bits of its F and
-    /// its cell.
-    fn pop_any(&mut self) -> Option<(u64, u32)> {
+    /// Takes out the entry that comes next, live or stale: the order bits of its F, of
+    /// its tie key (heap entries; buckets have integer G, so G is the key) and its cell.
+    fn pop_any(&mut self) -> Option<(u64, Option<u64>, u32)> {
         match self {
-            Open::Heap(heap) => heap.pop().map(|e| (e.f, e.cell)),
-            Open::Floors(queue) => queue.pop().map(|e| (e.f, e.cell)),
-            Open::Buckets { queue, .. } => queue.pop().map(|(f, c)| (order_bits(f as f64), c)),
+            Open::Heap(heap) => heap.pop().map(|e| (e.f, Some(e.tie), e.cell)),
+            Open::Floors(queue) => queue.pop().map(|e| (e.f, Some(e.tie), e.cell)),
+            // Integer G: the key is G itself, exact.
+            Open::Buckets { queue, .. } => {
+                queue.pop().map(|(f, c)| (order_bits(f as f64), None, c))
+            }
         }
     }
 }
@@ -53,7 +56,7 @@ impl BestFirst {
         };
         let mut deferred: BinaryHeap<Entry> = self.deferred.clone();
         let entries_deferred = self.drain(limit, CellState::Filtered, || {
-            deferred.pop().map(|e| (e.f, e.cell))
+            deferred.pop().map(|e| (e.f, Some(e.tie), e.cell))
         });
         OpenList {
             order: OpenOrder::F,
@@ -72,11 +75,11 @@ impl BestFirst {
         &self,
         limit: usize,
         wanted: CellState,
-        mut pop: impl FnMut() -> Option<(u64, u32)>,
+        mut pop: impl FnMut() -> Option<(u64, Option<u64>, u32)>,
     ) -> Vec<crate::search::open_list::OpenEntry> {
         let mut seen = HashSet::new();
         let next = || loop {
-            let (f_bits, cell) = pop()?;
+            let (f_bits, tie_bits, cell) = pop()?;
             let c = cell as usize;
             if self.frame.get(cell) != wanted
                 || f_bits != order_bits(self.g[c] + self.h[c])
@@ -98,9 +101,14 @@ impl BestFirst {
                 cos: self.cosine.at(point),
                 h1: self.h[c],
                 f: from_order_bits(f_bits),
-                tie_key: match self.cfg.tie {
-                    TieBreak::HighG | TieBreak::LowG => Some(g),
-                    TieBreak::Fifo | TieBreak::Lifo => None,
+                // The key the entry was queued with, which is what orders the pops: it
+                // can differ from today's G by an ulp when a cheaper G rounded to the
+                // same F and left the older entry live (8-connected sums of √2).
+                tie_key: match (self.cfg.tie, tie_bits) {
+                    (TieBreak::HighG, Some(t)) => Some(-from_order_bits(t)),
+                    (TieBreak::LowG, Some(t)) => Some(from_order_bits(t)),
+                    (TieBreak::HighG | TieBreak::LowG, None) => Some(g),
+                    (TieBreak::Fifo | TieBreak::Lifo, _) => None,
                 },
             });
         };
