@@ -186,8 +186,10 @@ test("playing advances the search; space pauses it", async () => {
   await page.keyboard.press("Space");
   await page.waitForFunction(() => CA.app.timeline.t > 20);
   await page.keyboard.press("Space");
+  // The key event may reach the page's handler after press() returns (a loaded machine):
+  // wait for the pause itself, then read the time it stopped at.
+  await page.waitForFunction(() => !CA.app.timeline.playing, null, { timeout: 5000 });
   const t = await page.evaluate(() => CA.app.timeline.t);
-  assert.equal(await page.evaluate(() => CA.app.timeline.playing), false);
   await page.waitForTimeout(150);
   assert.equal(await page.evaluate(() => CA.app.timeline.t), t, "paused: time stands still");
   assert.deepEqual(errors, []);
