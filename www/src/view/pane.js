@@ -76,6 +76,9 @@ export class Pane {
     this.canvasWrap = el("div", { class: "canvas-wrap" }, [this.canvas, this.tip]);
     this.counters = el("dl", { class: "counters" });
     this.progress = el("p", { class: "pane-progress" });
+    /** Whether this planner, on this map, is guaranteed to return a shortest path (Rust's
+     * admissibility check), said next to the result. */
+    this.optimality = el("p", { class: "pane-optimality", "data-admissible": "" });
     /** The live OPEN list beside the map. */
     this.openView = new OpenListView();
     this.buildDom();
@@ -102,6 +105,7 @@ export class Pane {
       this.canvasWrap,
       this.callout,
       this.counters,
+      this.optimality,
       this.progress,
       this.openView.root,
     );
@@ -129,6 +133,25 @@ export class Pane {
     const names = (PLANNERS[this.opts.algorithm].counters) || {};
     const dt = this.counterEls.expanded.previousElementSibling;
     if (dt) dt.textContent = names.expanded || "expanded";
+  }
+
+  /**
+   * Says whether a found path is guaranteed to be a shortest one, and why (or what would be).
+   * @param {wasm_bindgen.Admissibility | null} a
+   */
+  showOptimality(a) {
+    const p = this.optimality;
+    if (!a) {
+      p.replaceChildren();
+      p.dataset.admissible = "";
+      return;
+    }
+    p.dataset.admissible = a.admissible ? "true" : "false";
+    p.replaceChildren(
+      el("b", { text: a.admissible ? "Shortest path guaranteed: " : "Not guaranteed to be shortest: " }),
+      a.reason.replace(/\.?$/, "."),
+      a.alternative ? el("span", { class: "alt", text: " Instead (as CLI options): " + a.alternative.replace(/\.?$/, ".") }) : "",
+    );
   }
 
   /** Frees the wasm search. */
@@ -163,10 +186,12 @@ export class Pane {
       this.finalFound = !!res.found;
       this.finalLength = res.length === undefined ? null : res.length;
       this.runMicros = res.micros;
+      this.showOptimality(s.admissibility());
       s.reset();
     } catch (e) {
       this.dispose();
       this.error = errText(e);
+      this.showOptimality(null);
     }
     this.updateHead();
     return this.error;
