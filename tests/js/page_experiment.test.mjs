@@ -104,7 +104,7 @@ test("the page keeps painting while an experiment runs, and cancel keeps the par
     const tick = () => {
       frames++;
       if (performance.now() - t0 < 1000) requestAnimationFrame(tick);
-      else ok({ frames, status: CA.app.experiment.status, done: CA.app.experiment.exp.done });
+      else ok({ frames, status: CA.app.experiment.status, done: CA.app.experiment.done });
     };
     requestAnimationFrame(tick);
   }));
@@ -119,7 +119,7 @@ test("the page keeps painting while an experiment runs, and cancel keeps the par
   await page.evaluate(() => document.getElementById("experiment").scrollIntoView());
   await screenshot(page, "experiment-running.png");
   await page.click("#exp-cancel");
-  const st = await page.evaluate(() => ({ status: CA.app.experiment.status, done: CA.app.experiment.exp.done, total: CA.app.experiment.exp.total, text: document.getElementById("exp-progress-text").textContent, run: document.getElementById("exp-run").disabled }));
+  const st = await page.evaluate(() => ({ status: CA.app.experiment.status, done: CA.app.experiment.done, total: CA.app.experiment.total, text: document.getElementById("exp-progress-text").textContent, run: document.getElementById("exp-run").disabled }));
   assert.equal(st.status, "cancelled");
   assert.ok(st.done < st.total);
   assert.match(st.text, /Cancelled after \d+ of 600 maps/);
@@ -131,6 +131,77 @@ test("the page keeps painting while an experiment runs, and cancel keeps the par
   assert.match(csv, /^# tie-break fifo;/);
   assert.match(csv, /# partial: \d+ of 600 maps/);
   assert.match(csv, /\nrate,algorithm,maps,success_rate,mean_expanded,max_expanded,mean_time_us,mean_deviation,max_deviation,time_ratio_vs_astar,mean_filtered\n/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a 1024 × 1024 map runs in a background worker: the page paints and handles clicks, and Cancel stops it", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  // BFS alone does one 1024² map in about 2 s here, too short to look at the running panel and
+  // then cancel: so 4 maps, with the A* variants too.
+  await fill(page, "corners", { size: 1024, rates: [0.2], maps: 4, algos: ["bfs", "astar", "cp-astar", "improved-strict", "improved-deferred"] });
+  await page.click("#exp-run");
+  // One map of 1024² takes seconds in wasm; on the page's thread it would hold it that long
+  // (no frame painted). Here it runs in the worker, the page paints and handles a click.
+  const during = await page.evaluate(() => new Promise((ok) => {
+    let frames = 0;
+    const t0 = performance.now();
+    const tick = () => {
+      frames++;
+      if (performance.now() - t0 < 1000) requestAnimationFrame(tick);
+      else ok({ frames, status: CA.app.experiment.status, mode: CA.app.experiment.mode });
+    };
+    requestAnimationFrame(tick);
+  }));
+  assert.equal(during.status, "running", "the 1024² map takes more than a second");
+  assert.equal(during.mode, "worker");
+  assert.ok(during.frames >= 3, `frames painted in 1 s of running: ${during.frames}`);
+  assert.match(await page.textContent("#exp-mode"), /background worker/);
+  const before = await page.evaluate(() => CA.app.showCone);
+  await page.click("#show-cone", { timeout: 2000 });
+  assert.equal(await page.evaluate(() => CA.app.showCone), !before, "a click is handled while the 1024² map runs");
+  for (const [w, h] of [[1440, 900], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await page.evaluate(() => document.getElementById("exp-progress-box").scrollIntoView({ block: "center" }));
+    await screenshot(page, `experiment-worker-running-${w}x${h}.png`);
+  }
+  assert.equal(await page.evaluate(() => CA.app.experiment.status), "running");
+  await page.click("#exp-cancel", { timeout: 2000 });
+  const st = await page.evaluate(() => ({ status: CA.app.experiment.status, worker: CA.app.experiment.worker, text: document.getElementById("exp-progress-text").textContent, run: document.getElementById("exp-run").disabled }));
+  assert.equal(st.status, "cancelled");
+  assert.equal(st.worker, null, "the worker is stopped");
+  assert.match(st.text, /Cancelled after [0-3] of 4 maps/);
+  assert.equal(st.run, false, "Run is enabled again");
+  const shown = await page.$$eval("#exp-table tbody tr", (trs) => trs.length);
+  assert.equal(shown, st.text.startsWith("Cancelled after 0 ") ? 0 : 5, "the maps done before the cancel are kept as rows");
+  // A run after the cancel starts a fresh worker and finishes.
+  await fill(page, "corners", { size: 24, rates: [0.2], maps: 2, algos: ["bfs", "astar"] });
+  const { status } = await runAndWait(page);
+  assert.equal(status, "done");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("without a Worker the experiment runs on the page's thread, says so, and gives the same rows", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await fill(page, "random");
+  const inWorker = await runAndWait(page);
+  assert.equal(await page.evaluate(() => CA.app.experiment.mode), "worker");
+  await page.evaluate(() => {
+    window.Worker = undefined;
+    const x = CA.app.experiment;
+    if (x.worker) x.worker.terminate();
+    x.worker = null;
+    x.mode = null;
+  });
+  const here = await runAndWait(page);
+  assert.equal(here.status, "done");
+  assert.equal(await page.evaluate(() => CA.app.experiment.mode), "main thread");
+  assert.match(await page.textContent("#exp-mode"), /No background worker here .*page's thread/);
+  assert.match(here.text, /chunks, longest/);
+  here.report.rows.forEach((row, i) => {
+    for (const k of UNTIMED) assert.deepEqual(row[k], inWorker.report.rows[i][k], `row ${i}, ${k}`);
+  });
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -1,12 +1,13 @@
 // The "Exact (MILP)" pane: the paper's §III-B model solved by microlp in wasm, in a worker so
-// the page keeps painting through a solve of seconds. The worker is started from a Blob made
-// of wasm-bindgen's glue source (carried as text by pkg/cosine_astar_wasm.js) and this file's
-// worker function, and is handed the wasm bytes: no URL to fetch, so it works on file:// too.
+// the page keeps painting through a solve of seconds. The worker (core/worker.js) is started
+// from a Blob of wasm-bindgen's glue source and this file's solveRequest, and is handed the
+// wasm bytes: no URL to fetch, so it works on file:// too.
 // If a worker cannot start, the solve runs on the page's thread after the "solving" state has
 // been painted, and the pane says that the page pauses.
 import { el } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
+import { startWasmWorker } from "../core/worker.js";
 
 /** @typedef {import("./app.js").App} App */
 /** @typedef {{ type: "solve", id: number, map: string, start: [number, number], goal: [number, number], neighborhood: number }} SolveRequest */
@@ -48,28 +49,6 @@ function solveRequest(api, m, post) {
     if (s) s.free();
     if (grid) grid.free();
   }
-}
-
-/**
- * The worker's message loop (its source is sent as text, followed by solveRequest's):
- * an init with the wasm bytes, then solve requests.
- * @param {typeof solveRequest} solve
- */
-function workerMain(solve) {
-  const scope = /** @type {any} */ (self);
-  scope.onmessage = (/** @type {MessageEvent} */ e) => {
-    const m = e.data;
-    if (m.type === "init") {
-      try {
-        wasm_bindgen.initSync({ module: m.bytes });
-        scope.postMessage({ type: "ready" });
-      } catch (err) {
-        scope.postMessage({ type: "fatal", message: String((err && /** @type {Error} */ (err).message) || err) });
-      }
-      return;
-    }
-    if (m.type === "solve") solve(wasm_bindgen, m, (/** @type {SolveMessage} */ msg) => scope.postMessage(msg));
-  };
 }
 
 export class ExactPanel {
@@ -124,18 +103,7 @@ export class ExactPanel {
     if (this.mode === "main thread") return false;
     if (this.worker) return true;
     try {
-      if (typeof Worker === "undefined" || typeof window.COSINE_ASTAR_GLUE_JS !== "string") throw new Error("no worker source");
-      const src = window.COSINE_ASTAR_GLUE_JS + "\n;(" + workerMain.toString() + ")(" + solveRequest.toString() + ");\n";
-      const url = URL.createObjectURL(new Blob([src], { type: "text/javascript" }));
-      this.worker = new Worker(url);
-      URL.revokeObjectURL(url);
-      const bytes = window.cosineAstarWasmBytes();
-      this.worker.postMessage({ type: "init", bytes }, [bytes.buffer]);
-      this.worker.onmessage = (e) => this.onMessage(e.data);
-      this.worker.onerror = (e) => {
-        e.preventDefault();
-        this.workerFailed("the worker stopped: " + (e.message || "error"));
-      };
+      this.worker = startWasmWorker(solveRequest, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
       this.mode = "worker";
       this.modeNote.textContent = "Solved in a background worker: the page stays responsive while microlp works.";
       return true;

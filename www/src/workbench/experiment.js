@@ -1,10 +1,14 @@
 // The Experiment panel: the paper's §V experiment run in wasm (the same core runner as
-// `cosine-astar experiment`), a map at a time between frames so the page never freezes,
-// with progress, cancel, charts like the paper's Fig. 3 and 4, a table and a CSV download.
+// `cosine-astar experiment`) in a background worker (core/worker.js, as the MILP pane), so the
+// page keeps painting however long one map takes (a 1024² map: seconds), with progress per map,
+// cancel (the worker is stopped, the rows so far are kept), charts like the paper's Fig. 3 and
+// 4, a table and a CSV download. Where a worker cannot start, it runs on the page's thread a
+// map at a time between frames, and the panel says that a large map pauses the page.
 import { download, el, find } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { clearMessage, message } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
+import { startWasmWorker } from "../core/worker.js";
 import { chartLegend, lineChart, SERIES } from "./charts.js";
 
 /** The algorithms offered, in the order of the CLI's rows; checked = the paper's line-up. */
@@ -18,8 +22,46 @@ const ALGOS = [
   ["bfs", true], ["astar", true], ["cp-astar", true], ["improved-strict", true],
   ["improved-deferred", true], ["aco", true], ["dijkstra", false], ["improved-off", false],
 ];
-/** Time budget of one chunk (ms): at least one map, more while the budget lasts. */
+/** Time budget of one chunk (ms) on the page's thread: at least one map, more while the budget lasts. */
 const CHUNK_MS = 16;
+/** The worker reports at most this often (ms), and after the last map. */
+const REPORT_MS = 50;
+
+/**
+ * What the worker reports of a run: the state after a map (throttled to REPORT_MS, always after
+ * the last), or the error that stopped it.
+ * @typedef {{ type: "progress", id: number, done: number, total: number, finished: boolean, report: wasm_bindgen.ExperimentReport, csv: string }
+ *   | { type: "error", id: number, message: string }} RunMessage
+ */
+
+/**
+ * Runs one experiment in the worker (its source is this function's text, with the glue's
+ * `wasm_bindgen` as `api`): so it names nothing outside itself.
+ * @param {typeof wasm_bindgen} api
+ * @param {{ type: "run", id: number, config: wasm_bindgen.ExperimentConfig, reportMs: number }} m
+ * @param {(msg: RunMessage) => void} post
+ */
+function runExperiment(api, m, post) {
+  if (m.type !== "run") return;
+  let exp = null;
+  try {
+    exp = new api.Experiment(m.config);
+    let last = performance.now();
+    for (;;) {
+      const more = exp.step();
+      const now = performance.now();
+      if (!more || exp.finished || now - last >= m.reportMs) {
+        last = now;
+        post({ type: "progress", id: m.id, done: exp.done, total: exp.total, finished: exp.finished, report: exp.report(), csv: exp.csv() });
+      }
+      if (!more || exp.finished) break;
+    }
+  } catch (err) {
+    post({ type: "error", id: m.id, message: String((err && /** @type {Error} */ (err).message) || err) });
+  } finally {
+    if (exp) exp.free();
+  }
+}
 
 export class ExperimentPanel {
   /** @param {HTMLElement} root */
@@ -35,9 +77,24 @@ export class ExperimentPanel {
     this.chunks = 0;
     this.maxChunkMs = 0;
     this.lastPaint = 0;
+    this.lastTick = 0;
+    this.lastDone = 0;
     this.elapsedMs = 0;
     this.csvText = "";
     this.status = "idle"; // idle | running | done | cancelled | error
+    /** Maps done and in all, and whether the run ended (from the worker, or the page's Experiment). */
+    this.done = 0;
+    this.total = 0;
+    this.finished = false;
+    /** The CSV rows of the last report (the worker's; on the page's thread, exp.csv()). */
+    this.csvBody = "";
+    /** @type {Worker | null} */
+    this.worker = null;
+    /** @type {"worker" | "main thread" | null} */
+    this.mode = null;
+    this.runId = 0;
+    /** @type {PanelConfig | null} */
+    this.runConfig = null;
     this.channel = new MessageChannel(); // a task per chunk, not throttled like setTimeout
     this.channel.port1.onmessage = () => this.chunk();
     this.build();
@@ -95,6 +152,7 @@ export class ExperimentPanel {
         el("progress", { id: "exp-progress", max: 1, value: 0, "aria-describedby": "exp-progress-text" }),
         el("output", { id: "exp-progress-text", "aria-live": "polite", text: "Not run yet." }),
       ]),
+      el("p", { class: "help exp-mode", id: "exp-mode" }),
       el("p", { class: "exp-desc", id: "exp-desc" }),
       el("div", { class: "exp-headline", id: "exp-headline", "aria-live": "polite" }),
       el("div", { class: "exp-charts", id: "exp-charts" }),
@@ -182,9 +240,11 @@ export class ExperimentPanel {
 
   start() {
     if (this.running) return;
-    let exp;
+    let exp, config;
     try {
-      exp = new wasm.Experiment(/** @type {wasm_bindgen.ExperimentConfig} */ (this.config()));
+      config = this.config();
+      // Built here too (cheap: no map yet): the settings are checked and described at once.
+      exp = new wasm.Experiment(/** @type {wasm_bindgen.ExperimentConfig} */ (config));
     } catch (e) {
       this.setStatus("error", "Cannot run: " + errText(e));
       message("Experiment: " + errText(e), "error", "experiment");
@@ -200,10 +260,124 @@ export class ExperimentPanel {
     this.chunks = 0;
     this.maxChunkMs = 0;
     this.lastPaint = 0;
+    this.lastTick = 0;
+    this.lastDone = this.t0;
+    this.done = 0;
+    this.total = exp.total;
+    this.finished = false;
+    this.csvBody = "";
+    this.runConfig = config;
+    this.runId += 1;
     this.q("exp-desc").textContent = exp.describe();
     this.setButtons();
-    this.setStatus("running", `Running: 0 / ${exp.total} maps…`);
-    this.schedule();
+    this.setStatus("running", `Running: 0 / ${int(exp.total)} maps…`);
+    if (this.ensureWorker() && this.worker) {
+      this.worker.postMessage({ type: "run", id: this.runId, config, reportMs: REPORT_MS });
+      this.tick(this.runId);
+    } else {
+      this.schedule();
+    }
+  }
+
+  /**
+   * While the worker runs: the elapsed time, repainted a few times a second (a 1024² map takes
+   * seconds between two progress reports; this also shows that the page is alive).
+   * @param {number} id the run
+   */
+  tick(id) {
+    if (!this.running || this.mode !== "worker" || id !== this.runId) return;
+    const now = performance.now();
+    if (now - this.lastTick >= 250) {
+      this.lastTick = now;
+      this.setStatus("running", this.runningText(now));
+    }
+    requestAnimationFrame(() => this.tick(id));
+  }
+
+  /** @param {number} now */
+  runningText(now) {
+    const el = now - this.t0;
+    const left = this.done ? (el / this.done) * (this.total - this.done) : NaN;
+    return `Running: ${int(this.done)} / ${int(this.total)} maps, ${(el / 1000).toFixed(1)} s` + (Number.isFinite(left) ? `, about ${Math.max(0, Math.ceil((left - (now - this.lastDone)) / 1000))} s left…` : "…");
+  }
+
+  /** Starts the worker once; false (and the page's-thread mode) if this browser refuses. */
+  ensureWorker() {
+    if (this.mode === "main thread") return false;
+    if (this.worker) return true;
+    try {
+      this.worker = startWasmWorker(runExperiment, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
+      this.mode = "worker";
+      this.q("exp-mode").textContent = "Runs in a background worker: the page stays responsive, however long a map takes.";
+      return true;
+    } catch (e) {
+      this.workerFailed(errText(e));
+      return false;
+    }
+  }
+
+  /** @param {string} why */
+  workerFailed(why) {
+    if (this.worker) this.worker.terminate();
+    this.worker = null;
+    this.mode = "main thread";
+    this.q("exp-mode").textContent = `No background worker here (${why}): the experiment runs on the page's thread a map at a time between frames, so a large map (e.g. 1024 × 1024) pauses the page while it runs.`;
+    // A run the worker did not finish is redone here, from the start (same seed, same maps).
+    if (this.running && this.runConfig) {
+      try {
+        if (this.exp) this.exp.free();
+        this.exp = new wasm.Experiment(/** @type {wasm_bindgen.ExperimentConfig} */ (this.runConfig));
+      } catch (e) {
+        this.running = false;
+        this.setButtons();
+        this.setStatus("error", "The experiment stopped: " + errText(e));
+        return;
+      }
+      this.done = 0;
+      this.t0 = performance.now();
+      this.schedule();
+    }
+  }
+
+  /** @param {RunMessage} msg */
+  onMessage(msg) {
+    if (!this.running || msg.id !== this.runId) return; // an old run
+    if (msg.type === "error") {
+      this.running = false;
+      this.setButtons();
+      this.setStatus("error", "The experiment stopped: " + msg.message);
+      return;
+    }
+    if (msg.done !== this.done) this.lastDone = performance.now();
+    this.done = msg.done;
+    this.total = msg.total;
+    this.finished = msg.finished;
+    this.report = msg.report;
+    this.csvBody = msg.csv;
+    this.progress(msg.report);
+  }
+
+  /**
+   * After maps were done (in the worker or here): the status, and the rows now and then.
+   * @param {wasm_bindgen.ExperimentReport | null} report the report now, if at hand
+   */
+  progress(report) {
+    const now = performance.now();
+    if (this.finished) {
+      this.running = false;
+      this.elapsedMs = now - this.t0;
+      this.setButtons();
+      const how = this.mode === "worker" ? "in a background worker" : `${this.chunks} chunks, longest ${this.maxChunkMs.toFixed(0)} ms`;
+      this.setStatus("done", `Done: ${int(this.total)} maps in ${(this.elapsedMs / 1000).toFixed(1)} s (${how}).`);
+      if (this.report) this.show(this.report, false);
+      return;
+    }
+    this.setStatus("running", this.runningText(now));
+    if (now - this.lastPaint > 400) {
+      this.lastPaint = now;
+      const r = report || (this.exp && this.exp.report());
+      if (r) this.show(r, true);
+    }
   }
 
   schedule() { this.channel.port2.postMessage(0); }
@@ -227,33 +401,37 @@ export class ExperimentPanel {
     this.chunks += 1;
     this.maxChunkMs = Math.max(this.maxChunkMs, dt);
     const exp = this.exp;
+    if (exp.done !== this.done) this.lastDone = performance.now();
+    this.done = exp.done;
+    this.total = exp.total;
+    this.finished = exp.finished;
     if (exp.finished) {
-      this.running = false;
       this.report = exp.report();
-      this.elapsedMs = performance.now() - this.t0;
-      this.setButtons();
-      this.setStatus("done", `Done: ${int(exp.total)} maps in ${(this.elapsedMs / 1000).toFixed(1)} s (${this.chunks} chunks, longest ${this.maxChunkMs.toFixed(0)} ms).`);
-      this.show(this.report, false);
-      return;
+      this.csvBody = exp.csv();
     }
-    const el = performance.now() - this.t0;
-    const left = (el / exp.done) * (exp.total - exp.done);
-    this.setStatus("running", `Running: ${int(exp.done)} / ${int(exp.total)} maps, ${(el / 1000).toFixed(1)} s, about ${Math.ceil(left / 1000)} s left…`);
-    if (performance.now() - this.lastPaint > 400) {
-      this.lastPaint = performance.now();
-      this.show(exp.report(), true);
-    }
-    this.schedule();
+    this.progress(null);
+    if (!exp.finished) this.schedule();
   }
 
   cancel() {
     const exp = this.exp;
     if (!this.running || !exp) return;
     this.running = false;
-    this.report = exp.report();
+    if (this.mode === "worker") {
+      // A map cannot be interrupted inside wasm: stop the worker (a fresh one starts next
+      // time) and keep the rows of the maps it reported.
+      if (this.worker) this.worker.terminate();
+      this.worker = null;
+      this.mode = null;
+    } else {
+      this.report = exp.report();
+      this.csvBody = exp.csv();
+      this.done = exp.done;
+    }
     this.setButtons();
-    this.setStatus("cancelled", `Cancelled after ${int(exp.done)} of ${int(exp.total)} maps: the rows below are partial.`);
-    this.show(this.report, true);
+    this.setStatus("cancelled", `Cancelled after ${int(this.done)} of ${int(this.total)} maps: the rows below are partial.`);
+    if (this.report) this.show(this.report, true);
+    else for (const id of ["exp-headline", "exp-charts", "exp-table"]) this.q(id).replaceChildren();
   }
 
   setButtons() {
@@ -270,16 +448,16 @@ export class ExperimentPanel {
     this.root.dataset.status = status;
     const p = find(this.root, "#exp-progress", HTMLProgressElement);
     if (this.exp) {
-      p.max = this.exp.total;
-      p.value = this.exp.done;
+      p.max = this.total;
+      p.value = this.done;
     }
     this.q("exp-progress-text").textContent = text;
   }
 
   downloadCsv() {
     if (!this.exp || !this.report) return;
-    const partial = this.exp.finished ? "" : `# partial: ${this.exp.done} of ${this.exp.total} maps\n`;
-    const text = `# ${this.exp.describe()}\n${partial}${this.exp.csv()}`;
+    const partial = this.finished ? "" : `# partial: ${this.done} of ${this.total} maps\n`;
+    const text = `# ${this.exp.describe()}\n${partial}${this.csvBody}`;
     download(text, "cosine-astar-experiment.csv", "text/csv");
     this.csvText = text;
   }
