@@ -121,7 +121,7 @@ export class SearchFigure extends Figure {
     const cur = s.current();
     if (cur !== null && !s.finished) ring(r, s.xy(cur), COLORS.current, 8);
     endpoint(r, this.start, COLORS.start, "S");
-    endpoint(r, this.goal, COLORS.goal, "G");
+    endpoint(r, this.goal, COLORS.goal, "E");
   }
 
   /** Extra layers between the cells and the markers (sections override). */

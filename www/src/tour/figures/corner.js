@@ -15,13 +15,13 @@ export class CornerSection extends SearchFigure {
     super(root, MAPS.corner, "Strict improved A* from corner to corner of a 16 by 16 map");
     this.summary = el("p", { class: "corner-summary", "data-role": "summary" });
     this.side.prepend(legend([["open", "OPEN"], ["closed", "CLOSED"], ["filtered", "filtered"], ["cone", "cone edge"]]), this.summary);
-    this.qMove = question(this.side, "s7-move", "Drag S or G away from its corner until the filter drops a cell.");
+    this.qMove = question(this.side, "s7-move", "Drag S or E away from its corner until the filter drops a cell.");
     this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }])]));
     dragEndpoints(this, this, () => this.run());
     this.run();
   }
 
-  /** Strict improved A* from S to G, and the smallest cos θ of a free cell (from the planner). */
+  /** Strict improved A* from S to E, and the smallest cos θ of a free cell (from the planner). */
   run() {
     const s = this.use({ algorithm: "improved", filter: "strict", tie: "fifo" });
     const probe = new wasm.Search(this.grid, this.start.x, this.start.y, this.goal.x, this.goal.y, { algorithm: "improved" });
@@ -31,7 +31,7 @@ export class CornerSection extends SearchFigure {
     const corners = this.start.x === this.spec.start.x && this.start.y === this.spec.start.y && this.goal.x === this.spec.goal.x && this.goal.y === this.spec.goal.y;
     this.summary.dataset.filtered = String(s.final.filtered);
     this.summary.dataset.minCos = String(min);
-    this.summary.textContent = `${corners ? "Corner to corner" : "S and G moved"}: the search filters ${s.final.filtered} cell${s.final.filtered === 1 ? "" : "s"}; the smallest cos θ of a free cell is ${min.toFixed(3)} (c_min is 0.5)` +
+    this.summary.textContent = `${corners ? "Corner to corner" : "S and E moved"}: the search filters ${s.final.filtered} cell${s.final.filtered === 1 ? "" : "s"}; the smallest cos θ of a free cell is ${min.toFixed(3)} (c_min is 0.5)` +
       (s.found ? "." : ", and it finds no path.");
     if (corners) {
       live("s7-corner-filtered", s.final.filtered);

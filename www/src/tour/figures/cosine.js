@@ -1,4 +1,4 @@
-// §4 The cosine term (Eq. 6–7): θ between A→G and S→G for the cell under the pointer, cos θ
+// §4 The cosine term (Eq. 6–7): θ between A→E and S→E for the cell under the pointer, cos θ
 // as a heat map, H₁ = H − ω·cos θ; S and G can be dragged. The ω slider runs A* and improved
 // A* (filter off, so only the term acts) to the end and compares them; the F values of A* are
 // checked for their parity, the reason ω = 1 only breaks ties.
@@ -24,12 +24,12 @@ export function cosColor(c) {
   if (c >= Math.cos(Math.PI / 6) - 1e-9) return "rgba(0,114,178,0.62)"; // θ ≤ 30°
   if (c >= 0.5 - 1e-9) return "rgba(0,114,178,0.36)"; // 30° < θ ≤ 60°: still kept by the filter
   if (c >= -1e-9) return "rgba(0,114,178,0.12)"; // 60° < θ ≤ 90°
-  return "rgba(204,121,167,0.45)"; // θ > 90°: behind G
+  return "rgba(204,121,167,0.45)"; // θ > 90°: behind E
 }
 
 /**
- * Drag S and G on a figure: a press on S or G picks it up, moving drags it, and on the
- * keyboard S or G puts it on the cursor. `moved` is called with the new endpoints.
+ * Drag S and E on a figure: a press on S or E picks it up, moving drags it, and on the
+ * keyboard S or E (or G) puts it on the cursor. `moved` is called with the new endpoints.
  * @param {Figure} fig
  * @param {{ start: XY, goal: XY, grid: wasm_bindgen.Grid }} state
  * @param {() => void} moved
@@ -56,7 +56,7 @@ export function dragEndpoints(fig, state, moved, other) {
   fig.canvas.addEventListener("pointerup", () => (held = null));
   fig.canvas.addEventListener("keydown", (ev) => {
     const k = ev.key.toLowerCase();
-    if ((k === "s" || k === "g") && fig.cursor) {
+    if ((k === "s" || k === "e" || k === "g") && fig.cursor) {
       ev.preventDefault();
       place(k === "s" ? "start" : "goal", fig.cursor);
     }
@@ -67,7 +67,7 @@ export class CosineSection extends Figure {
   /** @param {HTMLElement} root */
   constructor(root) {
     const spec = MAPS.cosine;
-    super(root, { width: spec.width, height: spec.height, label: "cos θ over the map; drag S or G, point at a cell to see its angle" });
+    super(root, { width: spec.width, height: spec.height, label: "cos θ over the map; drag S or E, point at a cell to see its angle" });
     this.spec = spec;
     this.grid = makeGrid(spec);
     this.start = { ...spec.start };
@@ -167,7 +167,7 @@ export class CosineSection extends Figure {
       return;
     }
     this.detail.textContent = isGoal
-      ? "At G the angle is undefined: the goal is never filtered (cos θ taken as 1)."
+      ? "At E the angle is undefined: the goal is never filtered (cos θ taken as 1)."
       : `A = (${c.x}, ${c.y}): θ = ${fmt(degrees(i.cos), 1)}°, cos θ = ${i.cos.toFixed(3)}; H = ${fmt(i.h, 0)}, ` +
         `ω·cos θ = ${fmt(this.omega * i.cos, 3)}, H₁ = H − ω·cos θ = ${fmt(i.h - this.omega * i.cos, 3)}.`;
   }
@@ -188,7 +188,7 @@ export class CosineSection extends Figure {
     const c = this.hover;
     if (c && !this.grid.isBlocked(c.x, c.y) && !(c.x === this.goal.x && c.y === this.goal.y)) {
       vector(r, c, this.goal);
-      // The angle at G between G→A and G→S (the same θ as between A→G and S→G).
+      // The angle at E between E→A and E→S (the same θ as between A→E and S→E).
       const [gx, gy] = r.center(this.goal.x, this.goal.y);
       const [ax, ay] = r.center(c.x, c.y);
       const [sx, sy] = r.center(this.start.x, this.start.y);
@@ -223,6 +223,6 @@ export class CosineSection extends Figure {
       ctx2.restore();
     }
     endpoint(r, this.start, COLORS.start, "S");
-    endpoint(r, this.goal, COLORS.goal, "G");
+    endpoint(r, this.goal, COLORS.goal, "E");
   }
 }

@@ -153,7 +153,7 @@ export class ExperimentSection {
       claim("Deviation from the shortest path only 0.0012 % at 20 %", d20.mean_deviation !== null && Math.abs(d20.mean_deviation - 0.000012) < 0.000006,
         `Here improved A* deviates by ${pct(d20.mean_deviation, 4)} at 20 % (corners). On a 4-connected grid a detour costs at least 2 steps. The shortest corner-to-corner path on an 80×80 map at 20 % (seed 1) has ${l80} steps, so one map off by the least possible, among 100, gives a mean of 2/${l80}/100 = ${pct(least, 4)} — ${fmt(least / 0.000012, 0)} times 0.0012 %. 100 maps cannot produce 0.0012 %.`, "deviation"),
       claim("A higher success rate than plain A*", worstSuccess >= 1,
-        `With S and G anywhere, the strict filter reaches G on as few as ${pct(worstSuccess, 0)} of the maps at one rate, where BFS always does (every map has a path). The deferred variant ${deferredAll ? "reaches G on every map" : "misses some maps"}.`, "success"),
+        `With S and E anywhere, the strict filter reaches E on as few as ${pct(worstSuccess, 0)} of the maps at one rate, where BFS always does (every map has a path). The deferred variant ${deferredAll ? "reaches G on every map" : "misses some maps"}.`, "success"),
     ]);
     this.out.replaceChildren(
       el("div", { class: "table-scroll" }, [table]),

@@ -1,4 +1,4 @@
-// §6 When the filter fails: a map whose only way to G leaves the cone. Strict improved A*
+// §6 When the filter fails: a map whose only way to E leaves the cone. Strict improved A*
 // reports no path, BFS finds one, the deferred variant (filtered cells wait instead of
 // vanishing) finds one of the same length. The reader can edit walls and try again.
 import { el } from "../../core/dom.js";

@@ -15,7 +15,7 @@ export const cells = (n) => `${n} cell${n === 1 ? "" : "s"}`;
 export class FilterSection extends SearchFigure {
   /** @param {HTMLElement} root */
   constructor(root) {
-    super(root, MAPS.ties, "Strict improved A* with the c_min cone drawn from G", { predict: true });
+    super(root, MAPS.ties, "Strict improved A* with the c_min cone drawn from E", { predict: true });
     this.minCos = 0.5;
     const c = this.slider("c_min", { min: -1, max: 0.95, step: 0.05, value: 0.5, name: "mincos" }, (v) => {
       this.minCos = Math.round(v * 100) / 100;

@@ -26,7 +26,7 @@ export class GridFigure extends Figure {
       this.grid = makeGrid(this.spec);
       this.plan();
     }, "reset");
-    this.side.append(legend([["free", "free cell"], ["blocked", "wall"], ["start", "start S"], ["goal", "goal G"], ["path", "shortest path"]]));
+    this.side.append(legend([["free", "free cell"], ["blocked", "wall"], ["start", "start S"], ["goal", "end E (the goal)"], ["path", "shortest path"]]));
     this.onPick = (cell) => {
       this.focus = cell;
       if (this.isEnd(cell)) {
@@ -64,8 +64,8 @@ export class GridFigure extends Figure {
     if (this.blank) this.blank.free();
     this.blank = new wasm.Search(this.grid, start.x, start.y, goal.x, goal.y, { algorithm: "bfs" });
     this.status.textContent = res.found
-      ? `Shortest path from S to G: ${res.length} steps (found by BFS, section 2).`
-      : "No path: the walls cut G off from S.";
+      ? `Shortest path from S to E: ${res.length} steps (found by BFS, section 2).`
+      : "No path: the walls cut E off from S.";
     live("s1-length", res.found ? res.length : "none");
     this.redraw();
   }
@@ -93,6 +93,6 @@ export class GridFigure extends Figure {
     }
     ring(r, f, "#444", 8);
     endpoint(r, this.spec.start, COLORS.start, "S");
-    endpoint(r, this.spec.goal, COLORS.goal, "G");
+    endpoint(r, this.spec.goal, COLORS.goal, "E");
   }
 }

@@ -88,7 +88,7 @@ export class MilpSection extends Figure {
     }
     ctx.restore();
     endpoint(r, this.spec.start, COLORS.start, "S");
-    endpoint(r, this.spec.goal, COLORS.goal, "G");
+    endpoint(r, this.spec.goal, COLORS.goal, "E");
   }
 }
 

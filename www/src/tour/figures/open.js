@@ -32,7 +32,7 @@ export class OpenSection extends SearchFigure {
       legend([["open", "OPEN"], ["closed", "CLOSED"], ["current", "expanded last"]]),
       el("div", { class: "open-box" }, [el("h4", { text: "OPEN, in the order A* takes it" }), this.list, this.listNote]),
     );
-    const counts = el("table", { class: "tie-table" }, [el("caption", { text: "Cells expanded to reach G, by tie-break" })]);
+    const counts = el("table", { class: "tie-table" }, [el("caption", { text: "Cells expanded to reach E, by tie-break" })]);
     const body = el("tbody");
     for (const [t, name] of TIES) {
       const s = new Stepper(this.grid, this.start, this.goal, { algorithm: "astar", tie: /** @type {any} */ (t) });

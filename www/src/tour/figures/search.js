@@ -18,7 +18,7 @@ export class SearchSection extends SearchFigure {
       this.algo = v;
       this.use({ algorithm: /** @type {any} */ (v), tie: "fifo" });
     }, "algo");
-    this.select("numbers", [["g", "G (steps from S)"], ["h", "H (estimate to G)"], ["f", "F = G + H"], ["none", "none"]], "g", (v) => {
+    this.select("numbers", [["g", "G (steps from S)"], ["h", "H (estimate to E)"], ["f", "F = G + H"], ["none", "none"]], "g", (v) => {
       this.numbers = /** @type {import("../search-figure.js").NumberKind} */ (v);
       this.redraw();
     }, "numbers");
