@@ -5,6 +5,9 @@
 // it works on file:// as over HTTP. A caller whose worker cannot start (startWasmWorker throws,
 // or onFail is called) does the work on the page's thread instead and says so.
 
+
+import { errText } from "./format.js";
+
 /**
  * The worker's message loop (its source is sent as text, followed by the handler's): an init
  * with the wasm bytes (answered "ready", or "fatal" when the wasm does not start), then every
@@ -63,4 +66,54 @@ export function startWasmWorker(handle, onMessage, onFail) {
     onFail("the worker stopped: " + (e.message || "error"));
   };
   return worker;
+}
+
+/**
+ * The worker of one page part: started on first use, stopped to cancel (a fresh one starts
+ * next time), and given up for good once it fails, after which the part works on the page's
+ * thread (`mode` "main thread") and `onFallback(why)` tells it so.
+ */
+export class WorkerSlot {
+  /**
+   * @param {(api: typeof wasm_bindgen, m: any, post: (msg: any) => void) => void} handle see startWasmWorker
+   * @param {(msg: any) => void} onMessage every message the handler posts
+   * @param {(why: string) => void} onFallback the worker cannot be used (any more)
+   */
+  constructor(handle, onMessage, onFallback) {
+    this.handle = handle;
+    this.onMessage = onMessage;
+    this.onFallback = onFallback;
+    /** @type {Worker | null} */
+    this.worker = null;
+    /** @type {"worker" | "main thread" | null} */
+    this.mode = null;
+  }
+
+  /** Starts the worker if needed; false when the work must run on the page's thread. */
+  ensure() {
+    if (this.mode === "main thread") return false;
+    if (this.worker) return true;
+    try {
+      this.worker = startWasmWorker(this.handle, this.onMessage, (why) => this.fail(why));
+      this.mode = "worker";
+      return true;
+    } catch (e) {
+      this.fail(errText(e));
+      return false;
+    }
+  }
+
+  /** @param {string} why */
+  fail(why) {
+    this.stop();
+    this.mode = "main thread";
+    this.onFallback(why);
+  }
+
+  /** Stops the worker (a job inside wasm cannot be interrupted); the next ensure() starts a fresh one. */
+  stop() {
+    if (this.worker) this.worker.terminate();
+    this.worker = null;
+    this.mode = null;
+  }
 }

@@ -7,7 +7,7 @@
 import { el } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
-import { startWasmWorker } from "../core/worker.js";
+import { WorkerSlot } from "../core/worker.js";
 
 /** @typedef {import("./app.js").App} App */
 /** @typedef {{ type: "solve", id: number, map: string, start: [number, number], goal: [number, number], neighborhood: number }} SolveRequest */
@@ -59,10 +59,7 @@ export class ExactPanel {
   constructor(root, app) {
     this.root = root;
     this.app = app;
-    /** @type {Worker | null} */
-    this.worker = null;
-    /** @type {"worker" | "main thread" | null} */
-    this.mode = null;
+    this.slot = new WorkerSlot(solveRequest, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
     this.workerError = "";
     this.nextId = 1;
     /** @type {{ id: number, t0: number, key: string, neighborhood: number, request: SolveRequest, info: wasm_bindgen.MilpInfo } | null} */
@@ -99,24 +96,17 @@ export class ExactPanel {
 
 
   /** Starts the worker once; false (and the fallback mode) if this browser refuses. */
+  /** Where solves run: "worker", "main thread" (the fallback) or null (not started). */
+  get mode() { return this.slot.mode; }
+
   ensureWorker() {
-    if (this.mode === "main thread") return false;
-    if (this.worker) return true;
-    try {
-      this.worker = startWasmWorker(solveRequest, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
-      this.mode = "worker";
-      this.modeNote.textContent = "Solved in a background worker: the page stays responsive while microlp works.";
-      return true;
-    } catch (e) {
-      this.workerFailed(errText(e));
-      return false;
-    }
+    if (!this.slot.ensure()) return false;
+    this.modeNote.textContent = "Solved in a background worker: the page stays responsive while microlp works.";
+    return true;
   }
 
+  /** @param {string} why */
   workerFailed(why) {
-    if (this.worker) this.worker.terminate();
-    this.worker = null;
-    this.mode = "main thread";
     this.workerError = why;
     this.modeNote.textContent = `No background worker here (${why}): the solve runs on the page's thread, so the page pauses until it ends.`;
     // A job the worker did not finish is redone here.
@@ -160,7 +150,7 @@ export class ExactPanel {
     this.setState("solving", `Solving… (${int(info.variables)} variables, ${int(info.constraints)} constraints)`);
     this.cancelButton.disabled = false;
     this.tick();
-    if (this.ensureWorker() && this.worker) this.worker.postMessage(request);
+    if (this.ensureWorker() && this.slot.worker) this.slot.worker.postMessage(request);
     else this.runHere(request);
     this.app.requestDraw();
   }
@@ -187,11 +177,7 @@ export class ExactPanel {
     if (this.state !== "solving") return;
     this.job = null;
     // A solve cannot be interrupted inside microlp: stop the worker, start a fresh one next time.
-    if (this.worker) {
-      this.worker.terminate();
-      this.worker = null;
-      this.mode = null;
-    }
+    this.slot.stop();
     this.cancelButton.disabled = true;
     if (!silent) this.setState("idle", "Cancelled.");
   }
@@ -199,7 +185,7 @@ export class ExactPanel {
   onMessage(msg) {
     if (msg.type === "ready") return;
     if (msg.type === "fatal") {
-      this.workerFailed(msg.message);
+      this.slot.fail(msg.message);
       return;
     }
     if (!this.job || msg.id !== this.job.id) return; // an old request

@@ -8,7 +8,7 @@ import { download, el, find } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { clearMessage, message } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
-import { startWasmWorker } from "../core/worker.js";
+import { WorkerSlot } from "../core/worker.js";
 import { chartLegend, lineChart, SERIES } from "./charts.js";
 
 /** The algorithms offered, in the order of the CLI's rows; checked = the paper's line-up. */
@@ -88,10 +88,7 @@ export class ExperimentPanel {
     this.finished = false;
     /** The CSV rows of the last report (the worker's; on the page's thread, exp.csv()). */
     this.csvBody = "";
-    /** @type {Worker | null} */
-    this.worker = null;
-    /** @type {"worker" | "main thread" | null} */
-    this.mode = null;
+    this.slot = new WorkerSlot(runExperiment, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
     this.runId = 0;
     /** @type {PanelConfig | null} */
     this.runConfig = null;
@@ -302,25 +299,20 @@ export class ExperimentPanel {
   }
 
   /** Starts the worker once; false (and the page's-thread mode) if this browser refuses. */
+  /** Where runs go: "worker", "main thread" (the fallback) or null (not started). */
+  get mode() { return this.slot.mode; }
+  set mode(m) { this.slot.mode = m; }
+  get worker() { return this.slot.worker; }
+  set worker(w) { this.slot.worker = w; }
+
   ensureWorker() {
-    if (this.mode === "main thread") return false;
-    if (this.worker) return true;
-    try {
-      this.worker = startWasmWorker(runExperiment, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
-      this.mode = "worker";
-      this.q("exp-mode").textContent = "Runs in a background worker: the page stays responsive, however long a map takes.";
-      return true;
-    } catch (e) {
-      this.workerFailed(errText(e));
-      return false;
-    }
+    if (!this.slot.ensure()) return false;
+    this.q("exp-mode").textContent = "Runs in a background worker: the page stays responsive, however long a map takes.";
+    return true;
   }
 
   /** @param {string} why */
   workerFailed(why) {
-    if (this.worker) this.worker.terminate();
-    this.worker = null;
-    this.mode = "main thread";
     this.q("exp-mode").textContent = `No background worker here (${why}): the experiment runs on the page's thread a map at a time between frames, so a large map (e.g. 1024 × 1024) pauses the page while it runs.`;
     // A run the worker did not finish is redone here, from the start (same seed, same maps).
     if (this.running && this.runConfig) {
@@ -420,9 +412,7 @@ export class ExperimentPanel {
     if (this.mode === "worker") {
       // A map cannot be interrupted inside wasm: stop the worker (a fresh one starts next
       // time) and keep the rows of the maps it reported.
-      if (this.worker) this.worker.terminate();
-      this.worker = null;
-      this.mode = null;
+      this.slot.stop();
     } else {
       this.report = exp.report();
       this.csvBody = exp.csv();
