@@ -396,3 +396,48 @@ test("check yourself: the questions of §4, §5 and §7 are answered by using th
     await page.close();
   }
 });
+
+test("check yourself §6: tapping a wall away so that strict finds a path answers the question, a useless tap does not", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const done = () => page.evaluate(() => document.querySelector('[data-question="s6-fix"]').classList.contains("done"));
+    const strictRow = () => page.getAttribute('figure[data-figure="fail"] tr[data-run="strict"]', "data-found");
+    assert.equal(await done(), false, "s6-fix starts open");
+    assert.equal(await strictRow(), "false", "strict fails on the unedited map");
+    // The test's own planner: which single wall, taken away, lets strict find a path, and which does not.
+    const { fixing, useless } = await page.evaluate(() => {
+      const { wasm, MAPS } = window.CA;
+      const m = MAPS.fail;
+      const strict = { algorithm: "improved", filter: "strict", tie: "fifo" };
+      const grid = wasm.Grid.random(m.width, m.height, m.rate, m.seed, m.start.x, m.start.y, m.goal.x, m.goal.y);
+      let fixing = null;
+      let useless = null;
+      for (let y = 0; y < m.height && !(fixing && useless); y++)
+        for (let x = 0; x < m.width && !(fixing && useless); x++) {
+          if (!grid.isBlocked(x, y)) continue;
+          grid.setBlocked(x, y, false);
+          const s = new wasm.Search(grid, m.start.x, m.start.y, m.goal.x, m.goal.y, strict);
+          const found = s.run().found;
+          s.free();
+          grid.setBlocked(x, y, true);
+          if (found && !fixing) fixing = [x, y];
+          if (!found && !useless) useless = [x, y];
+        }
+      grid.free();
+      return { fixing, useless };
+    });
+    assert.ok(fixing, "some wall, taken away, lets strict find a path");
+    assert.ok(useless, "some wall does not");
+    await clickCell(page, "fail", useless[0], useless[1]);
+    assert.equal(await strictRow(), "false", `after taking (${useless}) away strict still fails`);
+    assert.equal(await done(), false, "a tap that does not fix it leaves the question open");
+    await clickCell(page, "fail", useless[0], useless[1]); // put it back
+    await clickCell(page, "fail", fixing[0], fixing[1]);
+    assert.equal(await strictRow(), "true", `after taking (${fixing}) away strict finds a path`);
+    assert.match(await page.textContent('figure[data-figure="fail"] caption'), /your map/);
+    assert.equal(await done(), true, "the question is answered");
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
