@@ -54,20 +54,28 @@ impl StepRecord {
         self.events += 1;
         match *event {
             Event::Open { cell, .. } => self.opened.push(cell),
-            Event::Expand { cell, .. } => {
-                self.closed.push(cell);
-                self.current = Some(cell);
-            }
+            Event::Expand { cell, .. } => self.closed.push(cell),
             Event::Update { cell, .. } => self.updated.push(cell),
             Event::Filter { cell, .. } => self.filtered.push(cell),
             Event::Release { cell, .. } => self.released.push(cell),
-            Event::AntMove { cell, .. } => self.current = Some(cell),
-            Event::Found { .. }
+            Event::AntMove { .. }
+            | Event::Found { .. }
             | Event::Exhausted
             | Event::AntDone { .. }
             | Event::Iteration { .. } => {}
         }
+        self.current = current_after(event, self.current);
         self.last = Some(*event);
+    }
+}
+
+/// The node being worked on after `event`, given the one before: the cell expanded last (an
+/// ant's cell for ACO). The page marks it and shows it in its inspector; stepping and seeking
+/// both keep it through this one rule.
+pub fn current_after(event: &Event, before: Option<u32>) -> Option<u32> {
+    match *event {
+        Event::Expand { cell, .. } | Event::AntMove { cell, .. } => Some(cell),
+        _ => before,
     }
 }
 
@@ -197,9 +205,7 @@ impl Session {
         while self.event_index() < k {
             match self.search.next() {
                 Some(event) => {
-                    if let Event::Expand { cell, .. } = event {
-                        current = Some(cell);
-                    }
+                    current = current_after(&event, current);
                     last = Some(event);
                 }
                 None => break,
@@ -280,6 +286,21 @@ mod tests {
             }
             assert_eq!(rec.found, Some(whole.found));
             assert_eq!(a.search().states(), b.search().states());
+        }
+    }
+
+    #[test]
+    fn seeking_back_gives_the_current_node_stepping_gave() {
+        // ACO's current node is its ant's cell: seeking must keep it as stepping does.
+        for alg in [Algorithm::Improved, Algorithm::Bfs, Algorithm::Aco] {
+            let mut s = session(alg);
+            let mut rec = StepRecord::default();
+            s.step(30, &mut rec);
+            let current30 = rec.current;
+            assert!(current30.is_some(), "{alg:?}");
+            s.step(7, &mut rec);
+            s.seek(30, &mut rec).unwrap();
+            assert_eq!(rec.current, current30, "{alg:?}");
         }
     }
 

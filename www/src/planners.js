@@ -1,8 +1,11 @@
 // The planners the page offers and the options each one reads, with a label and a one-line
-// explanation for every control. New planners of the core (ACO, MILP) are added here.
+// explanation for every control, read from the wasm catalog (src/wasm/catalog.rs): a new
+// planner, option or range is changed there only.
+import { catalog } from "./catalog.js";
 /**
  * @typedef {object} OptionSpec
  * @property {string} label
+ * @property {string} short the name in messages
  * @property {string} explain
  * @property {"select" | "checkbox" | "number"} type
  * @property {[string | number, string][]} [values] select: value and its label
@@ -25,6 +28,7 @@
  * @property {boolean} cosine
  * @property {number} omega
  * @property {number} minCos
+ * @property {number} crossWeight
  * @property {string} filter
  * @property {number} ants
  * @property {number} iterations
@@ -42,112 +46,71 @@
  * @property {string} explain
  * @property {OptionKey[]} uses the options the planner reads
  * @property {{ expanded?: string, openSize?: null }} [counters] counter names that differ
+ * @property {string | null} fixedTie its tie-break in words when it has no tie option
  */
 
-/** Every option, as the controls show it. @type {Record<OptionKey, OptionSpec>} */
-export const OPTIONS = {
-  neighborhood: {
-    label: "Neighbourhood",
-    explain: "4: up/down/left/right (the paper's). 8: diagonals too, cost √2, no corner cutting.",
-    type: "select",
-    values: [[4, "4-connected"], [8, "8-connected"]],
-    def: 4,
-  },
-  heuristic: {
-    label: "Heuristic H",
-    explain: "Estimate of the distance to the goal E. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
-    type: "select",
-    values: [["", "auto"], ["manhattan", "Manhattan"], ["octile", "octile"], ["euclidean", "Euclidean"]],
-    def: "",
-  },
-  tie: {
-    label: "Tie-break",
-    explain: "Which of several cells with equal F leaves OPEN first. It changes what is expanded — and, with H₁, the path.",
-    type: "select",
-    values: [["fifo", "FIFO (first in)"], ["lifo", "LIFO (last in)"], ["high-g", "high G first"], ["low-g", "low G first"]],
-    def: "fifo",
-  },
-  cosine: {
-    label: "Cosine term",
-    explain: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→E get a smaller F.",
-    type: "checkbox",
-    def: true,
-  },
-  omega: {
-    label: "ω (weight)",
-    explain: "Weight of the cosine term. On a 4-grid, 1 only reorders ties while the filter never fires (e.g. corner to corner); larger trades optimality for speed.",
-    type: "number",
-    min: 0,
-    max: 1000,
-    step: 0.1,
-    def: 1,
-  },
-  minCos: {
-    label: "c_min",
-    explain: "Keep a neighbour only if cos θ ≥ c_min. 0.5 = the paper's 60°; −1 keeps everything.",
-    type: "number",
-    min: -1,
-    max: 1,
-    step: 0.05,
-    def: 0.5,
-  },
-  filter: {
-    label: "Filter",
-    explain: "strict: a filtered cell is gone (the paper; may miss paths). deferred: it waits until OPEN is empty (complete). off: no filter.",
-    type: "select",
-    values: [["strict", "strict (paper)"], ["deferred", "deferred (complete)"], ["off", "off"]],
-    def: "strict",
-  },
-  // ACO (the paper's other control). Sent to wasm nested as { aco: { ants, ... } }.
-  ants: { label: "Ants", explain: "Ants per iteration; each walks from S until it reaches E or gets stuck.", type: "number", min: 1, max: 10000, step: 1, def: 10, aco: "ants", int: true },
-  iterations: { label: "Iterations", explain: "Rounds of ants; pheromone evaporates and is laid after each round.", type: "number", min: 1, max: 100000, step: 1, def: 20, aco: "iterations", int: true },
-  alpha: { label: "α (pheromone)", explain: "Weight of the pheromone τ in an ant's choice τ^α · η^β.", type: "number", min: 0, max: 20, step: 0.5, def: 1, aco: "alpha" },
-  beta: { label: "β (heuristic)", explain: "Weight of η = 1 / (1 + H): how strongly ants head for G.", type: "number", min: 0, max: 20, step: 0.5, def: 3, aco: "beta" },
-  rho: { label: "ρ (evaporation)", explain: "Share of pheromone that evaporates after each iteration (0–1).", type: "number", min: 0, max: 1, step: 0.05, def: 0.1, aco: "rho" },
-  acoSeed: { label: "Ant seed", explain: "Seed of the ants' random choices: the same seed gives the same run here and in the CLI.", type: "number", min: 0, step: 1, def: 1, aco: "seed", int: true },
-};
+/**
+ * Every option, as the controls show it, in their order: filled from the wasm catalog
+ * (src/wasm/catalog.rs) by loadPlanners(), which the page entries call once the wasm started.
+ * @type {Record<OptionKey, OptionSpec>}
+ */
+export const OPTIONS = /** @type {Record<OptionKey, OptionSpec>} */ ({});
 
-/** The planners, in menu order. @type {Record<string, PlannerSpec>} */
-export const PLANNERS = {
-  bfs: {
-    label: "BFS",
-    name: "Breadth-first search",
-    explain: "Expands cells in the order they were found. Fewest steps on a 4-grid: the paper's reference.",
-    uses: ["neighborhood"],
-  },
-  dijkstra: {
-    label: "Dijkstra",
-    name: "Dijkstra's algorithm",
-    explain: "A* with H = 0: expands by cost from S. The reference for 8-connected grids.",
-    uses: ["neighborhood", "tie"],
-  },
-  astar: {
-    label: "A*",
-    name: "A* (F = G + H)",
-    explain: "Expands the OPEN cell with the lowest F = G + H. Optimal with an admissible H.",
-    uses: ["neighborhood", "heuristic", "tie"],
-  },
-  "cp-astar": {
-    label: "CP-A*",
-    name: "A* with the cross-product tie-breaker",
-    explain: "Adds 0.001·|cross(P−E, S−E)| to H to prefer cells near the line S→E. Only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
-    uses: ["neighborhood", "heuristic", "tie"],
-  },
-  improved: {
-    label: "Improved A*",
-    name: "The paper's improved A*",
-    explain: "F = G + H − ω·cos θ, and neighbours with cos θ < c_min are filtered (§IV-B).",
-    uses: ["neighborhood", "heuristic", "tie", "cosine", "omega", "minCos", "filter"],
-  },
-  aco: {
-    label: "ACO",
-    name: "Ant colony optimisation",
-    explain: "Ants walk at random, biased by pheromone and by distance to E; the best path of all ants wins. No optimality guarantee.",
-    uses: ["neighborhood", "ants", "iterations", "alpha", "beta", "rho", "acoSeed"],
-    // ACO counts work in ant moves and has no OPEN list.
-    counters: { expanded: "ant moves", openSize: null },
-  },
-};
+/** The planners a pane offers, in menu order (from the catalog, as OPTIONS). @type {Record<string, PlannerSpec>} */
+export const PLANNERS = {};
+
+/** Fills OPTIONS and PLANNERS from the catalog (once). */
+export function loadPlanners() {
+  if (Object.keys(PLANNERS).length) return;
+  for (const o of catalog().options) {
+    /** @type {Record<string, OptionSpec>} */ (OPTIONS)[o.key] = {
+      label: o.label,
+      short: o.short,
+      explain: o.help,
+      type: o.kind,
+      values: o.choices ? o.choices.map((c) => /** @type {[string | number, string]} */ ([c.value, c.label])) : undefined,
+      min: o.min ?? undefined,
+      max: o.max ?? undefined,
+      step: o.step ?? undefined,
+      def: o.default,
+      aco: o.path.length === 2 && o.path[0] === "aco" ? o.path[1] : undefined,
+      int: o.integer,
+    };
+  }
+  for (const a of catalog().algorithms) {
+    if (!a.inPanes) continue;
+    PLANNERS[a.name] = {
+      label: a.label,
+      name: a.title,
+      explain: a.explain,
+      uses: /** @type {OptionKey[]} */ (a.options),
+      counters: a.work === "cells" && a.hasOpen ? undefined : { expanded: a.work === "cells" ? undefined : a.work, openSize: a.hasOpen ? undefined : null },
+      fixedTie: a.fixedTieBreak,
+    };
+  }
+}
+
+/**
+ * The planner called `name`; throws for one the page does not offer (for names the page itself
+ * set; names from outside go through plannerSpec).
+ * @param {string} name
+ * @returns {PlannerSpec}
+ */
+export function knownPlanner(name) {
+  const p = planner(name);
+  if (!p) throw new Error(`unknown planner "${name}"`);
+  return p;
+}
+
+/** @returns {Record<OptionKey, OptionSpec>} */
+export const options = () => (loadPlanners(), OPTIONS);
+/** @returns {Record<string, PlannerSpec>} */
+export const planners = () => (loadPlanners(), PLANNERS);
+/**
+ * @param {unknown} name
+ * @returns {PlannerSpec | undefined}
+ */
+export const planner = (name) => (loadPlanners(), plannerSpec(name));
 
 /**
  * The planner called `name`, or undefined: an own property only, so a name from outside (a
@@ -231,6 +194,7 @@ export function describe(opts) {
   if (!p) return `unknown planner "${opts.algorithm}"`;
   const parts = [`${opts.neighborhood}-conn`];
   if (p.uses.includes("heuristic")) parts.push("H " + heuristicName(opts));
+  if (p.uses.includes("crossWeight") && opts.crossWeight !== OPTIONS.crossWeight.def) parts.push(`w ${opts.crossWeight}`);
   if (opts.algorithm === "improved") {
     parts.push(opts.cosine ? `ω ${opts.omega}` : "no cos term");
     parts.push(opts.filter === "off" ? "filter off" : `c_min ${opts.minCos} ${opts.filter}`);
@@ -246,9 +210,9 @@ export function describe(opts) {
  * @param {PaneOptions} opts
  */
 export function tieName(opts) {
-  if (opts.algorithm === "aco") return "none (random, seeded)";
   const p = plannerSpec(opts.algorithm);
-  if (!p || !p.uses.includes("tie")) return "FIFO queue";
+  if (!p) return "FIFO queue";
+  if (p.fixedTie) return p.fixedTie;
   const v = (OPTIONS.tie.values || []).find((v) => v[0] === opts.tie);
   return v ? v[1] : opts.tie;
 }

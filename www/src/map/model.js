@@ -15,6 +15,8 @@ import { wasm } from "../core/wasm.js";
 
 /** The largest side the page shows (the core allows more; the page would be too slow). */
 export const MAX_PAGE_SIDE = 1024;
+/** The smallest side of a map the page makes (start and goal need two cells). */
+export const MIN_SIDE = 2;
 
 /**
  * Default start and goal for a w×h map: not at opposite corners, so the filter matters.
@@ -38,7 +40,7 @@ export function defaultEndpoints(w, h) {
  * @param {string} what
  */
 function checkSide(v, what) {
-  if (!Number.isInteger(v) || v < 2 || v > MAX_PAGE_SIDE) throw new Error(`${what} must be a whole number from 2 to ${MAX_PAGE_SIDE} (got ${v})`);
+  if (!Number.isInteger(v) || v < MIN_SIDE || v > MAX_PAGE_SIDE) throw new Error(`${what} must be a whole number from ${MIN_SIDE} to ${MAX_PAGE_SIDE} (got ${v})`);
 }
 
 /** @param {XY} a @param {XY} b */

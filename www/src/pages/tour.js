@@ -7,6 +7,7 @@
 import { el } from "../core/dom.js";
 import { errText } from "../core/format.js";
 import { message, showUncaught } from "../core/messages.js";
+import { loadPlanners } from "../planners.js";
 import { loadWasm } from "../core/wasm.js";
 import { MAPS } from "../tour/maps.js";
 import { Stepper } from "../tour/stepper.js";
@@ -65,6 +66,7 @@ function start() {
   window.CA = handle;
   try {
     handle.wasm = loadWasm();
+    loadPlanners();
   } catch (e) {
     message("The planner could not start, so the figures cannot run: " + errText(e), "error", "wasm");
     document.body.classList.add("no-wasm");

@@ -5,6 +5,7 @@
 // `CA.app` and its parts); the page's own code never reads it: modules import each other.
 import { errText } from "../core/format.js";
 import { message, showUncaught } from "../core/messages.js";
+import { loadPlanners } from "../planners.js";
 import { loadWasm } from "../core/wasm.js";
 import { Renderer } from "../view/render.js";
 import { timeRedraw } from "../view/redraw-timing.js";
@@ -21,6 +22,7 @@ window.CA = handle;
 function start() {
   try {
     handle.wasm = loadWasm();
+    loadPlanners();
   } catch (e) {
     message("The planner could not start: " + errText(e), "error", "wasm");
     document.body.classList.add("no-wasm");

@@ -3,7 +3,7 @@
 // pane, and in words why a cell was filtered.
 import { el } from "../core/dom.js";
 import { degrees as deg, fmt } from "../core/format.js";
-import { filters, PLANNERS } from "../planners.js";
+import { filters, knownPlanner } from "../planners.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("./pane.js").Pane} Pane */
@@ -111,7 +111,7 @@ export class Inspector {
     /** @param {PaneOptions} o */
     const improved = (o) => o.algorithm === "improved";
     const table = el("table", { class: "insp" }, [
-      el("thead", {}, el("tr", {}, [el("th", { text: "" }), ...live.map((p) => el("th", { scope: "col", text: `${p.letter} · ${PLANNERS[p.opts.algorithm].label}` }))])),
+      el("thead", {}, el("tr", {}, [el("th", { text: "" }), ...live.map((p) => el("th", { scope: "col", text: `${p.letter} · ${knownPlanner(p.opts.algorithm).label}` }))])),
       el("tbody", {}, [
         row("state", (i, o) => stateWord(i.state, o.algorithm)),
         row("G", (i) => fmt(i.g, 3), "G: the cost from S to this cell so far, along its parent links (G is never the goal: that is E)"),

@@ -1,6 +1,6 @@
 // What is drawn over the cells: the path as a line, start and goal markers, the current
 // node, the hovered cell, and the "why" geometry — the vector S→G and the c_min cone.
-import { COLORS } from "../palette.js";
+import { colors } from "../palette.js";
 
 /** @typedef {import("./render.js").Renderer} Renderer */
 /** @typedef {import("../core/format.js").XY} XY */
@@ -45,7 +45,7 @@ export function cone(r, start, goal, minCos) {
   }
   ctx.setLineDash([6 * r.dpr, 5 * r.dpr]);
   ctx.lineWidth = 1.5 * r.dpr * r.ui;
-  ctx.strokeStyle = COLORS.cone;
+  ctx.strokeStyle = colors().cone;
   ctx.stroke();
   ctx.setLineDash([]);
   // The angle, labelled near the apex.
@@ -148,7 +148,7 @@ export function exactPath(r, path, width) {
   ctx.lineWidth = w + 2 * r.dpr;
   ctx.stroke();
   ctx.setLineDash([Math.max(4 * r.dpr, r.cell * 0.5), Math.max(3 * r.dpr, r.cell * 0.35)]);
-  ctx.strokeStyle = COLORS.exact;
+  ctx.strokeStyle = colors().exact;
   ctx.lineWidth = w;
   ctx.stroke();
   ctx.restore();

@@ -4,8 +4,8 @@
 import { el } from "../core/dom.js";
 import { degrees, errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
-import { COLORS } from "../palette.js";
-import { checkOptions, defaultOptions, describe, filters, PLANNERS, tieName, toWasmOptions } from "../planners.js";
+import { colors } from "../palette.js";
+import { checkOptions, defaultOptions, describe, filters, knownPlanner, tieName, toWasmOptions } from "../planners.js";
 import { stateWord, whyText } from "./inspector.js";
 import * as overlay from "./overlay.js";
 import { OpenListView } from "./open-list.js";
@@ -121,7 +121,7 @@ export class Pane {
   }
 
   updateHead() {
-    const p = PLANNERS[this.opts.algorithm];
+    const p = knownPlanner(this.opts.algorithm);
     // Two improved A* panes differ in their filter: the title says which (lesson 3).
     const filter = this.opts.algorithm === "improved" ? ` (${this.opts.filter === "off" ? "no filter" : this.opts.filter + " filter"})` : "";
     this.title.textContent = `${this.letter} · ${p.label}${filter}`;
@@ -130,7 +130,7 @@ export class Pane {
     this.tieBadge.textContent = "tie-break: " + tieName(this.opts);
     this.root.classList.toggle("is-improved", this.opts.algorithm === "improved");
     // Counter names that depend on the planner (ACO counts ant moves).
-    const names = (PLANNERS[this.opts.algorithm].counters) || {};
+    const names = (knownPlanner(this.opts.algorithm).counters) || {};
     const dt = this.counterEls.expanded.previousElementSibling;
     if (dt) dt.textContent = names.expanded || "expanded";
   }
@@ -258,13 +258,13 @@ export class Pane {
     if (view.exact) overlay.exactPath(r, view.exact, m.width);
     const cur = this.finished ? null : this.currentCell();
     if (cur !== null && cur !== undefined) {
-      overlay.ring(r, { x: cur % m.width, y: Math.floor(cur / m.width) }, COLORS.current, 8);
+      overlay.ring(r, { x: cur % m.width, y: Math.floor(cur / m.width) }, colors().current, 8);
     }
     // The cell the last event was about (a neighbour being opened, updated or filtered).
     const e = this.last;
     const about = e && (e.kind === "open" || e.kind === "update" || e.kind === "filter") ? e.cell : null;
     if (!this.finished && e && about !== null && about !== cur) {
-      const color = e.kind === "filter" ? COLORS.filtered : COLORS.open;
+      const color = e.kind === "filter" ? colors().filtered : colors().open;
       overlay.ring(r, { x: about % m.width, y: Math.floor(about / m.width) }, color, 6);
     }
     if (view.hover) {
@@ -272,8 +272,8 @@ export class Pane {
       overlay.parentLink(r, view.hover, info.parent);
       overlay.ring(r, view.hover, "#444", 6);
     }
-    overlay.endpoint(r, m.start, COLORS.start, "S");
-    overlay.endpoint(r, m.goal, COLORS.goal, "E");
+    overlay.endpoint(r, m.start, colors().start, "S");
+    overlay.endpoint(r, m.goal, colors().goal, "E");
   }
 
   /**
@@ -319,14 +319,14 @@ export class Pane {
       return;
     }
     const c = this.search.counters();
-    const planner = PLANNERS[this.opts.algorithm];
+    const planner = knownPlanner(this.opts.algorithm);
     set("expanded", int(c.expanded));
     const hasOpen = !(planner.counters && planner.counters.openSize === null);
     set("openSize", hasOpen ? int(c.openSize) : "n/a", hasOpen ? "" : "na");
     set("filtered", filters(this.opts) ? int(c.filtered) : "n/a", filters(this.opts) ? "" : "na");
     const done = this.finished;
     // What the canvas shows, for screen readers.
-    this.canvas.setAttribute("aria-label", `Map of pane ${this.letter}, ${PLANNERS[this.opts.algorithm].label}: event ${this.eventIndex} of ${this.total}, ` +
+    this.canvas.setAttribute("aria-label", `Map of pane ${this.letter}, ${knownPlanner(this.opts.algorithm).label}: event ${this.eventIndex} of ${this.total}, ` +
       `${c.expanded} expanded, ${c.openSize} in OPEN` + (filters(this.opts) ? `, ${c.filtered} filtered` : "") +
       (done ? (this.finalFound ? `, path found, length ${fmt(this.finalLength, 2)}` : ", no path found") : ""));
     this.progress.textContent = `event ${int(this.eventIndex)} of ${int(this.total)}` + (done ? " · finished" : "");

@@ -1,7 +1,7 @@
 // Drawing the cell states: the panes' pixels are made in Rust (search.paint into this
 // renderer's ImageData, one pixel a cell), put into a 1-pixel-per-cell canvas and scaled up
 // without smoothing. Nothing allocates per frame.
-import { COLORS } from "../palette.js";
+import { colors } from "../palette.js";
 
 /**
  * @param {CanvasRenderingContext2D | null} ctx
@@ -151,7 +151,7 @@ export class Renderer {
       ctx.moveTo(this.ox, Y);
       ctx.lineTo(this.ox + this.w * c, Y);
     }
-    ctx.strokeStyle = COLORS.grid;
+    ctx.strokeStyle = colors().grid;
     ctx.lineWidth = 1;
     ctx.stroke();
   }

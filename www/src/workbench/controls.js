@@ -3,7 +3,7 @@
 // reads are shown. An invalid value is reported and not applied.
 import { el } from "../core/dom.js";
 import { clearMessage, message } from "../core/messages.js";
-import { checkOptions, defaultOptions, OPTIONS, PLANNERS } from "../planners.js";
+import { checkOptions, defaultOptions, options, planners, knownPlanner } from "../planners.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../planners.js").OptionKey} OptionKey */
@@ -28,7 +28,7 @@ export class PlannerControls {
     /** @param {string} k */
     const id = (k) => `p${this.index}-${k}`;
     this.algo = el("select", { id: id("algorithm"), "aria-describedby": id("algorithm-help") },
-      Object.entries(PLANNERS).map(([k, p]) => el("option", { value: k, text: p.label })));
+      Object.entries(planners()).map(([k, p]) => el("option", { value: k, text: p.label })));
     this.algoHelp = el("p", { class: "help", id: id("algorithm-help") });
     this.build();
   }
@@ -44,7 +44,7 @@ export class PlannerControls {
       el("label", { class: "field wide" }, [el("span", { text: "Planner" }), this.algo]),
       this.algoHelp,
     ];
-    for (const [k, spec] of Object.entries(OPTIONS)) {
+    for (const [k, spec] of Object.entries(options())) {
       let input;
       if (spec.type === "select") {
         input = el("select", { id: id(k) }, (spec.values || []).map(([v, t]) => el("option", { value: String(v), text: t })));
@@ -74,7 +74,7 @@ export class PlannerControls {
   set(opts) {
     this.opts = { ...opts };
     this.algo.value = opts.algorithm;
-    for (const [k, spec] of Object.entries(OPTIONS)) {
+    for (const [k, spec] of Object.entries(options())) {
       const input = this.inputs[k];
       if (input instanceof HTMLInputElement && spec.type === "checkbox") input.checked = !!opts[/** @type {OptionKey} */ (k)];
       else input.value = String(opts[/** @type {OptionKey} */ (k)]);
@@ -84,9 +84,9 @@ export class PlannerControls {
   }
 
   showRelevant() {
-    const p = PLANNERS[this.opts.algorithm];
+    const p = knownPlanner(this.opts.algorithm);
     this.algoHelp.textContent = p.name + ". " + p.explain;
-    for (const k of /** @type {OptionKey[]} */ (Object.keys(OPTIONS))) this.rows[k].hidden = !p.uses.includes(k);
+    for (const k of /** @type {OptionKey[]} */ (Object.keys(options()))) this.rows[k].hidden = !p.uses.includes(k);
     // ω means nothing without the cosine term.
     this.inputs.omega.disabled = !this.opts.cosine;
     this.root.classList.toggle("aco", this.opts.algorithm === "aco");
@@ -100,7 +100,7 @@ export class PlannerControls {
     const next = { ...this.opts };
     if (key === "algorithm") next.algorithm = this.algo.value;
     else {
-      const spec = OPTIONS[key], input = this.inputs[key];
+      const spec = options()[key], input = this.inputs[key];
       if (spec.type === "checkbox") next[key] = /** @type {HTMLInputElement} */ (input).checked;
       else if (spec.type === "number") next[key] = input.value.trim() === "" ? NaN : Number(input.value);
       else if (key === "neighborhood") next[key] = Number(input.value);

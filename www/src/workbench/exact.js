@@ -4,6 +4,7 @@
 // wasm bytes: no URL to fetch, so it works on file:// too.
 // If a worker cannot start, the solve runs on the page's thread after the "solving" state has
 // been painted, and the pane says that the page pauses.
+import { catalog } from "../catalog.js";
 import { el } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
@@ -51,6 +52,9 @@ function solveRequest(api, m, post) {
   }
 }
 
+/** The side of the largest square map the MILP planner takes (80 for 6,400 cells). */
+const milpSide = () => Math.floor(Math.sqrt(catalog().limits.milpMaxCells));
+
 export class ExactPanel {
   /**
    * @param {HTMLElement} root the panel element
@@ -81,7 +85,7 @@ export class ExactPanel {
   build() {
     this.root.append(
       el("h2", { id: "exact-h", text: "Exact (MILP)" }),
-      el("p", { class: "help", text: "The paper's exact model (§III-B): one 0/1 variable per move between adjacent free cells, flow conservation at every free cell, minimise the path cost. Solved by the microlp simplex in WebAssembly; up to 80 × 80 cells." }),
+      el("p", { class: "help", text: `The paper's exact model (§III-B): one 0/1 variable per move between adjacent free cells, flow conservation at every free cell, minimise the path cost. Solved by the microlp simplex in WebAssembly; up to ${milpSide()} × ${milpSide()} cells.` }),
       el("label", { class: "field inline" }, [el("span", { text: "Neighbourhood" }), this.nb]),
       el("div", { class: "button-row" }, [this.solveButton, this.cancelButton]),
       el("label", { class: "toggle" }, [this.show, " Draw its path on the maps (dashed)"]),
@@ -136,7 +140,7 @@ export class ExactPanel {
     } catch (e) {
       this.cancel(true);
       this.result = null;
-      this.setState("error", "Cannot solve exactly: " + errText(e) + (m.width * m.height > 6400 ? ". Make the map smaller (Map panel), e.g. 80 × 80." : ""));
+      this.setState("error", "Cannot solve exactly: " + errText(e) + (m.width * m.height > catalog().limits.milpMaxCells ? `. Make the map smaller (Map panel), e.g. ${milpSide()} × ${milpSide()}.` : ""));
       this.facts.replaceChildren();
       this.app.requestDraw();
       return;

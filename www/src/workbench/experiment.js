@@ -4,6 +4,7 @@
 // cancel (the worker is stopped, the rows so far are kept), charts like the paper's Fig. 3 and
 // 4, a table and a CSV download. Where a worker cannot start, it runs on the page's thread a
 // map at a time between frames, and the panel says that a large map pauses the page.
+import { catalog } from "../catalog.js";
 import { download, el, find } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { clearMessage, message } from "../core/messages.js";
@@ -11,17 +12,33 @@ import { wasm } from "../core/wasm.js";
 import { WorkerSlot } from "../core/worker.js";
 import { chartLegend, lineChart, SERIES } from "./charts.js";
 
-/** The algorithms offered, in the order of the CLI's rows; checked = the paper's line-up. */
 /**
  * The panel's settings, as sent to `new Experiment(...)`.
  * @typedef {{ size: number, rates: number[], maps: number, seed: number, pairs: string, algorithms: string[], options: { tie: string, omega: number, minCos: number } }} PanelConfig
  */
 
-/** @type {[string, boolean][]} */
-const ALGOS = [
-  ["bfs", true], ["astar", true], ["cp-astar", true], ["improved-strict", true],
-  ["improved-deferred", true], ["aco", true], ["dijkstra", false], ["improved-off", false],
-];
+/**
+ * The algorithms offered (the catalog's), the default line-up (the paper's) first, checked.
+ * @returns {[string, boolean][]}
+ */
+function algorithms() {
+  const all = catalog().experiment.algorithms;
+  return [...all.filter((a) => a.default), ...all.filter((a) => !a.default)].map((a) => [a.name, a.default]);
+}
+
+/** The placements of start and goal, in words. @type {Record<string, string>} */
+const PAIRS = { corners: "corners (0,0) → (N−1,N−1)", random: "random, ≥ half the map apart" };
+
+/**
+ * A number input for planner option `key`, with the catalog's range, step and default.
+ * @param {string} id
+ * @param {string} key
+ */
+function optionInput(id, key) {
+  const o = catalog().options.find((x) => x.key === key);
+  if (!o) throw new Error(`the catalog has no option ${key}`);
+  return el("input", { type: "number", id, min: o.min, max: o.max, step: o.step, value: String(o.default) });
+}
 /** Time budget of one chunk (ms) on the page's thread: at least one map, more while the budget lasts. */
 const CHUNK_MS = 16;
 /** The worker reports at most this often (ms), and after the last map. */
@@ -117,7 +134,7 @@ export class ExperimentPanel {
   build() {
     /** @param {string} sel */
     const $ = (sel) => this.q(sel.slice(1));
-    const algoBoxes = ALGOS.map(([a, on]) => el("label", { class: "algo" }, [
+    const algoBoxes = algorithms().map(([a, on]) => el("label", { class: "algo" }, [
       el("input", { type: "checkbox", name: "exp-algo", value: a, checked: on }),
       " " + SERIES[a].label,
     ]));
@@ -134,10 +151,10 @@ export class ExperimentPanel {
         field("Obstacle rates", el("input", { type: "text", id: "exp-rates", value: "0.10, 0.15, 0.20, 0.25, 0.30, 0.35" }), "comma-separated, each in [0, 1)"),
         field("Maps per rate", el("input", { type: "number", id: "exp-maps", min: 1, max: 100000, step: 1, value: 10, inputmode: "numeric" }), "the paper: 100"),
         field("Seed", el("input", { type: "number", id: "exp-seed", min: 0, step: 1, value: 1, inputmode: "numeric" })),
-        field("Start / goal", select("exp-pairs", [["corners", "corners (0,0) → (N−1,N−1)"], ["random", "random, ≥ half the map apart"]]), ""),
-        field("Tie-break", select("exp-tie", [["fifo", "FIFO (first in)"], ["lifo", "LIFO (last in)"], ["high-g", "high G first"], ["low-g", "low G first"]]), "among equal F, for every A* variant"),
-        field("ω", el("input", { type: "number", id: "exp-omega", min: 0, max: 1000, step: 0.1, value: 1 }), "H₁ = H − ω·cos θ"),
-        field("c_min", el("input", { type: "number", id: "exp-mincos", min: -1, max: 1, step: 0.05, value: 0.5 }), "0.5 = the paper's 60°"),
+        field("Start / goal", select("exp-pairs", catalog().experiment.pairs.map((p) => [p, PAIRS[p] || p])), ""),
+        field("Tie-break", select("exp-tie", catalog().tieBreaks.map((t) => [String(t.value), t.label])), "among equal F, for every A* variant"),
+        field("ω", optionInput("exp-omega", "omega"), "H₁ = H − ω·cos θ"),
+        field("c_min", optionInput("exp-mincos", "minCos"), "0.5 = the paper's 60°"),
         el("fieldset", { class: "exp-algos" }, [el("legend", { text: "Algorithms" }), ...algoBoxes]),
         el("div", { class: "button-row exp-buttons" }, [
           el("button", { type: "submit", id: "exp-run", class: "primary", text: "Run experiment" }),

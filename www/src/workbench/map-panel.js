@@ -4,7 +4,8 @@
 import { byId, download, inputById } from "../core/dom.js";
 import { errText, int, parseXY } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
-import { MAX_PAGE_SIDE } from "../map/model.js";
+import { catalog } from "../catalog.js";
+import { MAX_PAGE_SIDE, MIN_SIDE } from "../map/model.js";
 
 /** @typedef {import("../map/model.js").MapModel} MapModel */
 /** @typedef {import("../map/model.js").ChangeKind} ChangeKind */
@@ -16,6 +17,13 @@ export class MapPanel {
   /** @param {MapModel} model */
   constructor(model) {
     this.model = model;
+    // The page's side limit, within the core's.
+    if (MAX_PAGE_SIDE > catalog().limits.maxSide) throw new Error(`the page's maps (${MAX_PAGE_SIDE}) are larger than the core allows (${catalog().limits.maxSide})`);
+    for (const id of ["map-width", "map-height"]) {
+      inputById(id).min = String(MIN_SIDE);
+      inputById(id).max = String(MAX_PAGE_SIDE);
+    }
+    byId("size-help").textContent = `Cells per side (${MIN_SIDE}–${MAX_PAGE_SIDE}). The paper uses 80 × 80.`;
     this.wire();
   }
 
@@ -68,8 +76,8 @@ export class MapPanel {
       input.setAttribute("aria-invalid", "true");
       message(text + " The current map is kept.", "error", "random");
     };
-    if (width.value === "" || !Number.isInteger(w) || w < 2 || w > MAX_PAGE_SIDE) return bad(width, `Width must be a whole number from 2 to ${MAX_PAGE_SIDE}.`);
-    if (height.value === "" || !Number.isInteger(h) || h < 2 || h > MAX_PAGE_SIDE) return bad(height, `Height must be a whole number from 2 to ${MAX_PAGE_SIDE}.`);
+    if (width.value === "" || !Number.isInteger(w) || w < MIN_SIDE || w > MAX_PAGE_SIDE) return bad(width, `Width must be a whole number from ${MIN_SIDE} to ${MAX_PAGE_SIDE}.`);
+    if (height.value === "" || !Number.isInteger(h) || h < MIN_SIDE || h > MAX_PAGE_SIDE) return bad(height, `Height must be a whole number from ${MIN_SIDE} to ${MAX_PAGE_SIDE}.`);
     if (rate.value === "" || !(r >= 0 && r <= 0.9)) return bad(rate, "The obstacle rate must be a number from 0 to 0.9.");
     if (seed.value === "" || !Number.isInteger(s) || s < 0) return bad(seed, "The seed must be a whole number ≥ 0.");
     guard("New map", () => this.model.random(w, h, r, s), "random");

@@ -288,7 +288,7 @@ export function save(state) {
 
 /** Short names of the options in the hash. @type {Record<import("../planners.js").OptionKey, string>} */
 const SHORT = {
-  neighborhood: "nb", heuristic: "h", tie: "tie", cosine: "cos", omega: "w", minCos: "c", filter: "f",
+  neighborhood: "nb", heuristic: "h", tie: "tie", cosine: "cos", omega: "w", minCos: "c", crossWeight: "cw", filter: "f",
   ants: "ants", iterations: "it", alpha: "al", beta: "be", rho: "rho", acoSeed: "as",
 };
 
