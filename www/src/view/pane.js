@@ -46,7 +46,6 @@ export class Pane {
     this.current = null;
     this.drawMs = 0;
     this.runMicros = 0;
-    this.mapWidth = 0;
     this.calloutHidden = false;
     this.calloutHtml = "";
     this.tipHtml = "";
@@ -174,7 +173,6 @@ export class Pane {
     this.total = 0;
     this.final = null;
     this.current = null;
-    this.mapWidth = model.width;
     const problem = checkOptions(this.opts, model);
     try {
       if (problem) throw new Error(problem);
@@ -307,6 +305,7 @@ export class Pane {
    * @param {Reference | undefined} ref the optimum
    */
   updateCounters(ref) {
+    /** @param {string} k @param {string} v @param {string} [cls] */
     const set = (k, v, cls) => {
       this.counterEls[k].textContent = v;
       this.counterEls[k].className = cls || "";
@@ -357,6 +356,7 @@ export class Pane {
    * @param {number | null} dev
    */
   showVerdict(c, ref, dev) {
+    /** @param {string} cls @param {string} html */
     const say = (cls, html) => {
       this.callout.className = "callout " + cls;
       if (this.calloutHtml !== html) {

@@ -338,7 +338,7 @@ export class App {
 
   /** The header and "why" toggles, the debug panel, the tools. */
   wireSettings() {
-    inputById("compare").addEventListener("change", (e) => {
+    inputById("compare").addEventListener("change", () => {
       this.compare = inputById("compare").checked;
       this.applyCompare();
       this.rebuildNow();

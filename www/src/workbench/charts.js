@@ -108,7 +108,9 @@ export function lineChart(spec) {
     hi = Math.max(hi, ticks[ticks.length - 1]);
   }
   const xMin = Math.min(...xs), xMax = Math.max(...xs);
+  /** @param {number} r */
   const px = (r) => (xMax > xMin ? L + ((r - xMin) / (xMax - xMin)) * (W - L - R) : (L + W - R) / 2);
+  /** @param {number} v */
   const py = (v) => {
     const t = log ? (Math.log10(Math.max(v, lo)) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo)) : (v - lo) / (hi - lo);
     return H - B - t * (H - T - B);
@@ -146,7 +148,7 @@ export function lineChart(spec) {
   // The series: a line through the rates that have a value, a marker on each.
   for (const s of spec.series) {
     const st = SERIES[s.key];
-    const pts = s.points.filter((p) => p[1] !== null && Number.isFinite(p[1]));
+    const pts = s.points.flatMap((p) => (p[1] !== null && Number.isFinite(p[1]) ? [/** @type {[number, number]} */ ([p[0], p[1]])] : []));
     if (!pts.length) continue;
     const g = svg("g", { class: "series", "data-series": s.key });
     if (pts.length > 1) {

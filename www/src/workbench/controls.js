@@ -98,13 +98,15 @@ export class PlannerControls {
    */
   changed(key) {
     const next = { ...this.opts };
+    /** @type {Record<string, unknown>} the same object, written by key */
+    const fields = next;
     if (key === "algorithm") next.algorithm = this.algo.value;
     else {
-      const spec = options()[key], input = this.inputs[key];
-      if (spec.type === "checkbox") next[key] = /** @type {HTMLInputElement} */ (input).checked;
-      else if (spec.type === "number") next[key] = input.value.trim() === "" ? NaN : Number(input.value);
-      else if (key === "neighborhood") next[key] = Number(input.value);
-      else next[key] = input.value;
+      const spec = options()[/** @type {OptionKey} */ (key)], input = this.inputs[key];
+      if (spec.type === "checkbox") fields[key] = /** @type {HTMLInputElement} */ (input).checked;
+      else if (spec.type === "number") fields[key] = input.value.trim() === "" ? NaN : Number(input.value);
+      else if (key === "neighborhood") fields[key] = Number(input.value);
+      else fields[key] = input.value;
     }
     const problem = checkOptions(next);
     const msgKey = `opt-${this.index}`;

@@ -30,7 +30,10 @@ import { WorkerSlot } from "../core/worker.js";
  * @param {(msg: SolveMessage) => void} post
  */
 function solveRequest(api, m, post) {
-  let grid = null, s = null;
+  /** @type {wasm_bindgen.Grid | null} */
+  let grid = null;
+  /** @type {wasm_bindgen.Search | null} */
+  let s = null;
   try {
     grid = api.Grid.fromMap(m.map);
     s = new api.Search(grid, m.start[0], m.start[1], m.goal[0], m.goal[1], { algorithm: "milp", neighborhood: m.neighborhood === 8 ? 8 : 4 });
@@ -121,6 +124,7 @@ export class ExactPanel {
   }
 
   /** A key for the map as it is now: a result is only shown for the map it was solved on. */
+  /** @param {number} nb */
   mapKey(nb) {
     const m = this.app.model;
     return `${nb}|${m.start.x},${m.start.y}|${m.goal.x},${m.goal.y}|${m.toText()}`;
@@ -160,6 +164,7 @@ export class ExactPanel {
   }
 
   /** The fallback: paint the solving state first (two frames), then block for the solve. */
+  /** @param {SolveRequest} request */
   runHere(request) {
     requestAnimationFrame(() => requestAnimationFrame(() => {
       if (!this.job || this.job.id !== request.id) return;
@@ -177,6 +182,7 @@ export class ExactPanel {
     requestAnimationFrame(() => this.tick());
   }
 
+  /** @param {boolean} [silent] */
   cancel(silent) {
     if (this.state !== "solving") return;
     this.job = null;
@@ -186,6 +192,7 @@ export class ExactPanel {
     if (!silent) this.setState("idle", "Cancelled.");
   }
 
+  /** @param {SolveMessage} msg */
   onMessage(msg) {
     if (msg.type === "ready") return;
     if (msg.type === "fatal") {
@@ -216,6 +223,10 @@ export class ExactPanel {
     this.app.requestDraw();
   }
 
+  /**
+   * @param {ExactPanel["state"]} state
+   * @param {string} text
+   */
   setState(state, text) {
     this.state = state;
     this.root.dataset.state = state;
@@ -224,6 +235,10 @@ export class ExactPanel {
     el.classList.toggle("bad", state === "error");
   }
 
+  /**
+   * @param {wasm_bindgen.MilpInfo} info
+   * @param {ExactPanel["result"]} r
+   */
   showFacts(info, r) {
     const rows = [
       ["variables", int(info.variables), "p_ij: ordered pairs of adjacent free cells"],

@@ -39,6 +39,11 @@ function optionInput(id, key) {
   if (!o) throw new Error(`the catalog has no option ${key}`);
   return el("input", { type: "number", id, min: o.min, max: o.max, step: o.step, value: String(o.default) });
 }
+/**
+ * The numeric columns of a report row.
+ * @typedef {"success_rate" | "mean_expanded" | "mean_time_us" | "mean_deviation" | "mean_filtered"} NumericKey
+ */
+
 /** Time budget of one chunk (ms) on the page's thread: at least one map, more while the budget lasts. */
 const CHUNK_MS = 16;
 /** The worker reports at most this often (ms), and after the last map. */
@@ -450,6 +455,10 @@ export class ExperimentPanel {
     for (const i of this.root.querySelectorAll("#exp-form input, #exp-form select")) /** @type {HTMLInputElement} */ (i).disabled = this.running;
   }
 
+  /**
+   * @param {string} status
+   * @param {string} text
+   */
   setStatus(status, text) {
     this.status = status;
     this.root.dataset.status = status;
@@ -469,11 +478,22 @@ export class ExperimentPanel {
     this.csvText = text;
   }
 
-  /** Headline, charts and table for a report (partial while running or after cancel). */
+  /**
+   * Headline, charts and table for a report (partial while running or after cancel).
+   * @param {wasm_bindgen.ExperimentReport} report
+   * @param {boolean} partial
+   */
   show(report, partial) {
     const rows = report.rows;
     const rates = report.rates.filter((r) => r.maps > 0).map((r) => r.rate);
     const algos = [...new Set(rows.map((r) => r.algorithm))];
+    /**
+     * One algorithm's values of `key` over the rates (× scale), null where it has none.
+     * @param {string} a
+     * @param {NumericKey} key
+     * @param {number} [scale]
+     * @returns {[number, number | null][]}
+     */
     const by = (a, key, scale) => rates.map((rate) => {
       const r = rows.find((x) => x.algorithm === a && x.rate === rate);
       const v = r && r.maps > 0 ? r[key] : null;
@@ -485,10 +505,12 @@ export class ExperimentPanel {
       charts.replaceChildren();
       return;
     }
-    const series = (key, scale, only) => algos.filter((a) => !only || only(a)).map((a) => ({ key: a, points: by(a, key, scale) }));
+    /** @param {NumericKey} key @param {number} [scale] */
+    const series = (key, scale) => algos.map((a) => ({ key: a, points: by(a, key, scale) }));
     const times = series("mean_time_us");
-    const tv = times.flatMap((s) => s.points.map((p) => p[1])).filter((v) => v > 0);
+    const tv = times.flatMap((s) => s.points.flatMap((p) => (p[1] !== null && p[1] > 0 ? [p[1]] : [])));
     const spread = tv.length ? Math.max(...tv) / Math.min(...tv) : 1;
+    /** @param {string} n @param {string} title @param {SVGElement} chart @param {string} [note] */
     const fig = (n, title, chart, note) => el("figure", { class: "exp-chart", "data-chart": n }, [chart, el("figcaption", { text: title }), note ? el("small", { class: "help", text: note }) : null]);
     charts.replaceChildren(
       fig("time", "Like the paper's Fig. 3: time per search", lineChart({ title: "Mean time per search", yLabel: "µs", unit: "", series: times, rates, log: spread > 30 }),
@@ -502,11 +524,20 @@ export class ExperimentPanel {
     this.showTable(report);
   }
 
-  /** What the filter did, said first: how often it fired and what strict cost in success. */
+  /**
+   * What the filter did, said first: how often it fired and what strict cost in success.
+   * @param {wasm_bindgen.ExperimentReport} report
+   * @param {boolean} partial
+   */
   showHeadline(report, partial) {
     const box = this.q("exp-headline");
     const rows = report.rows;
-    const idx = (a) => rows.map((r, i) => [r, i]).filter(([r]) => r.algorithm === a);
+    /**
+     * The rows of algorithm `a` with their indices (into `report.details`).
+     * @param {string} a
+     * @returns {[wasm_bindgen.ExperimentRow, number][]}
+     */
+    const idx = (a) => rows.flatMap((r, i) => (r.algorithm === a ? [/** @type {[wasm_bindgen.ExperimentRow, number]} */ ([r, i])] : []));
     const strict = idx("improved-strict"), astar = idx("astar");
     const items = [];
     const filterRows = strict.length ? strict : idx("improved-deferred");
@@ -525,6 +556,7 @@ export class ExperimentPanel {
       const sFound = strict.reduce((s, [, i]) => s + report.details[i].found, 0);
       const aMaps = astar.reduce((s, [r]) => s + r.maps, 0);
       const aFound = astar.reduce((s, [, i]) => s + report.details[i].found, 0);
+      /** @param {number} f @param {number} m */
       const pct = (f, m) => (m ? ((100 * f) / m).toFixed(1) : "—");
       const lost = aFound - sFound;
       items.push(el("p", { class: "exp-success" + (lost > 0 ? " bad" : "") }, [
