@@ -3,7 +3,7 @@
 // and the link that opens the workbench on a figure's map and planners.
 import { el } from "../core/dom.js";
 import { fmt } from "../core/format.js";
-import { COLORS } from "../palette.js";
+import { colors } from "../palette.js";
 import { defaultOptions } from "../planners.js";
 import { encodeHash } from "../workbench/persist.js";
 
@@ -21,7 +21,7 @@ export function live(key, value, digits) {
   for (const node of document.querySelectorAll(`[data-live="${key}"]`)) node.textContent = text;
 }
 
-/** @typedef {keyof typeof COLORS} ColorRole */
+/** @typedef {import("../palette.js").ColorRole} ColorRole */
 
 /**
  * A legend of the given colour roles.
@@ -33,7 +33,7 @@ export function legend(items) {
     { class: "fig-legend" },
     items.map(([key, label]) => {
       const sw = el("span", { class: "swatch", "aria-hidden": "true" });
-      sw.style.setProperty("--c", COLORS[key]);
+      sw.style.setProperty("--c", colors()[key]);
       return el("span", { class: "legend-item" }, [sw, label]);
     }),
   );

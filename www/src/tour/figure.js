@@ -3,7 +3,7 @@
 // keyboard (arrows move a cursor, Enter or Space picks), and a row of controls. Each section's
 // figure (figures/*.js) adds its own layers and controls; this file knows no planner.
 import { el } from "../core/dom.js";
-import { COLORS } from "../palette.js";
+import { colors } from "../palette.js";
 import { Renderer } from "../view/render.js";
 import { ring } from "../view/overlay.js";
 
@@ -73,7 +73,7 @@ export class Figure {
     }
     this.r.setMapSize(this.mapW, this.mapH);
     this.draw();
-    if (this.cursor && document.activeElement === this.canvas) ring(this.r, this.cursor, COLORS.current, 8);
+    if (this.cursor && document.activeElement === this.canvas) ring(this.r, this.cursor, colors().current, 8);
   }
 
   /** The section's drawing; overridden. */

@@ -2,7 +2,7 @@
 // over the expansions, reset, the numbers G, H or F written on the cells, and predict mode.
 // Sections 2, 3, 5 and 6 build on it.
 import { fmt } from "../core/format.js";
-import { COLORS } from "../palette.js";
+import { colors } from "../palette.js";
 import { endpoint, path as pathLine, ring } from "../view/overlay.js";
 import { Figure, Player } from "./figure.js";
 import { makeGrid } from "./maps.js";
@@ -44,7 +44,7 @@ export class SearchFigure extends Figure {
       this.goTo(v);
     });
     this.predict = opts.predict ? new Predict(this, () => this.need(), () => this.stepBy(1)) : null;
-    this.onPick = (cell) => {
+    this.onPick = (/** @type {import("./maps.js").XY} */ cell, /** @type {PointerEvent | KeyboardEvent} */ _ev) => {
       if (this.predict && this.predict.on) this.predict.pick(cell);
       else this.picked(cell);
     };
@@ -119,9 +119,9 @@ export class SearchFigure extends Figure {
     }
     if (s.finished && s.found) pathLine(r, s.path, s.width);
     const cur = s.current();
-    if (cur !== null && !s.finished) ring(r, s.xy(cur), COLORS.current, 8);
-    endpoint(r, this.start, COLORS.start, "S");
-    endpoint(r, this.goal, COLORS.goal, "E");
+    if (cur !== null && !s.finished) ring(r, s.xy(cur), colors().current, 8);
+    endpoint(r, this.start, colors().start, "S");
+    endpoint(r, this.goal, colors().goal, "E");
   }
 
   /** Extra layers between the cells and the markers (sections override). */

@@ -5,7 +5,7 @@
 import { el } from "../../core/dom.js";
 import { degrees, fmt } from "../../core/format.js";
 import { wasm } from "../../core/wasm.js";
-import { COLORS } from "../../palette.js";
+import { colors } from "../../palette.js";
 import { endpoint, path as pathLine, vector } from "../../view/overlay.js";
 import { live, question, workbenchLink } from "../common.js";
 import { Figure } from "../figure.js";
@@ -86,7 +86,7 @@ export class CosineSection extends Figure {
     this.result = el("table", { class: "omega-table" });
     this.parity = el("p", { class: "parity" });
     this.side.append(this.detail, this.result, this.parity);
-    this.onHover = (cell) => {
+    this.onHover = (/** @type {import("../maps.js").XY | null} */ cell) => {
       if (cell) this.hover = cell;
       this.explain();
       this.redraw();
@@ -222,7 +222,7 @@ export class CosineSection extends Figure {
       ctx2.strokeRect(r.ox + c.x * r.cell, r.oy + c.y * r.cell, r.cell, r.cell);
       ctx2.restore();
     }
-    endpoint(r, this.start, COLORS.start, "S");
-    endpoint(r, this.goal, COLORS.goal, "E");
+    endpoint(r, this.start, colors().start, "S");
+    endpoint(r, this.goal, colors().goal, "E");
   }
 }

@@ -3,7 +3,7 @@
 // vanishing) finds one of the same length. The reader can edit walls and try again.
 import { el } from "../../core/dom.js";
 import { fmt } from "../../core/format.js";
-import { COLORS } from "../../palette.js";
+import { colors } from "../../palette.js";
 import { cone, ring } from "../../view/overlay.js";
 import { live, legend, question, workbenchLink } from "../common.js";
 import { MAPS, makeGrid } from "../maps.js";
@@ -94,6 +94,6 @@ export class FailSection extends SearchFigure {
     const s = this.stepper;
     if (!s) return;
     const st = s.search.states();
-    for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), COLORS.filtered, 10);
+    for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), colors().filtered, 10);
   }
 }

@@ -2,7 +2,7 @@
 // for c_min; strict improved A* stepped like the other searches, with predict mode.
 import { el } from "../../core/dom.js";
 import { degrees, fmt } from "../../core/format.js";
-import { COLORS } from "../../palette.js";
+import { colors } from "../../palette.js";
 import { cone, ring, vector } from "../../view/overlay.js";
 import { live, legend, question, workbenchLink } from "../common.js";
 import { MAPS } from "../maps.js";
@@ -26,7 +26,7 @@ export class FilterSection extends SearchFigure {
     this.side.prepend(legend([["filtered", "filtered (dropped)"], ["open", "OPEN"], ["closed", "CLOSED"], ["cone", "cone edge"]]), this.summary);
     dragEndpoints(this, this, () => this.run());
     const drag = /** @type {((cell: import("../maps.js").XY, ev: PointerEvent | KeyboardEvent) => void) | null} */ (this.onPick);
-    this.onPick = (cell, ev) => {
+    this.onPick = (/** @type {import("../maps.js").XY} */ cell, /** @type {PointerEvent | KeyboardEvent} */ ev) => {
       if (this.predict && this.predict.on) this.predict.pick(cell);
       else if (drag) drag(cell, ev);
     };
@@ -56,6 +56,6 @@ export class FilterSection extends SearchFigure {
     const s = this.stepper;
     if (!s) return;
     const st = s.search.states();
-    for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), COLORS.filtered, 10);
+    for (let i = 0; i < st.length; i++) if (st[i] === 4) ring(this.r, s.xy(i), colors().filtered, 10);
   }
 }

@@ -2,7 +2,7 @@
 // draws walls (tap or drag; Enter on the keyboard) and the shortest path, found by BFS on
 // every change, follows.
 import { wasm } from "../../core/wasm.js";
-import { COLORS } from "../../palette.js";
+import { colors } from "../../palette.js";
 import { endpoint, path as pathLine, ring } from "../../view/overlay.js";
 import { live, legend } from "../common.js";
 import { Figure } from "../figure.js";
@@ -27,7 +27,7 @@ export class GridFigure extends Figure {
       this.plan();
     }, "reset");
     this.side.append(legend([["free", "free cell"], ["blocked", "wall"], ["start", "start S"], ["goal", "end E (the goal)"], ["path", "shortest path"]]));
-    this.onPick = (cell) => {
+    this.onPick = (/** @type {import("../maps.js").XY} */ cell) => {
       this.focus = cell;
       if (this.isEnd(cell)) {
         this.paint = null;
@@ -38,7 +38,7 @@ export class GridFigure extends Figure {
       this.grid.setBlocked(cell.x, cell.y, this.paint);
       this.plan();
     };
-    this.onDrag = (cell) => {
+    this.onDrag = (/** @type {import("../maps.js").XY} */ cell) => {
       if (this.paint === null || this.isEnd(cell) || this.grid.isBlocked(cell.x, cell.y) === this.paint) return;
       this.focus = cell;
       this.grid.setBlocked(cell.x, cell.y, this.paint);
@@ -76,7 +76,7 @@ export class GridFigure extends Figure {
     r.drawSearch(this.blank);
     if (this.result.found) {
       const on = new Set(this.result.path.map(([x, y]) => y * this.mapW + x));
-      this.fillCells((x, y) => (on.has(y * this.mapW + x) ? COLORS.path : null));
+      this.fillCells((x, y) => (on.has(y * this.mapW + x) ? colors().path : null));
       pathLine(r, [...on], this.mapW);
     }
     // The four neighbours of the focused cell: where one step can go.
@@ -88,11 +88,11 @@ export class GridFigure extends Figure {
       const ctx = r.ctx;
       ctx.beginPath();
       ctx.arc(cx, cy, r.cell * 0.16, 0, 2 * Math.PI);
-      ctx.fillStyle = this.grid.isBlocked(x, y) ? "#bbbbbb" : COLORS.open;
+      ctx.fillStyle = this.grid.isBlocked(x, y) ? "#bbbbbb" : colors().open;
       ctx.fill();
     }
     ring(r, f, "#444", 8);
-    endpoint(r, this.spec.start, COLORS.start, "S");
-    endpoint(r, this.spec.goal, COLORS.goal, "E");
+    endpoint(r, this.spec.start, colors().start, "S");
+    endpoint(r, this.spec.goal, colors().goal, "E");
   }
 }

@@ -4,7 +4,7 @@
 import { el } from "../../core/dom.js";
 import { fmt } from "../../core/format.js";
 import { wasm } from "../../core/wasm.js";
-import { COLORS } from "../../palette.js";
+import { colors } from "../../palette.js";
 import { endpoint } from "../../view/overlay.js";
 import { live, workbenchLink } from "../common.js";
 import { Figure } from "../figure.js";
@@ -87,8 +87,8 @@ export class MilpSection extends Figure {
       arrow(ctx, r, a, b, on ? "#5a3b00" : "#7d8590", on ? 3 : 1.2);
     }
     ctx.restore();
-    endpoint(r, this.spec.start, COLORS.start, "S");
-    endpoint(r, this.spec.goal, COLORS.goal, "E");
+    endpoint(r, this.spec.start, colors().start, "S");
+    endpoint(r, this.spec.goal, colors().goal, "E");
   }
 }
 
