@@ -6,8 +6,11 @@
 //!
 //! Defaults, names and limits come from the core's own constants and enums; the ranges are
 //! those [`PlannerOptions::validate`] enforces, and a test below checks that they agree.
+//! It crosses as JSON through [`super::convert::to_js`], like every other result, and its
+//! TypeScript types (`Catalog`, `CatalogOption`, …) are generated from the structs below.
 
 use serde::Serialize;
+use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
 use crate::aco::AcoOptions;
@@ -17,67 +20,21 @@ use crate::heuristic::Heuristic;
 use crate::planner::{Algorithm, PlannerOptions};
 use crate::search::{CellState, FilterMode, TieBreak};
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS_CATALOG: &'static str = r#"
-/** A value an option can take, and its label in a menu. */
-export interface CatalogChoice { value: string | number; label: string; }
-/** One planner option, as the page's controls show it. */
-export interface CatalogOption {
-  /** The key in the page's options (and in SearchOptions, unless `path` says otherwise). */
-  key: string;
-  /** Where it goes in SearchOptions, e.g. ["aco", "seed"]. */
-  path: string[];
-  label: string;
-  /** The name used in messages ("ω", "c_min", "ants"). */
-  short: string;
-  help: string;
-  kind: 'select' | 'checkbox' | 'number';
-  choices: CatalogChoice[] | null;
-  /** Numbers: the range accepted (null: unbounded), the control's step, whole numbers only. */
-  min: number | null; max: number | null; step: number | null; integer: boolean;
-  default: string | number | boolean;
-}
-export interface CatalogAlgorithm {
-  name: SearchOptions['algorithm'] & string;
-  label: string;
-  title: string;
-  explain: string;
-  /** The keys of the options it reads. */
-  options: string[];
-  /** What its "expanded" counter counts ("cells" or "ant moves") and whether it has OPEN. */
-  work: string; hasOpen: boolean;
-  /** Its tie-break in words when it has no tie option (BFS, ACO, MILP), else null. */
-  fixedTieBreak: string | null;
-  /** Whether the workbench offers it in a pane (MILP has a panel of its own). */
-  inPanes: boolean;
-}
-export interface Catalog {
-  version: string;
-  algorithms: CatalogAlgorithm[];
-  options: CatalogOption[];
-  tieBreaks: CatalogChoice[];
-  filterModes: CatalogChoice[];
-  heuristics: CatalogChoice[];
-  /** Cell-state colours by state byte (the `states()` view), and start and goal. */
-  palette: { states: { name: CellStateName; color: string }[]; start: string; goal: string };
-  limits: { maxSide: number; milpMaxCells: number; minObstacleRate: number; maxObstacleRateExclusive: number };
-  experiment: { algorithms: { name: string; default: boolean }[]; pairs: string[] };
-}
-"#;
-
 /// A value of a menu and its label.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Choice {
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogChoice {
     /// The value (a name, or a number for the neighbourhood).
-    pub value: Value,
+    #[tsify(type = "string | number")]
+    pub value: CatalogValue,
     /// Its label.
     pub label: &'static str,
 }
 
 /// An option's value: a name, a number or a flag.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
 #[serde(untagged)]
-pub enum Value {
+pub enum CatalogValue {
     /// A name.
     Text(&'static str),
     /// A number.
@@ -87,39 +44,43 @@ pub enum Value {
 }
 
 /// One planner option.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OptionInfo {
-    /// The key in the page's options.
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogOption {
+    /// The key in the page's options (and in `SearchOptions`, unless `path` says otherwise).
     pub key: &'static str,
-    /// The field path in the wasm `SearchOptions`.
+    /// Where it goes in `SearchOptions`, e.g. `["aco", "seed"]`.
     pub path: Vec<&'static str>,
     /// Label of the control.
     pub label: &'static str,
-    /// Name in messages.
+    /// The name used in messages ("ω", "c_min", "Ants").
     pub short: &'static str,
     /// One-line explanation.
     pub help: &'static str,
     /// `select`, `checkbox` or `number`.
+    #[tsify(type = "'select' | 'checkbox' | 'number'")]
     pub kind: &'static str,
     /// The menu of a select.
-    pub choices: Option<Vec<Choice>>,
-    /// Smallest accepted number.
+    pub choices: Option<Vec<CatalogChoice>>,
+    /// Numbers: the smallest accepted (null: unbounded).
     pub min: Option<f64>,
-    /// Largest accepted number.
+    /// Numbers: the largest accepted (null: unbounded).
     pub max: Option<f64>,
     /// The control's step.
     pub step: Option<f64>,
     /// Whole numbers only.
     pub integer: bool,
     /// The default.
-    pub default: Value,
+    pub default: CatalogValue,
 }
 
 /// One planner.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
-pub struct AlgorithmInfo {
+#[tsify(missing_as_null)]
+pub struct CatalogAlgorithm {
     /// The name in options and on the command line.
+    #[tsify(type = "SearchOptions['algorithm'] & string")]
     pub name: &'static str,
     /// Short label.
     pub label: &'static str,
@@ -129,30 +90,33 @@ pub struct AlgorithmInfo {
     pub explain: &'static str,
     /// The options it reads.
     pub options: Vec<&'static str>,
-    /// What its expansions count.
+    /// What its "expanded" counter counts ("cells" or "ant moves").
     pub work: &'static str,
     /// Whether it has an OPEN list.
     pub has_open: bool,
-    /// Its fixed tie-break, for planners without a tie option.
+    /// Its tie-break in words when it has no tie option (BFS, ACO, MILP), else null.
     pub fixed_tie_break: Option<&'static str>,
-    /// Whether the workbench's panes offer it.
+    /// Whether the workbench offers it in a pane (MILP has a panel of its own).
     pub in_panes: bool,
 }
 
 /// A cell state's name and colour.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StateColor {
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogStateColor {
     /// The state's name (as `inspect()` reports it).
+    #[tsify(type = "CellStateName")]
     pub name: &'static str,
     /// CSS colour `#rrggbb`.
     pub color: String,
 }
 
 /// The palette `search.paint()` uses.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Palette {
-    /// By state byte.
-    pub states: Vec<StateColor>,
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogPalette {
+    /// The cell-state colours by state byte (the `states()` view).
+    pub states: Vec<CatalogStateColor>,
     /// The start cell.
     pub start: String,
     /// The goal cell.
@@ -160,9 +124,10 @@ pub struct Palette {
 }
 
 /// Sizes the core accepts.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
-pub struct Limits {
+#[tsify(missing_as_null)]
+pub struct CatalogLimits {
     /// Largest grid side.
     pub max_side: u32,
     /// Most cells the MILP planner takes.
@@ -174,8 +139,9 @@ pub struct Limits {
 }
 
 /// An algorithm of the experiment and whether it runs by default.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ExperimentAlgorithm {
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogExperimentAlgorithm {
     /// Its row name.
     pub name: &'static str,
     /// Whether the default experiment runs it.
@@ -183,36 +149,38 @@ pub struct ExperimentAlgorithm {
 }
 
 /// What the experiment offers.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ExperimentInfo {
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct CatalogExperiment {
     /// The algorithms, in row order.
-    pub algorithms: Vec<ExperimentAlgorithm>,
+    pub algorithms: Vec<CatalogExperimentAlgorithm>,
     /// Start/goal placements.
     pub pairs: Vec<&'static str>,
 }
 
 /// Everything above.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
+#[tsify(missing_as_null)]
 pub struct Catalog {
     /// The crate version.
     pub version: &'static str,
     /// The planners, in menu order.
-    pub algorithms: Vec<AlgorithmInfo>,
+    pub algorithms: Vec<CatalogAlgorithm>,
     /// Every option.
-    pub options: Vec<OptionInfo>,
+    pub options: Vec<CatalogOption>,
     /// The tie-breaks, in menu order.
-    pub tie_breaks: Vec<Choice>,
+    pub tie_breaks: Vec<CatalogChoice>,
     /// The filter modes, in menu order.
-    pub filter_modes: Vec<Choice>,
+    pub filter_modes: Vec<CatalogChoice>,
     /// The heuristics a pane offers ("" = the neighbourhood's default).
-    pub heuristics: Vec<Choice>,
+    pub heuristics: Vec<CatalogChoice>,
     /// The cell colours.
-    pub palette: Palette,
+    pub palette: CatalogPalette,
     /// The core's limits.
-    pub limits: Limits,
+    pub limits: CatalogLimits,
     /// The experiment's algorithms and placements.
-    pub experiment: ExperimentInfo,
+    pub experiment: CatalogExperiment,
 }
 
 fn tie_label(t: TieBreak) -> &'static str {
@@ -255,8 +223,8 @@ fn hex(rgba: [u8; 4]) -> String {
     format!("#{:02x}{:02x}{:02x}", rgba[0], rgba[1], rgba[2])
 }
 
-fn text(s: &'static str) -> Value {
-    Value::Text(s)
+fn text(s: &'static str) -> CatalogValue {
+    CatalogValue::Text(s)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -269,8 +237,8 @@ fn number(
     (min, max, step): (Option<f64>, Option<f64>, f64),
     integer: bool,
     default: f64,
-) -> OptionInfo {
-    OptionInfo {
+) -> CatalogOption {
+    CatalogOption {
         key,
         path,
         label,
@@ -282,7 +250,7 @@ fn number(
         max,
         step: Some(step),
         integer,
-        default: Value::Number(default),
+        default: CatalogValue::Number(default),
     }
 }
 
@@ -290,10 +258,10 @@ fn select(
     key: &'static str,
     label: &'static str,
     help: &'static str,
-    choices: Vec<Choice>,
-    default: Value,
-) -> OptionInfo {
-    OptionInfo {
+    choices: Vec<CatalogChoice>,
+    default: CatalogValue,
+) -> CatalogOption {
+    CatalogOption {
         key,
         path: vec![key],
         label,
@@ -310,13 +278,13 @@ fn select(
 }
 
 /// The options every planner reads, in the order the controls show them.
-pub fn options() -> Vec<OptionInfo> {
+pub fn options() -> Vec<CatalogOption> {
     let d = PlannerOptions::default();
     let aco = AcoOptions::default();
     let neighborhoods = [Neighborhood::Four, Neighborhood::Eight]
         .iter()
-        .map(|&n| Choice {
-            value: Value::Number(f64::from(u8::from(n))),
+        .map(|&n| CatalogChoice {
+            value: CatalogValue::Number(f64::from(u8::from(n))),
             label: match n {
                 Neighborhood::Four => "4-connected",
                 Neighborhood::Eight => "8-connected",
@@ -329,12 +297,12 @@ pub fn options() -> Vec<OptionInfo> {
             "Neighbourhood",
             "4: up/down/left/right (the paper's). 8: diagonals too, cost √2, no corner cutting.",
             neighborhoods,
-            Value::Number(f64::from(u8::from(d.neighborhood))),
+            CatalogValue::Number(f64::from(u8::from(d.neighborhood))),
         ),
         select(
             "heuristic",
             "Heuristic H",
-            "Estimate of the distance to G. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
+            "Estimate of the distance to the goal E. Auto: Manhattan for 4, octile for 8 (both exact on an empty grid).",
             heuristics(),
             text(d.heuristic.map_or("", Heuristic::name)),
         ),
@@ -345,19 +313,19 @@ pub fn options() -> Vec<OptionInfo> {
             tie_breaks(),
             text(d.tie.name()),
         ),
-        OptionInfo {
+        CatalogOption {
             key: "cosine",
             path: vec!["cosine"],
             label: "Cosine term",
             short: "cosine term",
-            help: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→G get a smaller F.",
+            help: "H₁ = H − ω·cos θ (Eq. 7): cells near the line S→E get a smaller F.",
             kind: "checkbox",
             choices: None,
             min: None,
             max: None,
             step: None,
             integer: false,
-            default: Value::Flag(d.cosine),
+            default: CatalogValue::Flag(d.cosine),
         },
         number(
             "omega",
@@ -401,7 +369,7 @@ pub fn options() -> Vec<OptionInfo> {
             vec!["aco", "ants"],
             "Ants",
             "Ants",
-            "Ants per iteration; each walks from S until it reaches G or gets stuck.",
+            "Ants per iteration; each walks from S until it reaches E or gets stuck.",
             (Some(1.0), Some(10_000.0), 1.0),
             true,
             f64::from(aco.ants),
@@ -461,10 +429,10 @@ pub fn options() -> Vec<OptionInfo> {
 }
 
 /// The tie-breaks, labelled.
-pub fn tie_breaks() -> Vec<Choice> {
+pub fn tie_breaks() -> Vec<CatalogChoice> {
     TieBreak::ALL
         .iter()
-        .map(|&t| Choice {
+        .map(|&t| CatalogChoice {
             value: text(t.name()),
             label: tie_label(t),
         })
@@ -472,10 +440,10 @@ pub fn tie_breaks() -> Vec<Choice> {
 }
 
 /// The filter modes, labelled, the paper's first.
-pub fn filter_modes() -> Vec<Choice> {
+pub fn filter_modes() -> Vec<CatalogChoice> {
     [FilterMode::Strict, FilterMode::Deferred, FilterMode::Off]
         .iter()
-        .map(|&f| Choice {
+        .map(|&f| CatalogChoice {
             value: text(f.name()),
             label: filter_label(f),
         })
@@ -484,8 +452,8 @@ pub fn filter_modes() -> Vec<Choice> {
 
 /// The heuristics a pane offers: "" (auto: the neighbourhood's default), then each base
 /// heuristic (the zero heuristic is Dijkstra, a planner of its own).
-pub fn heuristics() -> Vec<Choice> {
-    let mut out = vec![Choice {
+pub fn heuristics() -> Vec<CatalogChoice> {
+    let mut out = vec![CatalogChoice {
         value: text(""),
         label: "auto",
     }];
@@ -493,7 +461,7 @@ pub fn heuristics() -> Vec<Choice> {
         Heuristic::ALL
             .iter()
             .filter(|&&h| h != Heuristic::Zero)
-            .map(|&h| Choice {
+            .map(|&h| CatalogChoice {
                 value: text(h.name()),
                 label: heuristic_label(h),
             }),
@@ -501,7 +469,7 @@ pub fn heuristics() -> Vec<Choice> {
     out
 }
 
-fn algorithm_info(a: Algorithm) -> AlgorithmInfo {
+fn algorithm_info(a: Algorithm) -> CatalogAlgorithm {
     let best_first = ["neighborhood", "heuristic", "tie"];
     let (label, title, explain, options): (_, _, _, Vec<&'static str>) = match a {
         Algorithm::Bfs => (
@@ -525,7 +493,7 @@ fn algorithm_info(a: Algorithm) -> AlgorithmInfo {
         Algorithm::CpAstar => (
             "CP-A*",
             "A* with the cross-product tie-breaker",
-            "Adds w·|cross(P−G, S−G)| to H to prefer cells near the line S→G. With w = 0.001, only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
+            "Adds w·|cross(P−E, S−E)| to H to prefer cells near the line S→E. With w = 0.001, only a tie-breaker while the term stays below 2 (corner to corner: 4-grids up to 45×45); on larger maps it can return a longer path.",
             [&best_first[..], &["crossWeight"]].concat(),
         ),
         Algorithm::Improved => (
@@ -537,7 +505,7 @@ fn algorithm_info(a: Algorithm) -> AlgorithmInfo {
         Algorithm::Aco => (
             "ACO",
             "Ant colony optimisation",
-            "Ants walk at random, biased by pheromone and by distance to G; the best path of all ants wins. No optimality guarantee.",
+            "Ants walk at random, biased by pheromone and by distance to E; the best path of all ants wins. No optimality guarantee.",
             vec!["neighborhood", "ants", "iterations", "alpha", "beta", "rho", "acoSeed"],
         ),
         Algorithm::Milp => (
@@ -547,7 +515,7 @@ fn algorithm_info(a: Algorithm) -> AlgorithmInfo {
             vec!["neighborhood"],
         ),
     };
-    AlgorithmInfo {
+    CatalogAlgorithm {
         name: a.name(),
         label,
         title,
@@ -579,10 +547,10 @@ pub fn catalog() -> Catalog {
         tie_breaks: tie_breaks(),
         filter_modes: filter_modes(),
         heuristics: heuristics(),
-        palette: Palette {
+        palette: CatalogPalette {
             states: STATE_NAMES
                 .iter()
-                .map(|&(s, name)| StateColor {
+                .map(|&(s, name)| CatalogStateColor {
                     name,
                     color: hex(PALETTE[s as usize]),
                 })
@@ -590,16 +558,16 @@ pub fn catalog() -> Catalog {
             start: hex(START),
             goal: hex(GOAL),
         },
-        limits: Limits {
+        limits: CatalogLimits {
             max_side: MAX_SIDE,
             milp_max_cells: crate::milp::MAX_CELLS,
             min_obstacle_rate: 0.0,
             max_obstacle_rate_exclusive: 1.0,
         },
-        experiment: ExperimentInfo {
+        experiment: CatalogExperiment {
             algorithms: ExpAlgorithm::ALL
                 .iter()
-                .map(|&a| ExperimentAlgorithm {
+                .map(|&a| CatalogExperimentAlgorithm {
                     name: a.name(),
                     default: ExpAlgorithm::DEFAULT.contains(&a),
                 })
@@ -616,9 +584,7 @@ pub fn catalog() -> Catalog {
 /// filter modes, heuristics, palette and limits, as plain objects and arrays.
 #[wasm_bindgen(js_name = catalog, unchecked_return_type = "Catalog")]
 pub fn catalog_js() -> Result<JsValue, JsError> {
-    catalog()
-        .serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
-        .map_err(|e| JsError::new(&e.to_string()))
+    super::convert::to_js(&catalog())
 }
 
 #[cfg(test)]
@@ -690,14 +656,14 @@ mod tests {
         let opts = options();
         let get = |k: &str| opts.iter().find(|o| o.key == k).unwrap().default.clone();
         let d = PlannerOptions::default();
-        assert_eq!(get("omega"), Value::Number(d.omega));
-        assert_eq!(get("minCos"), Value::Number(d.min_cos));
-        assert_eq!(get("crossWeight"), Value::Number(d.cross_weight));
-        assert_eq!(get("tie"), Value::Text(d.tie.name()));
-        assert_eq!(get("filter"), Value::Text(d.filter.name()));
-        assert_eq!(get("cosine"), Value::Flag(d.cosine));
-        assert_eq!(get("neighborhood"), Value::Number(4.0));
-        assert_eq!(get("ants"), Value::Number(f64::from(d.aco.ants)));
+        assert_eq!(get("omega"), CatalogValue::Number(d.omega));
+        assert_eq!(get("minCos"), CatalogValue::Number(d.min_cos));
+        assert_eq!(get("crossWeight"), CatalogValue::Number(d.cross_weight));
+        assert_eq!(get("tie"), CatalogValue::Text(d.tie.name()));
+        assert_eq!(get("filter"), CatalogValue::Text(d.filter.name()));
+        assert_eq!(get("cosine"), CatalogValue::Flag(d.cosine));
+        assert_eq!(get("neighborhood"), CatalogValue::Number(4.0));
+        assert_eq!(get("ants"), CatalogValue::Number(f64::from(d.aco.ants)));
         // Every select's default is one of its choices.
         for o in &opts {
             if let Some(c) = &o.choices {

@@ -35,7 +35,7 @@ export class App {
     this.panes = [new Pane(0, byId("pane-0")), new Pane(1, byId("pane-1"))];
     // A row of an OPEN list under the pointer marks its cell on both maps, as the map does.
     for (const p of this.panes) p.openView.onHover = (c) => this.setHover(c);
-    this.controls = this.panes.map((p, i) => new PlannerControls(byId(`planner-${i}`), i, (opts) => this.setPaneOptions(i, opts)));
+    this.controls = this.panes.map((_, i) => new PlannerControls(byId(`planner-${i}`), i, (opts) => this.setPaneOptions(i, opts)));
     this.compare = true;
     this.showCone = true;
     /** @type {XY | null} the cell under the pointer (or the keyboard cursor) */
