@@ -60,7 +60,7 @@ pub struct AcoOptions {
     pub iterations: u32,
     /// α, the weight of pheromone (≥ 0).
     pub alpha: f64,
-    /// β, the weight of the heuristic η = 1 / (1 + H) (≥ 0).
+    /// β, the weight of the heuristic η(i, j) = 1 / (1 + c(i, j) + H(j) − H(i)) (≥ 0).
     pub beta: f64,
     /// ρ, the share of pheromone that evaporates each iteration (0..=1).
     pub rho: f64,
