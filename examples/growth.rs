@@ -18,7 +18,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use cosine_astar::grid::{Grid, Point};
-use cosine_astar::planner::{plan_shared, PlannerOptions};
+use cosine_astar::planner::{plan_shared, Planned, PlannerOptions};
 use cosine_astar::search::StepSearch;
 
 const SIDES: [u32; 7] = [64, 128, 256, 512, 1024, 2048, 4096];
@@ -35,7 +35,7 @@ fn problem(side: u32, kind: &str) -> (Point, Point) {
 
 /// The reused search of one row: the first map (seeds from `side` on) on which the
 /// problem has a path, run once to grow the buffers.
-fn setup(side: u32, kind: &str) -> (Box<dyn StepSearch>, Point, Point) {
+fn setup(side: u32, kind: &str) -> (Planned, Point, Point) {
     let (s, g) = problem(side, kind);
     for seed in u64::from(side).. {
         let grid = Arc::new(Grid::random(side, side, 0.1, seed, &[s, g]).expect("map"));
@@ -62,7 +62,7 @@ fn main() {
         let (mut search, s, g) = setup(side, &args[2]);
         let mut expanded = 0;
         for _ in 0..reps {
-            expanded = measured(&mut *search, s, g);
+            expanded = measured(&mut search, s, g);
         }
         println!("{expanded}");
         return;
@@ -84,7 +84,7 @@ fn main() {
             };
             for _ in 0..reps {
                 let t = Instant::now();
-                expanded = measured(&mut *search, s, g);
+                expanded = measured(&mut search, s, g);
                 best = best.min(t.elapsed().as_secs_f64());
             }
             println!(

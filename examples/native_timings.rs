@@ -14,6 +14,7 @@ use std::time::Instant;
 
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::planner::{plan, PlannerOptions};
+use cosine_astar::search::StepSearch;
 use serde::Deserialize;
 use serde_json::json;
 

@@ -439,31 +439,16 @@ impl Aco {
             }
             Phase::Finish => {
                 self.phase = Phase::Done;
-                match self.best_length {
-                    Some(length) => {
-                        for i in 0..self.best.len() {
-                            let c = self.best[i];
-                            self.set_state(c, CellState::Path);
-                        }
-                        Some(Event::Found {
-                            length,
-                            cells: self.best.len() as u32,
-                        })
-                    }
-                    None => Some(Event::Exhausted),
-                }
+                Some(match self.best_length {
+                    Some(length) => self.frame.found_path(self.best.clone(), length),
+                    None => Event::Exhausted,
+                })
             }
         }
     }
 }
 
-impl Iterator for Aco {
-    type Item = Event;
-    fn next(&mut self) -> Option<Event> {
-        let ev = self.step();
-        self.frame.counted(ev)
-    }
-}
+crate::search::iterate_by_step!(Aco);
 
 impl StepSearch for Aco {
     fn frame(&self) -> &Frame {
@@ -490,16 +475,13 @@ impl StepSearch for Aco {
         self.reset_buffers();
         Ok(())
     }
-    /// The best path so far (final once finished).
+    /// The best path so far, while the colony runs too (the frame's once finished).
     fn path(&self) -> &[u32] {
         &self.best
     }
-    /// The cost of the best path so far (final once finished).
+    /// The cost of the best path so far, while the colony runs too.
     fn length(&self) -> Option<f64> {
         self.best_length
-    }
-    fn pheromone(&self) -> Option<&[f64]> {
-        Some(&self.tau)
     }
 }
 

@@ -74,7 +74,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::cos_theta;
-use crate::search::{CellInfo, CellState, Event, Frame, StepSearch};
+use crate::search::{CellInfo, Event, Frame, StepSearch};
 
 /// The largest grid (in cells) the MILP planner accepts: 80 × 80.
 pub const MAX_CELLS: usize = 80 * 80;
@@ -298,8 +298,6 @@ pub struct Milp {
     model: Model,
     g: Vec<f64>,
     parent: Vec<u32>,
-    path: Vec<u32>,
-    length: Option<f64>,
     phase: Phase,
     status: Status,
     stats: SolverStats,
@@ -337,8 +335,6 @@ impl Milp {
             parent: vec![NONE; grid.len()],
             frame: Frame::shared(grid, start, goal)?,
             model,
-            path: Vec::new(),
-            length: None,
             phase: Phase::Pending,
             status: Status::Solving,
             stats: SolverStats::default(),
@@ -421,6 +417,17 @@ impl Milp {
     /// assert_eq!(matches!(event, Event::Found { .. }), milp.length().is_some());
     /// ```
     pub fn advance(&mut self, budget: Option<Duration>) -> Option<Event> {
+        let event = self.solve_for(budget);
+        self.frame.counted(event)
+    }
+
+    /// [`Iterator::next`]: the whole solve at once.
+    fn step(&mut self) -> Option<Event> {
+        self.solve_for(None)
+    }
+
+    /// [`advance`](Self::advance), the event not yet counted.
+    fn solve_for(&mut self, budget: Option<Duration>) -> Option<Event> {
         let result = match std::mem::replace(&mut self.phase, Phase::Done) {
             Phase::Done => return None,
             Phase::Pending => {
@@ -461,7 +468,6 @@ impl Milp {
                 Event::Exhausted
             }
         };
-        self.frame.counters.events += 1;
         Some(event)
     }
 
@@ -478,16 +484,10 @@ impl Milp {
                     }
                     self.g[c as usize] = g;
                     self.parent[c as usize] = prev;
-                    self.frame.set(c, CellState::Path);
                     prev = c;
                 }
                 self.status = Status::Optimal;
-                self.length = Some(g);
-                self.path = path;
-                Event::Found {
-                    length: g,
-                    cells: self.path.len() as u32,
-                }
+                self.frame.found_path(path, g)
             }
             Err(error) => {
                 self.status = Status::Failed(error.to_string());
@@ -604,12 +604,7 @@ pub fn extract_path(
     Ok((path.clone(), chosen - (path.len() - 1)))
 }
 
-impl Iterator for Milp {
-    type Item = Event;
-    fn next(&mut self) -> Option<Event> {
-        self.advance(None)
-    }
-}
+crate::search::iterate_by_step!(Milp);
 
 impl StepSearch for Milp {
     fn frame(&self) -> &Frame {
@@ -635,31 +630,18 @@ impl StepSearch for Milp {
     }
     /// Builds the model for the new endpoints (cheap); the solve starts afresh.
     fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        // Checks the endpoints as the frame does: nothing changes on an error.
         let model = Model::new(&self.frame.grid, start, goal, self.neighborhood)?;
-        self.frame.restart(start, goal)?;
-        self.model = model;
         // g and parent are set on the path cells only.
-        for &c in &self.path {
+        for &c in self.frame.path() {
             self.g[c as usize] = f64::INFINITY;
             self.parent[c as usize] = NONE;
         }
-        self.path.clear();
-        self.length = None;
+        self.frame.restart(start, goal)?;
+        self.model = model;
         self.phase = Phase::Pending;
         self.status = Status::Solving;
         self.stats = SolverStats::default();
         Ok(())
-    }
-    fn path(&self) -> &[u32] {
-        &self.path
-    }
-    fn length(&self) -> Option<f64> {
-        self.length
-    }
-    fn as_milp(&self) -> Option<&Milp> {
-        Some(self)
-    }
-    fn as_milp_mut(&mut self) -> Option<&mut Milp> {
-        Some(self)
     }
 }

@@ -12,7 +12,10 @@ use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Point};
 use crate::heuristic::Heuristic;
 use crate::milp::Milp;
-use crate::search::{BestFirst, BestFirstConfig, Bfs, FilterMode, Outcome, StepSearch, TieBreak};
+use crate::search::{
+    BestFirst, BestFirstConfig, Bfs, CellInfo, Event, FilterMode, Frame, OpenList, Outcome,
+    StepSearch, TieBreak,
+};
 
 /// The planners of the crate, named as on the command line (`--algo`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -235,18 +238,14 @@ impl PlannerOptions {
 /// ```
 /// use cosine_astar::grid::{Grid, Point};
 /// use cosine_astar::planner::{plan, Algorithm, PlannerOptions};
+/// use cosine_astar::search::StepSearch;
 /// let grid = Grid::new(8, 8).unwrap();
 /// let mut search = plan(&grid, Point::new(0, 0), Point::new(7, 7), &PlannerOptions::new(Algorithm::Improved)).unwrap();
 /// let events = search.by_ref().count();
 /// assert!(events > 0 && search.is_finished());
 /// assert_eq!(search.length(), Some(14.0));
 /// ```
-pub fn plan(
-    grid: &Grid,
-    start: Point,
-    goal: Point,
-    options: &PlannerOptions,
-) -> Result<Box<dyn StepSearch>> {
+pub fn plan(grid: &Grid, start: Point, goal: Point, options: &PlannerOptions) -> Result<Planned> {
     plan_shared(Arc::new(grid.clone()), start, goal, options)
 }
 
@@ -257,6 +256,7 @@ pub fn plan(
 /// use std::sync::Arc;
 /// use cosine_astar::grid::{Grid, Point};
 /// use cosine_astar::planner::{plan_shared, PlannerOptions};
+/// use cosine_astar::search::StepSearch;
 /// let grid = Arc::new(Grid::new(8, 8).unwrap());
 /// let mut search = plan_shared(Arc::clone(&grid), Point::new(0, 0), Point::new(7, 7), &PlannerOptions::default()).unwrap();
 /// assert_eq!(search.run_to_end().length, Some(14.0));
@@ -268,17 +268,110 @@ pub fn plan_shared(
     start: Point,
     goal: Point,
     options: &PlannerOptions,
-) -> Result<Box<dyn StepSearch>> {
+) -> Result<Planned> {
     options.validate()?;
     let nb = options.neighborhood;
     Ok(match options.algorithm {
-        Algorithm::Aco => Box::new(Aco::shared(grid, start, goal, nb, options.aco)?),
-        Algorithm::Milp => Box::new(Milp::shared(grid, start, goal, nb)?),
+        Algorithm::Aco => Planned::Aco(Aco::shared(grid, start, goal, nb, options.aco)?),
+        Algorithm::Milp => Planned::Milp(Milp::shared(grid, start, goal, nb)?),
         _ => match options.best_first() {
-            Some(cfg) => Box::new(BestFirst::shared(grid, start, goal, cfg)?),
-            None => Box::new(Bfs::shared(grid, start, goal, nb)?),
+            Some(cfg) => Planned::BestFirst(BestFirst::shared(grid, start, goal, cfg)?),
+            None => Planned::Bfs(Bfs::shared(grid, start, goal, nb)?),
         },
     })
+}
+
+/// The search [`plan`] made, one variant per engine. [`StepSearch`] is what every planner
+/// does; what only one planner has (the MILP model and solver state, ACO's pheromone) is
+/// reached through its variant, e.g. [`Planned::as_milp`].
+///
+/// ```
+/// use cosine_astar::grid::{Grid, Point};
+/// use cosine_astar::planner::{plan, Algorithm, PlannerOptions};
+/// let grid = Grid::new(4, 4).unwrap();
+/// let (s, g) = (Point::new(0, 0), Point::new(3, 3));
+/// let milp = plan(&grid, s, g, &PlannerOptions::new(Algorithm::Milp)).unwrap();
+/// assert_eq!(milp.as_milp().map(|m| m.summary().status), Some("solving"));
+/// assert!(plan(&grid, s, g, &PlannerOptions::default()).unwrap().as_milp().is_none());
+/// ```
+// One value per search, moved once (out of `plan`) and never kept in bulk, so its size
+// does not matter; boxing the colony would add an indirection to every ACO step.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug)]
+pub enum Planned {
+    /// Dijkstra, A\*, CP-A\* and improved A\*: the shared best-first engine.
+    BestFirst(BestFirst),
+    /// Breadth-first search.
+    Bfs(Bfs),
+    /// Ant colony optimisation.
+    Aco(Aco),
+    /// The exact MILP model.
+    Milp(Milp),
+}
+
+impl Planned {
+    /// The MILP planner (model size, solver status, sliced solving), for `milp`.
+    pub fn as_milp(&self) -> Option<&Milp> {
+        match self {
+            Planned::Milp(m) => Some(m),
+            _ => None,
+        }
+    }
+
+    /// The ant colony (its pheromone, the ant walking now), for `aco`.
+    pub fn as_aco(&self) -> Option<&Aco> {
+        match self {
+            Planned::Aco(a) => Some(a),
+            _ => None,
+        }
+    }
+}
+
+/// `$body` with `$s` bound to the search inside `$planned`, whatever its variant.
+macro_rules! each {
+    ($planned:expr, $s:ident => $body:expr) => {
+        match $planned {
+            Planned::BestFirst($s) => $body,
+            Planned::Bfs($s) => $body,
+            Planned::Aco($s) => $body,
+            Planned::Milp($s) => $body,
+        }
+    };
+}
+
+impl Iterator for Planned {
+    type Item = Event;
+    #[inline]
+    fn next(&mut self) -> Option<Event> {
+        each!(self, s => Iterator::next(s))
+    }
+}
+
+impl StepSearch for Planned {
+    fn frame(&self) -> &Frame {
+        each!(self, s => StepSearch::frame(s))
+    }
+    fn cell_info(&self, id: u32) -> CellInfo {
+        each!(self, s => StepSearch::cell_info(s, id))
+    }
+    fn is_finished(&self) -> bool {
+        each!(self, s => StepSearch::is_finished(s))
+    }
+    fn restart(&mut self, start: Point, goal: Point) -> Result<()> {
+        each!(self, s => StepSearch::restart(s, start, goal))
+    }
+    fn path(&self) -> &[u32] {
+        each!(self, s => StepSearch::path(s))
+    }
+    fn length(&self) -> Option<f64> {
+        each!(self, s => StepSearch::length(s))
+    }
+    fn open_list(&self, limit: usize) -> Option<OpenList> {
+        each!(self, s => StepSearch::open_list(s, limit))
+    }
+    fn run_to_end(&mut self) -> Outcome {
+        each!(self, s => StepSearch::run_to_end(s))
+    }
 }
 
 /// Plans and runs to the end in one call.

@@ -6,7 +6,7 @@
 use cosine_astar::aco::{Aco, AcoOptions};
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};
-use cosine_astar::search::{CellState, Event};
+use cosine_astar::search::{CellState, Event, StepSearch};
 use proptest::prelude::*;
 
 /// Checks that `path` starts at `s`, ends at `g`, moves between free neighbours, never
@@ -153,11 +153,11 @@ fn planner_gives_aco_with_pheromone_and_states() {
     };
     let mut search = plan(&grid, s, g, &opts).unwrap();
     assert!(search
-        .pheromone()
-        .is_some_and(|t| t.iter().all(|&x| x == 1.0)));
+        .as_aco()
+        .is_some_and(|a| a.pheromone().iter().all(|&x| x == 1.0)));
     let out = search.run_to_end();
     assert!(out.found);
-    let tau = search.pheromone().unwrap();
+    let tau = search.as_aco().unwrap().pheromone();
     // Cells on the best path got pheromone; walls never do.
     let on_path = grid.id(out.path[1]) as usize;
     assert!(tau[on_path] > 1.0);
@@ -173,7 +173,7 @@ fn planner_gives_aco_with_pheromone_and_states() {
     assert!(opts.describe().contains("4 ants × 4 iterations"));
     // A* searches lay no pheromone.
     let astar = plan(&grid, s, g, &PlannerOptions::new(Algorithm::Astar)).unwrap();
-    assert!(astar.pheromone().is_none());
+    assert!(astar.as_aco().is_none());
 }
 
 #[test]

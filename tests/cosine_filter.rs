@@ -7,7 +7,7 @@ use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::heuristic::cos_theta;
 use cosine_astar::movingai::parse_map;
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};
-use cosine_astar::search::{CellState, Event, FilterMode};
+use cosine_astar::search::{CellState, Event, FilterMode, StepSearch};
 
 fn improved(filter: FilterMode) -> PlannerOptions {
     PlannerOptions {

@@ -13,6 +13,7 @@ use std::path::Path;
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::movingai::write_map;
 use cosine_astar::planner::{plan, PlannerOptions};
+use cosine_astar::search::StepSearch;
 use serde_json::{json, Value};
 
 fn record() -> Value {

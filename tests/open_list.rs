@@ -8,7 +8,9 @@
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{plan, Algorithm, PlannerOptions};
-use cosine_astar::search::{Event, FilterMode, OpenEntry, OpenList, OpenOrder, TieBreak};
+use cosine_astar::search::{
+    Event, FilterMode, OpenEntry, OpenList, OpenOrder, StepSearch, TieBreak,
+};
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]

@@ -6,7 +6,7 @@
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{plan, solve, Algorithm, PlannerOptions};
-use cosine_astar::search::{Event, FilterMode, Outcome, TieBreak};
+use cosine_astar::search::{CellState, Event, FilterMode, Outcome, StepSearch, TieBreak};
 use proptest::prelude::*;
 
 /// A random grid with free start and goal.
@@ -125,6 +125,29 @@ fn close(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-6 * a.max(1.0)
 }
 
+/// A finished search ends the way every planner ends, through its frame: a `found` event
+/// saying the path's cost and cell count, the path in `path()`, every cell of it marked
+/// path; or `exhausted` and no path.
+fn ends_through_the_frame(s: &impl StepSearch, events: &[Event]) -> Result<(), TestCaseError> {
+    match events.last() {
+        Some(&Event::Found { length, cells }) => {
+            prop_assert_eq!(s.length(), Some(length));
+            prop_assert_eq!(s.path().len(), cells as usize);
+            let grid = s.grid();
+            prop_assert_eq!(s.path().first(), Some(&grid.id(s.start())));
+            prop_assert_eq!(s.path().last(), Some(&grid.id(s.goal())));
+            for &c in s.path() {
+                prop_assert_eq!(s.states()[c as usize], CellState::Path as u8);
+            }
+        }
+        Some(Event::Exhausted) => {
+            prop_assert!(s.path().is_empty() && s.length().is_none());
+        }
+        other => prop_assert!(false, "ended with {:?}", other),
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
@@ -192,6 +215,7 @@ proptest! {
         let ended = matches!(events_a.last(), Some(Event::Found { .. } | Event::Exhausted));
         prop_assert!(ended, "the last event must be found or exhausted");
         prop_assert_eq!(a.counters().events, events_a.len() as u64);
+        ends_through_the_frame(&a, &events_a)?;
     }
 
     /// ACO (a small colony) and MILP (grids of at most 12×12, where a solve takes
@@ -216,6 +240,7 @@ proptest! {
         prop_assert_eq!(&events_a, &events_b);
         prop_assert_eq!(a.outcome(), solve(&c.grid, c.start, c.goal, &o).unwrap());
         prop_assert_eq!(a.counters().events, events_a.len() as u64);
+        ends_through_the_frame(&a, &events_a)?;
         let t = truth(&c);
         if milp {
             // The exact model: the optimum, found exactly when a path exists.

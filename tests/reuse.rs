@@ -73,7 +73,7 @@ fn a_restarted_search_replays_the_golden_record() {
         assert!(reused.restart(Point::new(99, 0), goal).is_err());
         reused.restart(start, goal).unwrap();
         let mut fresh = plan(&grid, start, goal, &options).unwrap();
-        let events = same_run(&mut *reused, &mut *fresh, case);
+        let events = same_run(&mut reused, &mut fresh, case);
         let lines: Vec<String> = events.iter().map(golden::event_line).collect();
         let want: Vec<String> = record["runs"][i]["events"]
             .as_array()
@@ -126,7 +126,7 @@ fn restarts_on_random_maps_match_new_searches() {
                         reused.restart(s, g).unwrap();
                         let mut fresh = plan(&grid, s, g, &options).unwrap();
                         let what = format!("seed {seed}, {}, problem {k}", options.describe());
-                        same_run(&mut *reused, &mut *fresh, &what);
+                        same_run(&mut reused, &mut fresh, &what);
                         checked += 1;
                     }
                 }
@@ -145,6 +145,6 @@ fn a_restarted_milp_search_matches_a_new_one() {
     reused.run_to_end();
     reused.restart(s, g).unwrap();
     let mut fresh = plan(&grid, s, g, &options).unwrap();
-    let events = same_run(&mut *reused, &mut *fresh, "milp");
+    let events = same_run(&mut reused, &mut fresh, "milp");
     assert!(matches!(events.last(), Some(Event::Found { .. })));
 }

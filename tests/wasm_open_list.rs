@@ -5,7 +5,7 @@
 
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::planner::{plan, Algorithm, PlannerOptions};
-use cosine_astar::search::{FilterMode, TieBreak};
+use cosine_astar::search::{FilterMode, StepSearch, TieBreak};
 use cosine_astar::wasm::{JsGrid, Search};
 use js_sys::Reflect;
 use serde_json::Value;

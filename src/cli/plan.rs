@@ -9,7 +9,7 @@ use cosine_astar::admissible::{admissibility, Admissibility};
 use cosine_astar::grid::{Grid, Point};
 use cosine_astar::milp::{Milp, Status};
 use cosine_astar::movingai::write_map;
-use cosine_astar::planner::plan;
+use cosine_astar::planner::{plan, Planned};
 use cosine_astar::search::{CellState, Outcome, StepSearch};
 use cosine_astar::Result;
 use serde_json::json;
@@ -106,7 +106,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
             format!("{json}\n")
         }
         Format::Text => text(
-            &*search,
+            &search,
             &outcome,
             micros,
             &args.planner.describe(&options),
@@ -151,7 +151,7 @@ fn plan_json(
 }
 
 fn text(
-    search: &dyn StepSearch,
+    search: &Planned,
     outcome: &Outcome,
     micros: f64,
     planner: &str,

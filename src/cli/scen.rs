@@ -8,7 +8,7 @@ use clap::{Args, ValueEnum};
 use cosine_astar::admissible::admissibility;
 use cosine_astar::grid::Neighborhood;
 use cosine_astar::movingai::{parse_scen, MAX_SCEN_BYTES};
-use cosine_astar::planner::{plan_shared, PlannerOptions};
+use cosine_astar::planner::{plan_shared, Planned, PlannerOptions};
 use cosine_astar::search::StepSearch;
 use cosine_astar::{Error, Result};
 use serde::Serialize;
@@ -78,7 +78,7 @@ pub fn run(args: ScenArgs) -> Result<()> {
     // One grid shared by every search, one search restarted for each problem while the
     // options stay the same: a problem costs what its search touches, not the map.
     let grid = Arc::new(load_map(&map_path)?);
-    let mut planned: Option<(PlannerOptions, Box<dyn StepSearch>)> = None;
+    let mut planned: Option<(PlannerOptions, Planned)> = None;
     let (mut found, mut matched, mut expanded, mut total_micros) = (0usize, 0usize, 0u64, 0.0);
     let (mut unsure, mut first_reason) = (0usize, None);
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());

@@ -8,6 +8,7 @@ use crate::error::{Error, Result};
 use crate::grid::{Grid, Point};
 use crate::planner::{plan, Algorithm, PlannerOptions};
 use crate::search::Outcome;
+use crate::search::StepSearch;
 
 /// The most draws of one map before the experiment gives up.
 pub const MAX_REDRAWS: u32 = 1000;

@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::grid::Point;
 use crate::planner::{plan, PlannerOptions};
 use crate::search::Outcome;
+use crate::search::StepSearch;
 
 /// A search at least this long (µs) is timed in one batch of one: interruptions are
 /// small beside it, and repeating ACO would triple the experiment's running time.

@@ -280,7 +280,6 @@ pub struct BestFirst {
     phase: Phase,
     current: u32,
     around: Neighbors,
-    path: Vec<u32>,
 }
 
 impl BestFirst {
@@ -310,7 +309,6 @@ impl BestFirst {
             phase: Phase::Start,
             current: 0,
             around: Neighbors::default(),
-            path: Vec::new(),
         };
         search.reset_buffers();
         Ok(search)
@@ -341,7 +339,6 @@ impl BestFirst {
         self.deferred.clear();
         self.seq = 0;
         self.phase = Phase::Start;
-        self.path.clear();
     }
 
     /// The configuration in use.
@@ -667,20 +664,14 @@ impl BestFirst {
                 }
                 Phase::Found => {
                     self.phase = Phase::Done;
-                    return Some(self.frame.found(&self.parent, &self.g, &mut self.path));
+                    return Some(self.frame.found(&self.parent, &self.g));
                 }
             }
         }
     }
 }
 
-impl Iterator for BestFirst {
-    type Item = Event;
-    fn next(&mut self) -> Option<Event> {
-        let ev = self.step();
-        self.frame.counted(ev)
-    }
-}
+super::iterate_by_step!(BestFirst);
 
 impl StepSearch for BestFirst {
     /// The same transitions as stepping, in a loop that skips handing each event out.
@@ -744,16 +735,6 @@ impl StepSearch for BestFirst {
     }
     fn open_list(&self, limit: usize) -> Option<super::OpenList> {
         Some(BestFirst::open_list(self, limit))
-    }
-    fn path(&self) -> &[u32] {
-        &self.path
-    }
-    fn length(&self) -> Option<f64> {
-        if self.path.is_empty() {
-            None
-        } else {
-            Some(self.g[self.frame.grid.id(self.frame.goal) as usize])
-        }
     }
 }
 

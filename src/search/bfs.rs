@@ -38,7 +38,6 @@ pub struct Bfs {
     queue: Vec<u32>,
     head: usize,
     phase: Phase,
-    path: Vec<u32>,
 }
 
 impl Bfs {
@@ -62,7 +61,6 @@ impl Bfs {
             queue: Vec::new(),
             head: 0,
             phase: Phase::Start,
-            path: Vec::new(),
         };
         bfs.reset_buffers();
         Ok(bfs)
@@ -85,7 +83,6 @@ impl Bfs {
         self.queue.clear();
         self.head = 0;
         self.phase = Phase::Start;
-        self.path.clear();
     }
 
     fn enqueue(&mut self, cell: u32, parent: u32, g: f64) {
@@ -157,20 +154,14 @@ impl Bfs {
                     self.phase = Phase::Pop;
                 }
                 Phase::Found => {
-                    return Some(self.frame.found(&self.parent, &self.g, &mut self.path));
+                    return Some(self.frame.found(&self.parent, &self.g));
                 }
             }
         }
     }
 }
 
-impl Iterator for Bfs {
-    type Item = Event;
-    fn next(&mut self) -> Option<Event> {
-        let ev = self.step();
-        self.frame.counted(ev)
-    }
-}
+super::iterate_by_step!(Bfs);
 
 impl StepSearch for Bfs {
     fn frame(&self) -> &Frame {
@@ -208,15 +199,5 @@ impl StepSearch for Bfs {
             &self.queue[self.head..],
             limit,
         ))
-    }
-    fn path(&self) -> &[u32] {
-        &self.path
-    }
-    fn length(&self) -> Option<f64> {
-        if self.path.is_empty() {
-            None
-        } else {
-            Some(self.g[self.frame.grid.id(self.frame.goal) as usize])
-        }
     }
 }

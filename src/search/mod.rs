@@ -240,6 +240,21 @@ pub struct Outcome {
     pub counters: Counters,
 }
 
+/// `Iterator` for a planner whose `step()` makes its next event, counted in its `frame`:
+/// every planner's `next()`, written once.
+macro_rules! iterate_by_step {
+    ($planner:ty) => {
+        impl Iterator for $planner {
+            type Item = $crate::search::Event;
+            fn next(&mut self) -> Option<$crate::search::Event> {
+                let event = self.step();
+                self.frame.counted(event)
+            }
+        }
+    };
+}
+pub(crate) use iterate_by_step;
+
 /// A search that can be stepped event by event and inspected between steps.
 pub trait StepSearch: Iterator<Item = Event> {
     /// The problem and the per-cell states every search holds.
@@ -272,32 +287,20 @@ pub trait StepSearch: Iterator<Item = Event> {
     /// reusing every buffer: the events that follow are exactly those of a new search.
     /// On an error (an endpoint outside the grid or blocked) the search is unchanged.
     fn restart(&mut self, start: Point, goal: Point) -> Result<()>;
-    /// The path found so far: empty until the search found one.
-    fn path(&self) -> &[u32];
+    /// The path found so far: empty until the search found one (the frame's, which
+    /// [`Frame::found`] sets).
+    fn path(&self) -> &[u32] {
+        self.frame().path()
+    }
     /// The path cost, once found.
-    fn length(&self) -> Option<f64>;
+    fn length(&self) -> Option<f64> {
+        self.frame().length()
+    }
 
     /// The cells in OPEN in the order this search will take them (at most `limit`), for
     /// the planners that have an OPEN (best-first searches, BFS); `None` for the others.
     /// See [`open_list`].
     fn open_list(&self, _limit: usize) -> Option<OpenList> {
-        None
-    }
-
-    /// The pheromone on each cell, row by row, for searches that lay it (ACO); `None`
-    /// for the others.
-    fn pheromone(&self) -> Option<&[f64]> {
-        None
-    }
-
-    /// The MILP planner behind this search (model size, solver status, sliced
-    /// solving); `None` for the others.
-    fn as_milp(&self) -> Option<&crate::milp::Milp> {
-        None
-    }
-
-    /// Mutable access to the MILP planner, for [`Milp::advance`](crate::milp::Milp::advance).
-    fn as_milp_mut(&mut self) -> Option<&mut crate::milp::Milp> {
         None
     }
 
@@ -320,7 +323,7 @@ pub trait StepSearch: Iterator<Item = Event> {
 }
 
 /// What every step-wise search holds: the problem, one [`CellState`] byte per cell (what
-/// the page draws) and the counters.
+/// the page draws), the counters and, once found, the path and its cost.
 ///
 /// The grid is shared ([`Arc`]), never copied from one search to the next on the same
 /// map, and a restart costs what the last search touched, not the grid: every cell whose
@@ -340,6 +343,10 @@ pub struct Frame {
     touched: Vec<u32>,
     /// Running totals.
     pub counters: Counters,
+    /// The path found, start first (empty until [`found`](Self::found)).
+    path: Vec<u32>,
+    /// Its cost.
+    length: Option<f64>,
 }
 
 impl Frame {
@@ -362,6 +369,8 @@ impl Frame {
             state,
             touched: Vec::new(),
             counters: Counters::default(),
+            path: Vec::new(),
+            length: None,
         })
     }
 
@@ -378,6 +387,8 @@ impl Frame {
             self.state[c as usize] = blocked[c as usize] as u8;
         }
         self.counters = Counters::default();
+        self.path.clear();
+        self.length = None;
         Ok(())
     }
 
@@ -396,6 +407,8 @@ impl Frame {
         self.state.extend(grid.cells().iter().map(|&b| b as u8));
         self.touched.clear();
         self.counters = Counters::default();
+        self.path.clear();
+        self.length = None;
         Ok(())
     }
 
@@ -438,18 +451,41 @@ impl Frame {
         *s = state as u8;
     }
 
-    /// The goal was reached: traces the path back through `parent` into `path` (start
-    /// first), marks its cells [`CellState::Path`] and returns the [`Event::Found`] with
-    /// the goal's cost from `g`.
-    pub fn found(&mut self, parent: &[u32], g: &[f64], path: &mut Vec<u32>) -> Event {
+    /// The path found (start first; empty until [`found`](Self::found)).
+    #[inline]
+    pub fn path(&self) -> &[u32] {
+        &self.path
+    }
+
+    /// The cost of the path found.
+    #[inline]
+    pub fn length(&self) -> Option<f64> {
+        self.length
+    }
+
+    /// The goal was reached by a search with parent pointers: traces the path back
+    /// through `parent` from the goal and hands it to [`found_path`](Self::found_path)
+    /// with the goal's cost from `g`.
+    pub fn found(&mut self, parent: &[u32], g: &[f64]) -> Event {
         let goal = self.grid.id(self.goal);
-        trace_path(parent, goal, path);
-        for &c in path.iter() {
+        let mut path = std::mem::take(&mut self.path);
+        trace_path(parent, goal, &mut path);
+        self.found_path(path, g[goal as usize])
+    }
+
+    /// A path from start to goal of cost `length` was found: keeps it (what
+    /// [`StepSearch::path`] and [`StepSearch::length`] give), marks its cells
+    /// [`CellState::Path`] and returns the [`Event::Found`]. Every planner ends a
+    /// successful search here.
+    pub fn found_path(&mut self, path: Vec<u32>, length: f64) -> Event {
+        for &c in &path {
             self.set(c, CellState::Path);
         }
+        self.path = path;
+        self.length = Some(length);
         Event::Found {
-            length: g[goal as usize],
-            cells: path.len() as u32,
+            length,
+            cells: self.path.len() as u32,
         }
     }
 

@@ -15,6 +15,7 @@ use crate::grid::Point;
 
 /// What orders an [`OpenList`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
 #[serde(rename_all = "kebab-case")]
 pub enum OpenOrder {
     /// Lowest F first; among equal F the tie-break decides (Dijkstra, A\*, CP-A\*,
@@ -24,8 +25,10 @@ pub enum OpenOrder {
     Arrival,
 }
 
-/// One cell of OPEN (or of the deferred queue).
+/// One cell of OPEN (or of the deferred queue), as the planner will take it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
 #[serde(rename_all = "camelCase")]
 pub struct OpenEntry {
     /// The cell id (`y * width + x`).
@@ -59,8 +62,11 @@ pub struct OpenEntry {
     pub tied: u32,
 }
 
-/// The cells of OPEN in the order the planner will take them, and the deferred queue.
+/// The cells of OPEN in the order the planner will take them, and the deferred queue:
+/// `entries[0]` is the next cell expanded (when the next event is an expansion).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "wasm", derive(tsify_next::Tsify))]
+#[cfg_attr(feature = "wasm", tsify(missing_as_null))]
 #[serde(rename_all = "camelCase")]
 pub struct OpenList {
     /// What orders the list.

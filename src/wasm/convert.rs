@@ -99,6 +99,8 @@ export type SearchEvent = Event;
 export type CellStateName = CellState;
 /** What `search.milp()` gives: the core's MilpSummary. */
 export type MilpInfo = MilpSummary;
+/** One cell of OPEN in `search.openList()`: the core's OpenEntry. */
+export type OpenListEntry = OpenEntry;
 "#;
 
 /// The counters of a search as JavaScript sees them (`search.counters()`).

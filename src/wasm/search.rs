@@ -14,6 +14,7 @@ use super::session::{Session, StepRecord};
 use super::{args, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
 use crate::admissible::{admissibility, Admissibility};
 use crate::planner::PlannerOptions;
+use crate::search::StepSearch;
 
 /// What the last `step()` changed (JS class `StepChanges`).
 ///

@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use crate::error::Result;
 use crate::grid::{Grid, Point};
-use crate::planner::{plan_shared, PlannerOptions};
+use crate::planner::{plan_shared, Planned, PlannerOptions};
 use crate::search::{CellInfo, Event, Outcome, StepSearch};
 
 /// What the last [`Session::step`] changed. Its buffers are reused from call to call,
@@ -100,7 +100,7 @@ pub struct Session {
     start: Point,
     goal: Point,
     options: PlannerOptions,
-    search: Box<dyn StepSearch>,
+    search: Planned,
 }
 
 impl Session {
@@ -118,8 +118,8 @@ impl Session {
     }
 
     /// The search as it stands.
-    pub fn search(&self) -> &dyn StepSearch {
-        &*self.search
+    pub fn search(&self) -> &Planned {
+        &self.search
     }
 
     /// The grid searched.

@@ -12,11 +12,29 @@ vm.runInThisContext(`${readFileSync(join(PKG_DIR, "cosine_astar.js"), "utf8")}\n
 globalThis.wasm_bindgen.initSync({ module: readFileSync(join(PKG_DIR, "cosine_astar_bg.wasm")) });
 const { Grid, Search } = globalThis.wasm_bindgen;
 
-test("the .d.ts types openList and its entries", () => {
+/** The keys an interface of the .d.ts declares, in order (its doc comments skipped). */
+function declaredKeys(dts, name) {
+  const body = dts.match(new RegExp(`export interface ${name} \\{([\\s\\S]*?)\\n    \\}`));
+  assert.ok(body, `the .d.ts declares ${name}`);
+  const code = body[1].replace(/\/\*\*[\s\S]*?\*\//g, "");
+  return [...code.matchAll(/^\s*(\w+)\??:/gm)].map((m) => m[1]);
+}
+
+test("the .d.ts types openList and its entries with the keys the wasm sends", () => {
   const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
   assert.match(dts, /openList\(limit\?: number \| null\): OpenList \| null;/);
-  assert.match(dts, /export interface OpenListEntry \{/);
+  assert.match(dts, /export type OpenListEntry = OpenEntry;/);
   assert.match(dts, /tieKey: number \| null;/);
+  // The types are generated from the Rust ones: what a call returns has exactly their keys.
+  const grid = Grid.empty(6, 6);
+  const s = new Search(grid, 0, 0, 5, 5, { algorithm: "improved", filter: "deferred", tie: "high-g" });
+  s.step(3);
+  const list = s.openList();
+  assert.ok(list.entries.length > 0);
+  assert.deepEqual(Object.keys(list), declaredKeys(dts, "OpenList"));
+  assert.deepEqual(Object.keys(list.entries[0]), declaredKeys(dts, "OpenEntry"));
+  s.free();
+  grid.free();
 });
 
 test("openList's first entry is the next cell expanded, for every tie-break", () => {
