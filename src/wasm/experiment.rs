@@ -11,8 +11,32 @@
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
+use serde::Serialize;
+
 use crate::error::{Error, Result};
-use crate::experiment::{Experiment, ExperimentConfig};
+use crate::experiment::{draw_map, Experiment, ExperimentConfig};
+use crate::grid::Point;
+
+/// A map where one algorithm found no path (the page's table opens it in the panes).
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Failure {
+    rate: f64,
+    map_index: u32,
+    algorithm: &'static str,
+    start: Point,
+    goal: Point,
+}
+
+/// One map of the experiment, as drawn.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+struct DrawnMapJs {
+    text: String,
+    start: Point,
+    goal: Point,
+    bfs_length: f64,
+}
 
 // Written by hand (the experiment's types live in the core's experiment module); one key a
 // line, so that tests/js/wasm_api.test.mjs can check these keys against what the calls return.
@@ -71,6 +95,21 @@ export interface ExperimentReport {
   details: ExperimentRowDetail[];
   rates: ExperimentRateSummary[];
 }
+/** A map where an algorithm found no path (BFS found one on every map of the experiment). */
+export interface ExperimentFailure {
+  rate: number;
+  mapIndex: number;
+  algorithm: string;
+  start: { x: number; y: number };
+  goal: { x: number; y: number };
+}
+/** Map `mapIndex` at `rate`, exactly as the experiment drew it: Moving AI text and endpoints. */
+export interface ExperimentMap {
+  text: string;
+  start: { x: number; y: number };
+  goal: { x: number; y: number };
+  bfsLength: number;
+}
 "#;
 
 /// What the page's clock is, named in every report made in a browser.
@@ -104,6 +143,7 @@ pub fn parse_config(json: &str) -> Result<ExperimentConfig> {
 #[derive(Debug)]
 pub struct JsExperiment {
     inner: Experiment,
+    failures: Vec<Failure>,
 }
 
 #[wasm_bindgen(js_class = Experiment)]
@@ -118,17 +158,66 @@ impl JsExperiment {
     ) -> std::result::Result<JsExperiment, JsError> {
         let config = config_arg(&config).map_err(super::js_err)?;
         let inner = Experiment::new(config).map_err(super::js_err)?;
-        Ok(JsExperiment { inner })
+        Ok(JsExperiment {
+            inner,
+            failures: Vec::new(),
+        })
     }
 
     /// Runs the next map (every algorithm on it, each timed with `performance.now()`);
     /// returns false, doing nothing, once every map is done.
     pub fn step(&mut self) -> std::result::Result<bool, JsError> {
         let mut clock = || super::now_ms() * 1000.0;
-        self.inner
-            .step(Some(&mut clock))
-            .map(|unit| unit.is_some())
-            .map_err(super::js_err)
+        let unit = self.inner.step(Some(&mut clock)).map_err(super::js_err)?;
+        let Some(unit) = unit else {
+            return Ok(false);
+        };
+        for (variant, r) in self.inner.variants().iter().zip(&unit.results) {
+            if r.length.is_none() {
+                self.failures.push(Failure {
+                    rate: unit.rate,
+                    map_index: unit.map_index,
+                    algorithm: variant.algorithm.name(),
+                    start: unit.start,
+                    goal: unit.goal,
+                });
+            }
+        }
+        Ok(true)
+    }
+
+    /// The maps where an algorithm found no path so far, in the order they were run:
+    /// `[{ rate, mapIndex, algorithm, start, goal }]` (every map has a path: BFS found it).
+    #[wasm_bindgen(unchecked_return_type = "ExperimentFailure[]")]
+    pub fn failures(&self) -> std::result::Result<JsValue, JsError> {
+        super::convert::to_js(&self.failures)
+    }
+
+    /// Map `index` at obstacle `rate` exactly as this experiment draws it (same seed, same
+    /// redraws): `{ text, start, goal, bfsLength }`, `text` in the Moving AI format. Throws
+    /// when the rate is not one of the experiment's or the index is out of range.
+    #[wasm_bindgen(js_name = drawMap, unchecked_return_type = "ExperimentMap")]
+    pub fn draw_map(&self, rate: f64, index: u32) -> std::result::Result<JsValue, JsError> {
+        let config = self.inner.config();
+        if !config.rates.iter().any(|&r| r == rate) {
+            return Err(super::js_err(Error::Parameter(format!(
+                "rate {rate} is not one of this experiment's ({:?})",
+                config.rates
+            ))));
+        }
+        if index >= config.maps {
+            return Err(super::js_err(Error::Parameter(format!(
+                "map {index} is out of range: this experiment draws {} maps per rate",
+                config.maps
+            ))));
+        }
+        let m = draw_map(config, rate, index).map_err(super::js_err)?;
+        super::convert::to_js(&DrawnMapJs {
+            text: crate::movingai::write_map(&m.grid),
+            start: m.start,
+            goal: m.goal,
+            bfs_length: m.bfs.length.unwrap_or(f64::NAN),
+        })
     }
 
     /// Maps done so far.

@@ -125,8 +125,10 @@ test("defect 4: a lesson's announcement stays on screen", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   await lesson(page, "gap");
   await page.waitForTimeout(500);
-  const text = await page.$eval("#messages", (m) => m.innerText);
-  assert.match(text, /Press Play/, `messages: "${text}"`);
+  // The lesson's sentence stays above the maps (the lesson bar, workbench/guide.js).
+  const text = await page.$eval("#lesson-say", (m) => m.innerText);
+  assert.match(text, /Press Play/, `lesson sentence: "${text}"`);
+  assert.ok(await page.isVisible("#lesson-say"));
   assert.deepEqual(errors, []);
   await context.close();
 });

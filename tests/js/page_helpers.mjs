@@ -16,12 +16,31 @@ export function requirePkg() {
   }
 }
 
+/** Every section the page shows on demand (www/src/workbench/disclosure.js PANEL_IDS). */
+export const ALL_PANELS = ["planners", "map", "exact", "experiment"];
+const withPanels = new WeakSet();
+
 /**
- * Opens the page in a fresh context (empty local storage unless `context` is given).
+ * Opens the page in a fresh context. Unless `firstVisit` is set, the context's local storage
+ * starts as a returning user's who opened every settings section ({ panels: ALL_PANELS }, if
+ * nothing else was kept), so the tests can reach the map, planner, Exact and Experiment
+ * controls; such a visit opens on the default random map, not on the first lesson. With
+ * `firstVisit`, the storage is left empty (unless `context` is given) and the page opens as a
+ * first visit does.
  * Returns { page, context, errors } where errors collects console errors and page errors.
  */
-export async function openPage(browser, url, { context, viewport = { width: 1366, height: 768 } } = {}) {
+export async function openPage(browser, url, { context, viewport = { width: 1366, height: 768 }, firstVisit = false } = {}) {
   const ctx = context || (await browser.newContext({ viewport }));
+  if (!firstVisit && !withPanels.has(ctx)) {
+    withPanels.add(ctx);
+    await ctx.addInitScript(([key, panels]) => {
+      try {
+        if (!localStorage.getItem(key)) localStorage.setItem(key, JSON.stringify({ v: 1, panels }));
+      } catch {
+        // storage is off in this test: the page shows its defaults
+      }
+    }, ["cosine-astar.page.v1", ALL_PANELS]);
+  }
   const page = await ctx.newPage();
   const errors = [];
   page.on("console", (m) => {

@@ -6,7 +6,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
-import { PAGE_FILE_URL, requirePkg, openPage, settle, pageState, loadMapText, mapText, screenshot, toEnd, wasmInNode } from "./page_helpers.mjs";
+import { PAGE_FILE_URL, requirePkg, openPage, settle, pageState, loadMapText, mapText, screenshot, toEnd, wasmInNode, ALL_PANELS } from "./page_helpers.mjs";
 
 let browser;
 before(async () => {
@@ -76,7 +76,7 @@ test("corrupted local storage: every bad field is dropped and named, the rest ke
     v: 1,
     map: { text: GOOD_MAP, start: { x: 0, y: 0 }, goal: { x: 7, y: 4 }, source: { kind: "file", name: "mine.map" } },
     panes: [{ algorithm: "astar", tie: "lifo" }, { algorithm: "improved", omega: 2 }],
-    compare: true, speed: 50, showCone: false, largeType: false, tool: "draw", stepUnit: "event",
+    compare: true, speed: 50, showCone: false, largeType: false, tool: "draw", stepUnit: "event", panels: ALL_PANELS,
   });
   const cases = [
     ["pane algorithm", (s) => { s.panes[0].algorithm = "constructor"; }, /pane A's planner "constructor"/, (st) => assert.equal(st.panes[1].opts.omega, 2)],

@@ -169,6 +169,35 @@ test("the hand-written experiment types have the keys the experiment gives", () 
   exp.free();
 });
 
+test("an experiment names the maps where an algorithm failed, and draws any of them again exactly", () => {
+  const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
+  // Random pairs at 35 %: the strict filter misses about half of the paths (docs/experiment.md).
+  const exp = new w.Experiment({ size: 30, rates: [0.35], maps: 12, pairs: "random", seed: 3,
+    algorithms: ["bfs", "improved-strict", "improved-deferred"], minBatchUs: 0, batches: 1 });
+  while (exp.step());
+  const failures = exp.failures();
+  const report = exp.report();
+  const k = report.rows.findIndex((r) => r.algorithm === "improved-strict");
+  const strictFails = report.rows[k].maps - report.details[k].found;
+  assert.ok(failures.length > 0, "some strict search failed");
+  assert.equal(failures.length, strictFails, "one failure per map strict did not solve (BFS and deferred solve all)");
+  assert.deepEqual(Object.keys(failures[0]).sort(), declaredKeys(dts, "ExperimentFailure"));
+  for (const f of failures) {
+    assert.equal(f.algorithm, "improved-strict");
+    const m = exp.drawMap(f.rate, f.mapIndex);
+    assert.deepEqual(Object.keys(m).sort(), declaredKeys(dts, "ExperimentMap"));
+    assert.deepEqual([m.start, m.goal], [f.start, f.goal]);
+    const g = Grid.fromMap(m.text);
+    const run = (opts) => { const s = new Search(g, m.start.x, m.start.y, m.goal.x, m.goal.y, opts); const r = s.run(); s.free(); return r; };
+    assert.equal(run({ algorithm: "bfs" }).length, m.bfsLength);
+    assert.equal(run({ algorithm: "improved", filter: "strict" }).found, false, `map ${f.mapIndex}: strict fails again`);
+    g.free();
+  }
+  throwsError(() => exp.drawMap(0.2, 0), /rate 0.2 is not one of this experiment's/);
+  throwsError(() => exp.drawMap(0.35, 12), /map 12 is out of range/);
+  exp.free();
+});
+
 test("setBlocked takes only booleans (or 0 and 1)", () => {
   const g = Grid.empty(4, 4);
   for (const bad of ["yes", {}, [], 2, undefined, null, "true"]) {

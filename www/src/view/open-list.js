@@ -84,6 +84,12 @@ export class OpenListView {
           `<td>${tie}</td></tr>`;
       }).join("");
       summary = `OPEN: ${int(list.open)} cell${list.open === 1 ? "" : "s"}` + (list.open ? (byArrival ? " — first in, first out" : ` — lowest F first, ties: ${list.tie}`) : " — empty");
+      if (search && search.eventIndex === 0 && !list.open) {
+        // Before the first event nothing is in OPEN yet: say what comes, under the columns.
+        summary = byArrival ? "OPEN: empty before the first event — first in, first out" : `OPEN: empty before the first event — lowest F first, ties: ${list.tie}`;
+        const cols = 4 + (byArrival ? 0 : 2) + (cosine ? 1 : 0);
+        html = `<tr class="pending"><td colspan="${cols}">The first event puts S into OPEN (line 2); the next takes it out.</td></tr>`;
+      }
       if (list.open > e.length) more = `… and ${int(list.open - e.length)} more.`;
       if (list.waiting > 0) {
         const d = list.deferred[0];

@@ -25,6 +25,9 @@ export class Timeline {
     this.acc = 0;
     this.lastTime = 0;
     this.frame = this.frame.bind(this);
+    /** While playing from t to t + n: an event in (t, t + n] to pause at instead (a lesson's
+     * stop), or null. @type {(from: number, to: number) => number | null} */
+    this.stopBetween = () => null;
   }
 
   /** The length of the longest search: the end of the timeline. */
@@ -80,6 +83,12 @@ export class Timeline {
     const n = Math.floor(this.acc);
     if (n > 0) {
       this.acc -= n;
+      const stop = this.stopBetween(this.t, Math.min(this.t + n, this.total));
+      if (stop !== null) {
+        this.playing = false;
+        this.seek(stop);
+        return;
+      }
       this.step(n);
     }
     if (this.playing) requestAnimationFrame(this.frame);

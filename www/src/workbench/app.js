@@ -18,7 +18,8 @@ import { Timeline } from "../view/timeline.js";
 import { PlannerControls } from "./controls.js";
 import { ExactPanel } from "./exact.js";
 import { ExperimentPanel } from "./experiment.js";
-import { buildLessons } from "./lessons.js";
+import { Disclosure } from "./disclosure.js";
+import { Guide } from "./guide.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
 import { currentTool, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
@@ -63,12 +64,17 @@ export class App {
     this.inspector = new Inspector(byId("inspector-body"));
     this.pseudo = new Pseudocode(byId("pseudo-code"), byId("pseudo-note"));
     buildLegend(byId("legend"));
-    buildLessons(byId("lessons-panel"), (l) => this.applyLesson(l));
+    this.guide = new Guide(byId("lesson-bar"), (l) => this.applyLesson(l));
+    this.timeline.stopBetween = (from, to) => this.guide.stopBetween(from, to);
     byId("version").textContent = "v" + wasm.version();
 
     this.exact = new ExactPanel(byId("exact"), this);
     this.experiment = new ExperimentPanel(byId("experiment"));
     this.mapPanel = new MapPanel(this.model);
+    this.disclosure = new Disclosure(byId("more-bar"), () => {
+      this.layoutSoon();
+      this.persistSoon();
+    });
     this.playback = new Playback(this);
     this.model.onChange((kind) => this.mapChanged(kind));
     this.wireSettings();
@@ -122,12 +128,16 @@ export class App {
       this.timeline.t = 0;
       this.rebuildNow();
       markLesson(this, l);
+      // The stops: where playing pauses by itself, with what to notice (the lesson bar).
+      this.guide.start(l, this.activePanes());
+      this.timeline.seek(0);
       this.persistSoon();
       return true;
     }, "lesson");
-    // After guard: a success clears the messages with guard's key, so the announcement has
-    // a key of its own (it used to be removed by the very call that made it).
-    if (ok) message(`${l.title}: ${l.explain} Press Play (Space).`, "info", "lesson-note");
+    if (ok) {
+      this.guide.update(0, this.activePanes(), false);
+      requestAnimationFrame(() => this.scrollToPlayback());
+    }
   }
 
   /**
@@ -176,7 +186,8 @@ export class App {
     this.rebuildMs = performance.now() - t0;
     if (wasAtEnd) this.timeline.t = this.timeline.total;
     this.timeline.rebuilt();
-    updateHash(this);
+    // Anything but the lesson's own set-up turns its stops off.
+    if (!updateHash(this).lesson) this.guide.leave();
   }
 
   /**
@@ -223,6 +234,7 @@ export class App {
     }
     if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) this.openShownAt = now;
     this.placeTips();
+    this.guide.update(this.timeline.t, this.activePanes(), this.timeline.atEnd);
     this.updateCompareLine();
     this.playback.update();
     this.updateWhy();
@@ -286,6 +298,7 @@ export class App {
     if (cell && !this.model.contains(cell.x, cell.y)) cell = null;
     this.inspector.show(cell, src, this.activePanes(), this.model);
     this.pseudo.show(fp.last, fp.opts, fp.finished, fp.finalFound);
+    keepInView(byId("pseudo-code"));
     const line = `${fp.letter}: ` + narrate(fp, this.model.width);
     const eventLine = byId("event-line");
     if (eventLine.textContent !== line) eventLine.textContent = line;
@@ -353,6 +366,7 @@ export class App {
     inputById("large-type").addEventListener("change", () => {
       setLarge(inputById("large-type").checked);
       this.layoutSoon();
+      requestAnimationFrame(() => this.scrollToPlayback());
       this.persistSoon();
     });
     byId("bench-draw").addEventListener("click", () => {
@@ -372,6 +386,16 @@ export class App {
     });
   }
 
+  /** Whether the page sizes the maps for the view scrolled to the playback bar (Large type on a short screen). */
+  scrollsToPlayback() {
+    return document.documentElement.classList.contains("large") && window.innerWidth > 760 && window.innerHeight < 900;
+  }
+
+  /** In that view: scrolls the playback bar to the top (a lesson put on screen, Large type turned on). */
+  scrollToPlayback() {
+    if (this.scrollsToPlayback()) byId("playback").scrollIntoView({ block: "start" });
+  }
+
   /** Sizes the canvases: as large as the column allows, within the window's height. */
   layout() {
     const m = this.model;
@@ -381,8 +405,14 @@ export class App {
       const top = p.canvasWrap.getBoundingClientRect().top + window.scrollY;
       // Leave room below for the counters (and keep a sensible minimum).
       // ... and for the head and first rows of the OPEN list, so that it is seen with the map.
-      const below = p.counters.offsetHeight + p.progress.offsetHeight + 28 + (p.openView.root.open ? 110 : 24);
+      // On a short screen (1024 × 768) only the list's head: the maps keep the height.
+      const listRoom = p.openView.root.open ? Math.min(110, Math.max(24, window.innerHeight - 800)) : 24;
+      const below = p.counters.offsetHeight + p.progress.offsetHeight + 28 + listRoom;
       let boxH = Math.max(200, window.innerHeight - Math.max(top, 0) - below);
+      // Large type on a short screen: size the maps for the view scrolled to the playback bar
+      // (the lesson buttons above it scroll away; the "why" column is sticky), so maps,
+      // pseudo-code and inspector share one screen.
+      if (this.scrollsToPlayback()) boxH = Math.max(boxH, window.innerHeight - (top - byId("playback").getBoundingClientRect().top - window.scrollY) - below);
       // Phones: the panes are stacked and scroll; the map takes the width.
       if (window.innerWidth <= 600) boxH = Math.max(boxH, boxW);
       // Whole device pixels per cell once cells are a few pixels wide, and a canvas that is
@@ -402,4 +432,16 @@ export class App {
     clearTimeout(this.persistTimer);
     this.persistTimer = setTimeout(() => persist(this), 250);
   }
+}
+
+/**
+ * Scrolls a list (itself, not the page) so that its highlighted line is in view.
+ * @param {HTMLElement} list
+ */
+function keepInView(list) {
+  const hl = list.querySelector("li.hl");
+  if (!(hl instanceof HTMLElement) || list.scrollHeight <= list.clientHeight) return;
+  const top = hl.offsetTop - list.offsetTop, bottom = top + hl.offsetHeight;
+  if (top < list.scrollTop) list.scrollTop = Math.max(0, top - 4);
+  else if (bottom > list.scrollTop + list.clientHeight) list.scrollTop = bottom - list.clientHeight + 4;
 }

@@ -6,6 +6,7 @@
 import { parseXY } from "../core/format.js";
 import { MAX_PAGE_SIDE } from "../map/model.js";
 import { defaultOptions, OPTIONS, optionKey, plannerSpec } from "../planners.js";
+import { PANEL_IDS } from "./disclosure.js";
 
 /** @typedef {import("../core/format.js").XY} XY */
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
@@ -23,6 +24,7 @@ import { defaultOptions, OPTIONS, optionKey, plannerSpec } from "../planners.js"
  * @property {boolean} [largeType]
  * @property {string} [tool]
  * @property {string} [stepUnit]
+ * @property {string[]} [panels] the sections shown (disclosure.js PANEL_IDS)
  */
 /**
  * What a link holds.
@@ -165,6 +167,7 @@ export function checkSaved(raw) {
   if (flag("speed", (v) => typeof v === "number" && Number.isFinite(v) && v >= 1 && v <= 20000, "speed")) state.speed = /** @type {number} */ (raw.speed);
   if (flag("tool", (v) => typeof v === "string" && TOOLS.includes(v), "drawing tool")) state.tool = /** @type {string} */ (raw.tool);
   if (flag("stepUnit", (v) => v === "expand" || v === "event", "step unit")) state.stepUnit = /** @type {string} */ (raw.stepUnit);
+  if (flag("panels", (v) => Array.isArray(v) && v.length <= PANEL_IDS.length && v.every((x) => typeof x === "string" && PANEL_IDS.includes(x)), "shown sections")) state.panels = /** @type {string[]} */ (raw.panels);
   if (own(raw, "random") && raw.random !== undefined) {
     const r = raw.random;
     if (isObject(r) && isSide(r.width) && isSide(r.height) && isRate(r.rate) && isSeed(r.seed)) state.random = { width: r.width, height: r.height, rate: r.rate, seed: r.seed };

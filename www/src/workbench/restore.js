@@ -7,8 +7,8 @@ import { errText } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { defaultOptions, plannerSpec } from "../planners.js";
 import { sliderToSpeed, speedToSlider } from "../view/timeline.js";
-import { lessonByName, lessonNames } from "./lessons.js";
-import { decodeHash, dropPrevious, encodeHash, loadPrevious, loadSaved, MAX_LINK_MAP_CHARS, save, savePrevious, TOOLS } from "./persist.js";
+import { LESSONS, lessonByName, lessonNames } from "./lessons.js";
+import { decodeHash, dropPrevious, encodeHash, hasSaved, loadPrevious, loadSaved, MAX_LINK_MAP_CHARS, save, savePrevious, TOOLS } from "./persist.js";
 
 /** @typedef {import("./app.js").App} App */
 /** @typedef {import("./persist.js").LinkState} LinkState */
@@ -130,6 +130,10 @@ export function restore(app) {
   if (link.lesson !== undefined) {
     lesson = lessonByName(link.lesson);
     if (!lesson) message(`link: there is no lesson “${link.lesson.slice(0, 40)}” (lessons: ${lessonNames()}) — the link is ignored.`, "error", "hash");
+  } else if (!hasSaved() && !location.hash.replace(/^#/, "")) {
+    // A first visit (nothing kept, nothing in the link) starts teaching: the first lesson at
+    // event 0, with the sentence saying what to do.
+    lesson = LESSONS[0];
   }
   app.compare = link.compare !== undefined ? link.compare : s.compare !== undefined ? s.compare : true;
   app.showCone = s.showCone !== undefined ? s.showCone : true;
@@ -141,6 +145,7 @@ export function restore(app) {
     for (const r of document.querySelectorAll('input[name="tool"]')) if (r instanceof HTMLInputElement && r.value === s.tool) r.checked = true;
   }
   if (s.stepUnit === "expand" || s.stepUnit === "event") selectById("pb-unit").value = s.stepUnit;
+  app.disclosure.set(s.panels || []);
   const speedInput = inputById("pb-speed");
   const speed = s.speed !== undefined ? s.speed : sliderToSpeed(Number(speedInput.value));
   app.timeline.speed = speed;
@@ -225,6 +230,7 @@ export function persist(app) {
     largeType: document.body.classList.contains("large"),
     tool: currentTool(),
     stepUnit: app.playback.stepUnit,
+    panels: app.disclosure.get(),
   });
   if (err) message("Not kept for the next visit: " + err + ".", "warning", "storage");
   else clearMessage("storage");
@@ -257,12 +263,14 @@ export function markLesson(app, l) {
 }
 
 /**
- * The URL hash for what is on screen (replaced, so the history does not fill up).
+ * The URL hash for what is on screen (replaced, so the history does not fill up); returns the
+ * link (its `lesson` is the lesson's title while the lesson is on screen as it put it).
  * @param {App} app
  */
 export function updateHash(app) {
-  const { hash } = currentLink(app);
-  if (hash !== location.hash) history.replaceState(null, "", hash);
+  const link = currentLink(app);
+  if (link.hash !== location.hash) history.replaceState(null, "", link.hash);
+  return link;
 }
 
 /** The "Copy link" button. @param {App} app */

@@ -1,0 +1,162 @@
+// The lesson bar above the playback: the lessons as buttons, and one sentence that says what
+// to do (at event 0) or what to notice (at a lesson's stops). Playing pauses by itself at each
+// stop — the first filtered cell, OPEN running empty, the path found — and Play continues.
+// The stops are event indices found by scanning each pane's search once when the lesson is put
+// on screen; they hold while the panes are as the lesson put them (any change turns them off,
+// and the sentence says so).
+import { byId, el } from "../core/dom.js";
+import { LESSONS } from "./lessons.js";
+
+/** @typedef {import("./lessons.js").Lesson} Lesson */
+/** @typedef {import("./lessons.js").PaneScan} PaneScan */
+/** @typedef {import("../view/pane.js").Pane} Pane */
+/** @typedef {{ t: number, id: string, say: Lesson["stops"][number]["say"] }} Stop */
+
+/**
+ * Every event of a pane's search, stepped once from the start (then reset): what the stops
+ * need to know.
+ * @param {Pane} pane
+ * @returns {PaneScan}
+ */
+export function scanPane(pane) {
+  /** @type {PaneScan} */
+  const scan = { firstFilter: null, firstRelease: null, expansions: [], end: pane.total, found: !!pane.finalFound, length: pane.finalLength };
+  const s = pane.search;
+  if (!s) return scan;
+  s.reset();
+  for (let k = 1; k <= pane.total; k++) {
+    const e = s.step(1).last;
+    if (!e) continue;
+    if (e.kind === "expand") scan.expansions.push(k);
+    else if (e.kind === "filter" && scan.firstFilter === null) scan.firstFilter = k;
+    else if (e.kind === "release" && scan.firstRelease === null) scan.firstRelease = k;
+  }
+  s.reset();
+  pane.last = null;
+  pane.current = null;
+  return scan;
+}
+
+export class Guide {
+  /**
+   * @param {HTMLElement} root the lesson bar
+   * @param {(l: Lesson) => void} apply puts a lesson on screen
+   */
+  constructor(root, apply) {
+    this.root = root;
+    /** @type {Lesson | null} */
+    this.lesson = null;
+    /** @type {Stop[]} sorted by t */
+    this.stops = [];
+    /** @type {PaneScan[]} */
+    this.scans = [];
+    /** Whether the panes are still as the lesson put them. */
+    this.intact = false;
+    /** The stop playing paused at (its t), until the time moves. @type {number | null} */
+    this.pausedAt = null;
+    this.shown = "";
+    /** The sentence: under the playback, right above the maps. */
+    this.say = byId("lesson-say");
+    this.buttons = LESSONS.map((l, i) => el("button", {
+      type: "button", id: "lesson-" + l.id, class: "lesson", title: `${l.title}: ${l.explain}`, "aria-pressed": "false",
+      "aria-label": l.title, onclick: () => apply(l),
+    }, [el("span", { class: "lesson-n", text: String(i + 1) }), " " + l.short]));
+    // The row also takes the "Show" buttons (disclosure.js) when the page has them there.
+    const more = root.querySelector(".more-bar");
+    root.prepend(
+      el("div", { class: "lesson-row" }, [
+        el("h2", { class: "lesson-h", id: "lessons-h", text: "Lessons" }),
+        el("div", { class: "lesson-list", role: "group", "aria-labelledby": "lessons-h" }, this.buttons),
+        more,
+      ]),
+    );
+
+    this.render("Pick a lesson: each puts a map and two planners on screen at event 0.");
+  }
+
+  /**
+   * A lesson was put on screen (its panes built, at event 0): scan the searches for its stops.
+   * @param {Lesson} l
+   * @param {Pane[]} panes
+   */
+  start(l, panes) {
+    this.lesson = l;
+    this.intact = true;
+    this.pausedAt = null;
+    this.scans = panes.map(scanPane);
+    this.stops = l.stops
+      .map((s) => ({ t: s.at(this.scans), id: s.id, say: s.say }))
+      .filter((s) => s.t !== null && s.t > 0)
+      .map((s) => /** @type {Stop} */ (s))
+      .sort((a, b) => a.t - b.t);
+    this.buttons.forEach((b, i) => b.setAttribute("aria-pressed", LESSONS[i] === l ? "true" : "false"));
+    this.root.dataset.lesson = l.id;
+  }
+
+  /** The panes changed (options, map): the lesson's stops no longer apply. */
+  leave() {
+    if (!this.lesson || !this.intact) return;
+    this.intact = false;
+    this.stops = [];
+    this.pausedAt = null;
+    this.buttons.forEach((b) => b.setAttribute("aria-pressed", "false"));
+    this.root.dataset.lesson = "";
+  }
+
+  /**
+   * While playing from event `from` to `to`: the first stop in (from, to], where playing must
+   * pause; null when there is none.
+   * @param {number} from
+   * @param {number} to
+   * @returns {number | null}
+   */
+  stopBetween(from, to) {
+    if (!this.intact) return null;
+    const s = this.stops.find((x) => x.t > from && x.t <= to);
+    if (!s) return null;
+    this.pausedAt = s.t;
+    return s.t;
+  }
+
+  /**
+   * The sentence for event t: what to do before the first stop, then what the last stop
+   * reached is about.
+   * @param {number} t
+   * @param {Pane[]} panes
+   * @param {boolean} atEnd
+   */
+  update(t, panes, atEnd) {
+    if (this.pausedAt !== null && this.pausedAt !== t) this.pausedAt = null;
+    const l = this.lesson;
+    if (!l) return;
+    if (!this.intact) {
+      this.render(`You changed “${l.title}”: it no longer pauses by itself. Click the lesson again to start it over.`);
+      return;
+    }
+    let k = -1;
+    for (let i = 0; i < this.stops.length; i++) if (this.stops[i].t <= t) k = i;
+    if (k < 0) {
+      this.render(t === 0 ? l.intro : `${l.intro}`, "intro");
+      return;
+    }
+    const s = this.stops[k];
+    const counters = panes.map((p) => (p.search ? p.search.counters() : /** @type {wasm_bindgen.SearchCounters} */ ({})));
+    const text = s.say({ scans: this.scans, counters });
+    const more = k < this.stops.length - 1 || !atEnd ? " Press Play to go on." : "";
+    this.render(text + (this.pausedAt === s.t ? more : ""), s.t === t ? "stop" : "after", s.id);
+  }
+
+  /**
+   * @param {string} text
+   * @param {string} [kind] "intro", "stop" (exactly at a stop), "after"
+   * @param {string} [stop] the stop's id
+   */
+  render(text, kind = "", stop = "") {
+    const key = kind + "|" + stop + "|" + text;
+    if (key === this.shown) return;
+    this.shown = key;
+    this.say.textContent = text;
+    this.say.dataset.kind = kind;
+    this.say.dataset.stop = stop;
+  }
+}
