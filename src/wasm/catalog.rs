@@ -195,7 +195,7 @@ fn tie_label(t: TieBreak) -> &'static str {
 fn filter_label(f: FilterMode) -> &'static str {
     match f {
         FilterMode::Strict => "strict (paper)",
-        FilterMode::Deferred => "deferred (complete)",
+        FilterMode::Deferred => "deferred (complete, not always optimal)",
         FilterMode::Off => "off",
     }
 }
@@ -332,7 +332,7 @@ pub fn options() -> Vec<CatalogOption> {
             vec!["omega"],
             "ω (weight)",
             "ω",
-            "Weight of the cosine term. On a 4-grid, 1 only reorders ties while the filter never fires (e.g. corner to corner); larger trades optimality for speed.",
+            "Weight of the cosine term. On a 4-grid, 1 only reorders ties (see why); larger can reorder cells of different F and trade optimality.",
             (Some(0.0), None, 0.1),
             false,
             d.omega,

@@ -70,6 +70,7 @@ export class App {
 
     this.exact = new ExactPanel(byId("exact"), this);
     this.experiment = new ExperimentPanel(byId("experiment"));
+    this.experiment.onOpenMap = (f, config) => this.openFailure(f, config);
     this.mapPanel = new MapPanel(this.model);
     this.disclosure = new Disclosure(byId("more-bar"), () => {
       this.layoutSoon();
@@ -137,6 +138,50 @@ export class App {
     if (ok) {
       this.guide.update(0, this.activePanes(), false);
       requestAnimationFrame(() => this.scrollToPlayback());
+    }
+  }
+
+  /**
+   * Opens a map of the Experiment where a search failed, exactly as the run drew it: A* in
+   * pane A, the search that failed in pane B (the run's tie-break, ω, c_min), at the end, so
+   * the failure is on screen.
+   * @param {wasm_bindgen.ExperimentFailure} f
+   * @param {import("./experiment.js").PanelConfig} config
+   */
+  openFailure(f, config) {
+    const ok = guard(`Experiment map (${Math.round(f.rate * 1000) / 10} %, map ${f.mapIndex})`, () => {
+      const drawn = this.experiment.drawFailure(f, config);
+      const o = config.options;
+      /** @type {Record<string, Partial<PaneOptions>>} */
+      const as = {
+        "improved-strict": { algorithm: "improved", filter: "strict" },
+        "improved-deferred": { algorithm: "improved", filter: "deferred" },
+        "improved-off": { algorithm: "improved", filter: "off" },
+      };
+      const b = as[f.algorithm] || { algorithm: f.algorithm };
+      const opts = [{ algorithm: "astar" }, b].map((x) => /** @type {PaneOptions} */ ({ ...defaultOptions(String(x.algorithm)), tie: o.tie, omega: o.omega, minCos: o.minCos, ...x }));
+      this.compare = true;
+      inputById("compare").checked = true;
+      this.applyCompare();
+      this.panes.forEach((p, i) => {
+        p.setOptions(opts[i]);
+        this.controls[i].set(opts[i]);
+      });
+      this.model.loadText(drawn.text, `experiment-${Math.round(f.rate * 100)}pct-map${f.mapIndex}.map`);
+      this.model.setEndpoints(drawn.start, drawn.goal);
+      this.lessonMark = null;
+      this.timeline.pause();
+      this.timeline.t = 0;
+      this.rebuildNow();
+      this.timeline.toEnd();
+      this.mapPanel.fillMapForm();
+      this.persistSoon();
+      return true;
+    }, "experiment-map");
+    if (ok) {
+      message(`Experiment map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % obstacles (seed ${config.seed}, ${config.pairs} placement) is in the panes: ` +
+        `pane B is the ${f.algorithm} search that found no path there.` + (f.algorithm === "aco" ? " (The run's ants used a seed mixed from the map's; the page's ant seed may find a path.)" : ""), "info", "experiment-map");
+      byId("playback").scrollIntoView({ block: "start" });
     }
   }
 

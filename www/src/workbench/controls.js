@@ -4,6 +4,7 @@
 import { el } from "../core/dom.js";
 import { clearMessage, message } from "../core/messages.js";
 import { checkOptions, defaultOptions, options, planners, knownPlanner } from "../planners.js";
+import { DEFERRED_NOTE, OMEGA_TIES, reason } from "./reasons.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../planners.js").OptionKey} OptionKey */
@@ -58,7 +59,9 @@ export class PlannerControls {
       const label = spec.type === "checkbox"
         ? el("label", { class: "field check" }, [input, el("span", { text: spec.label })])
         : el("label", { class: "field" }, [el("span", { text: spec.label }), input]);
-      const row = el("div", { class: "opt opt-" + k }, [label, el("p", { class: "help", id: id(k) + "-help", text: spec.explain })]);
+      // Next to a claim, its reason (ω on a 4-grid); where deferred is offered, what it costs.
+      const extra = k === "omega" ? reason(OMEGA_TIES, id(k) + "-why") : k === "filter" ? el("p", { class: "help deferred-note", text: DEFERRED_NOTE }) : null;
+      const row = el("div", { class: "opt opt-" + k }, [label, el("p", { class: "help", id: id(k) + "-help", text: spec.explain }), extra]);
       this.rows[k] = row;
       fields.push(row);
       input.addEventListener("change", () => this.changed(k));

@@ -9,6 +9,7 @@ import { el } from "../core/dom.js";
 import { errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
 import { WorkerSlot } from "../core/worker.js";
+import { LP_INTEGRAL, reason } from "./reasons.js";
 
 /** @typedef {import("./app.js").App} App */
 /** @typedef {{ type: "solve", id: number, map: string, start: [number, number], goal: [number, number], neighborhood: number }} SolveRequest */
@@ -94,6 +95,7 @@ export class ExactPanel {
       el("label", { class: "toggle" }, [this.show, " Draw its path on the maps (dashed)"]),
       this.status,
       this.facts,
+      reason(LP_INTEGRAL, "exact-why"),
       this.modeNote,
     );
     this.solveButton.addEventListener("click", () => this.solve());
@@ -246,7 +248,7 @@ export class ExactPanel {
     ];
     if (r) {
       rows.push(["solve time", `${(r.ms / 1000).toFixed(2)} s`, `in the ${this.mode === "worker" ? "worker" : "page"}, performance.now()`]);
-      rows.push(["simplex pivots", int(info.lpIterations), `branch & bound nodes: ${info.nodes} (the LP is integral)`]);
+      rows.push(["simplex pivots", int(info.lpIterations), `branch & bound nodes: ${info.nodes} (the LP is integral: see why below)`]);
       rows.push(["length", r.found ? fmt(r.length, 3) : "no path", this.compareText(r)]);
     }
     this.facts.replaceChildren(...rows.flatMap(([k, v, note]) => [

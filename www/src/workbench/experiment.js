@@ -11,6 +11,7 @@ import { clearMessage, message } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
 import { WorkerSlot } from "../core/worker.js";
 import { chartLegend, lineChart, SERIES } from "./charts.js";
+import { DEFERRED_NOTE } from "./reasons.js";
 
 /**
  * The panel's settings, as sent to `new Experiment(...)`.
@@ -52,7 +53,7 @@ const REPORT_MS = 50;
 /**
  * What the worker reports of a run: the state after a map (throttled to REPORT_MS, always after
  * the last), or the error that stopped it.
- * @typedef {{ type: "progress", id: number, done: number, total: number, finished: boolean, report: wasm_bindgen.ExperimentReport, csv: string }
+ * @typedef {{ type: "progress", id: number, done: number, total: number, finished: boolean, report: wasm_bindgen.ExperimentReport, csv: string, failures: wasm_bindgen.ExperimentFailure[] }
  *   | { type: "error", id: number, message: string }} RunMessage
  */
 
@@ -74,7 +75,7 @@ function runExperiment(api, m, post) {
       const now = performance.now();
       if (!more || exp.finished || now - last >= m.reportMs) {
         last = now;
-        post({ type: "progress", id: m.id, done: exp.done, total: exp.total, finished: exp.finished, report: exp.report(), csv: exp.csv() });
+        post({ type: "progress", id: m.id, done: exp.done, total: exp.total, finished: exp.finished, report: exp.report(), csv: exp.csv(), failures: exp.failures() });
       }
       if (!more || exp.finished) break;
     }
@@ -110,6 +111,10 @@ export class ExperimentPanel {
     this.finished = false;
     /** The CSV rows of the last report (the worker's; on the page's thread, exp.csv()). */
     this.csvBody = "";
+    /** The maps where a search found no path (BFS found one on each), as the run reported. @type {wasm_bindgen.ExperimentFailure[]} */
+    this.failures = [];
+    /** Opens a failing map in the panes (set by the app). @type {(f: wasm_bindgen.ExperimentFailure, config: PanelConfig) => void} */
+    this.onOpenMap = () => {};
     this.slot = new WorkerSlot(runExperiment, (msg) => this.onMessage(msg), (why) => this.workerFailed(why));
     this.runId = 0;
     /** @type {PanelConfig | null} */
@@ -160,7 +165,7 @@ export class ExperimentPanel {
         field("Tie-break", select("exp-tie", catalog().tieBreaks.map((t) => [String(t.value), t.label])), "among equal F, for every A* variant"),
         field("ω", optionInput("exp-omega", "omega"), "H₁ = H − ω·cos θ"),
         field("c_min", optionInput("exp-mincos", "minCos"), "0.5 = the paper's 60°"),
-        el("fieldset", { class: "exp-algos" }, [el("legend", { text: "Algorithms" }), ...algoBoxes]),
+        el("fieldset", { class: "exp-algos" }, [el("legend", { text: "Algorithms" }), ...algoBoxes, el("p", { class: "help deferred-note", text: DEFERRED_NOTE })]),
         el("div", { class: "button-row exp-buttons" }, [
           el("button", { type: "submit", id: "exp-run", class: "primary", text: "Run experiment" }),
           el("button", { type: "button", id: "exp-cancel", text: "Cancel", disabled: true }),
@@ -176,6 +181,7 @@ export class ExperimentPanel {
       el("div", { class: "exp-headline", id: "exp-headline", "aria-live": "polite" }),
       el("div", { class: "exp-charts", id: "exp-charts" }),
       el("div", { class: "exp-table-wrap", id: "exp-table" }),
+      el("div", { class: "exp-failures", id: "exp-failures" }),
     );
     $("#exp-form").addEventListener("submit", (e) => { e.preventDefault(); this.start(); });
     $("#exp-cancel").addEventListener("click", () => this.cancel());
@@ -285,6 +291,7 @@ export class ExperimentPanel {
     this.total = exp.total;
     this.finished = false;
     this.csvBody = "";
+    this.failures = [];
     this.runConfig = config;
     this.runId += 1;
     this.q("exp-desc").textContent = exp.describe();
@@ -368,6 +375,7 @@ export class ExperimentPanel {
     this.finished = msg.finished;
     this.report = msg.report;
     this.csvBody = msg.csv;
+    this.failures = msg.failures;
     this.progress(msg.report);
   }
 
@@ -419,6 +427,7 @@ export class ExperimentPanel {
     this.done = exp.done;
     this.total = exp.total;
     this.finished = exp.finished;
+    this.failures = exp.failures();
     if (exp.finished) {
       this.report = exp.report();
       this.csvBody = exp.csv();
@@ -438,12 +447,13 @@ export class ExperimentPanel {
     } else {
       this.report = exp.report();
       this.csvBody = exp.csv();
+      this.failures = exp.failures();
       this.done = exp.done;
     }
     this.setButtons();
     this.setStatus("cancelled", `Cancelled after ${int(this.done)} of ${int(this.total)} maps: the rows below are partial.`);
     if (this.report) this.show(this.report, true);
-    else for (const id of ["exp-headline", "exp-charts", "exp-table"]) this.q(id).replaceChildren();
+    else for (const id of ["exp-headline", "exp-charts", "exp-table", "exp-failures"]) this.q(id).replaceChildren();
   }
 
   setButtons() {
@@ -522,6 +532,43 @@ export class ExperimentPanel {
       chartLegend(algos),
     );
     this.showTable(report);
+    this.showFailures();
+  }
+
+  /** The maps where a search failed, each with a button that opens it in the panes. */
+  showFailures() {
+    const box = this.q("exp-failures");
+    const config = this.runConfig;
+    const fails = this.failures;
+    if (!config || !fails.length) {
+      box.replaceChildren(fails.length || !this.report ? "" : el("p", { class: "help", text: "Every search found a path on every map." }));
+      return;
+    }
+    const shown = fails.slice(0, 50);
+    box.replaceChildren(
+      el("h3", { text: `Maps where a search found no path (${int(fails.length)}; BFS found one on each)` }),
+      el("p", { class: "help", text: "Open one in the panes: the same map, start and goal as in the run, A* in pane A and the search that failed in pane B, at the end, with the experiment's tie-break, ω and c_min." }),
+      el("ol", { class: "exp-fail-list" }, shown.map((f, k) => el("li", { "data-rate": f.rate, "data-map": f.mapIndex, "data-algorithm": f.algorithm }, [
+        `${Math.round(f.rate * 1000) / 10} %, map ${f.mapIndex}: ${SERIES[f.algorithm] ? SERIES[f.algorithm].label : f.algorithm} — S (${f.start.x}, ${f.start.y}), E (${f.goal.x}, ${f.goal.y}) `,
+        el("button", { type: "button", class: "exp-open", id: `exp-open-${k}`, text: "Open in the panes", onclick: () => this.onOpenMap(f, config) }),
+      ]))),
+      fails.length > shown.length ? el("p", { class: "help", text: `… and ${int(fails.length - shown.length)} more (the first 50 are listed).` }) : "",
+    );
+  }
+
+  /**
+   * The map of a failure, drawn again exactly as the run drew it (same seed and redraws).
+   * @param {wasm_bindgen.ExperimentFailure} f
+   * @param {PanelConfig} config
+   * @returns {wasm_bindgen.ExperimentMap}
+   */
+  drawFailure(f, config) {
+    const exp = new wasm.Experiment(/** @type {wasm_bindgen.ExperimentConfig} */ (config));
+    try {
+      return exp.drawMap(f.rate, f.mapIndex);
+    } finally {
+      exp.free();
+    }
   }
 
   /**
@@ -566,9 +613,48 @@ export class ExperimentPanel {
           : " — strict lost no path on these maps.",
       ]));
     }
+    items.push(...this.paperClaims(report));
     const redraws = report.rates.filter((r) => r.maps > 0).map((r) => `${Math.round(r.rate * 100)} %: ${r.redraws}`).join(", ");
     if (redraws) items.push(el("p", { class: "help", text: `Maps drawn again because BFS could not reach the goal — ${redraws}.` + (partial ? " (Partial results.)" : "") }));
     box.replaceChildren(...items);
+  }
+
+  /**
+   * The paper's own numbers next to what this run measured, with our verdict.
+   * @param {wasm_bindgen.ExperimentReport} report
+   * @returns {HTMLElement[]}
+   */
+  paperClaims(report) {
+    /** @param {string} a @param {number} rate */
+    const row = (a, rate) => report.rows.find((r) => r.algorithm === a && Math.abs(r.rate - rate) < 1e-9 && r.maps > 0);
+    const pct = (/** @type {number} */ v, /** @type {number} */ d) => `${(v * 100).toFixed(d)} %`;
+    const items = [];
+    const t = row("improved-strict", 0.35);
+    /** @type {[string, string, string]} claim, measured, verdict */
+    let time;
+    if (t && t.time_ratio_vs_astar !== null && row("astar", 0.35)) {
+      const r = t.time_ratio_vs_astar;
+      const measured = `strict improved A* took ${r <= 1 ? pct(1 - r, 0) + " less" : pct(r - 1, 0) + " more"} time than A* at 35 % (time ratio ${fmt(r, 2)}, ${int(t.maps)} maps; wall clock, so times vary between runs)`;
+      time = ["77 % less time than A* at 35 % obstacles (Fig. 3)", measured, r <= 0.3 ? "confirmed" : r < 1 ? "not confirmed: faster, but far from 77 %" : "not confirmed: slower than A*"];
+    } else time = ["77 % less time than A* at 35 % obstacles (Fig. 3)", "not measured: this run needs the rate 0.35 and both A* and improved strict", "—"];
+    const d = row("improved-strict", 0.2);
+    /** @type {[string, string, string]} */
+    let dev;
+    if (d && d.mean_deviation !== null) {
+      const v = d.mean_deviation;
+      const least = 2 / (0.000012 * d.maps);
+      dev = ["deviation from the BFS optimum only 0.0012 % at 20 % (Fig. 4)", `mean deviation ${pct(v, 4)} at 20 % over the ${int(d.maps)} maps strict solved`,
+        Math.abs(v - 0.000012) <= 0.000006 ? "confirmed" : v === 0
+          ? `not confirmed: 0 here. On a 4-connected grid a longer path is at least 2 steps longer, so a mean of 0.0012 % over ${int(d.maps)} maps needs paths of about ${int(Math.round(least))} steps`
+          : "not confirmed: a different deviation"];
+    } else dev = ["deviation from the BFS optimum only 0.0012 % at 20 % (Fig. 4)", "not measured: this run needs the rate 0.2 and improved strict", "—"];
+    const table = el("table", { class: "exp-claims", id: "exp-claims" }, [
+      el("caption", { text: "The paper's numbers and this run" }),
+      el("thead", {}, el("tr", {}, ["the paper says", "this run measured", "verdict"].map((h) => el("th", { scope: "col", text: h })))),
+      el("tbody", {}, [time, dev].map(([c, m, v], i) => el("tr", { "data-claim": i === 0 ? "time" : "deviation" }, [el("td", { text: c }), el("td", { text: m }), el("td", { class: "verdict", text: v })]))),
+    ]);
+    items.push(table);
+    return items;
   }
 
   /** @param {wasm_bindgen.ExperimentReport} report */

@@ -88,7 +88,16 @@ export class Guide {
       .map((s) => ({ t: s.at(this.scans), id: s.id, say: s.say }))
       .filter((s) => s.t !== null && s.t > 0)
       .map((s) => /** @type {Stop} */ (s))
-      .sort((a, b) => a.t - b.t);
+      .sort((a, b) => a.t - b.t)
+      // Two moments at the same event are one stop, said in one go.
+      .reduce((/** @type {Stop[]} */ out, s) => {
+        const prev = out[out.length - 1];
+        if (prev && prev.t === s.t) {
+          const first = prev.say, second = s.say;
+          out[out.length - 1] = { t: s.t, id: prev.id, say: (c) => first(c) + " " + second(c) };
+        } else out.push(s);
+        return out;
+      }, []);
     this.buttons.forEach((b, i) => b.setAttribute("aria-pressed", LESSONS[i] === l ? "true" : "false"));
     this.root.dataset.lesson = l.id;
   }

@@ -115,10 +115,8 @@ export const LESSONS = [
     stops: [
       { id: "first-filter", at: (s) => s[1].firstFilter,
         say: () => "B filtered its first cell (ringed). Strict A drops such a cell; deferred B puts it in a queue, counted under B's OPEN list." },
-      { id: "a-empty", at: endOf(0, false),
-        say: ({ counters: c }) => `A's OPEN ran empty: strict stops with no path. B has ${n0(c[1].openSize)} cells left in OPEN; watch what happens when they are gone.` },
       { id: "release", at: (s) => s[1].firstRelease,
-        say: () => "B's OPEN ran empty too — and the deferred queue handed its best cell back into OPEN, so the search goes on: this is what makes deferred complete." },
+        say: ({ counters: c }) => `OPEN ran empty in both panes (the two searches are the same until now). Strict A stops with no path; deferred B takes its best waiting cell back into OPEN (${n0(c[1].released)} so far) and goes on — this is what makes deferred complete.` },
       { id: "b-found", at: endOf(1, true),
         say: ({ counters: c, scans: s }) => `B found the path (length ${len(s[1].length)}), after ${n0(c[1].released)} release${c[1].released === 1 ? "" : "s"}. Deferred is complete, but not always optimal: 0.32 % mean deviation at 35 % obstacles with random pairs (docs/experiment.md).` },
     ],
