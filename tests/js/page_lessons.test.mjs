@@ -228,6 +228,8 @@ for (const large of [false, true]) {
     }
     const c = await rect(page, "#pane-0 canvas");
     assert.ok(c.height >= (large ? 230 : 280), `the maps are large enough: ${c.height} px`);
+    const c1 = await rect(page, "#pane-1 canvas");
+    assert.ok(Math.abs(c1.width - c.width) < 1 && Math.abs(c1.height - c.height) < 1, `both maps at the same scale: ${c.width}×${c.height}, ${c1.width}×${c1.height}`);
     // Large type: no counter name is cut short.
     const cut = await page.$$eval(".pane .counter dt", (ds) => ds.filter((d) => d.scrollWidth > d.clientWidth + 1).map((d) => d.textContent));
     if (large) assert.deepEqual(cut, [], "counter names are whole");

@@ -445,6 +445,8 @@ export class App {
   layout() {
     const m = this.model;
     const w = m.width || 1, h = m.height || 1;
+    /** @type {{ p: Pane, cell: number, margin: number, dpr: number }[]} */
+    const sizes = [];
     for (const p of this.activePanes()) {
       const boxW = p.canvasWrap.clientWidth;
       const top = p.canvasWrap.getBoundingClientRect().top + window.scrollY;
@@ -467,8 +469,12 @@ export class App {
       const margin = Math.round(9 * dpr * (document.documentElement.classList.contains("large") ? 1.5 : 1));
       let cell = Math.min((boxW * dpr - 2 * margin) / w, (boxH * dpr - 2 * margin) / h);
       if (cell >= 3) cell = Math.floor(cell);
-      p.renderer.resize(Math.max(40, (w * cell + 2 * margin) / dpr), Math.max(40, (h * cell + 2 * margin) / dpr));
+      sizes.push({ p, cell, margin, dpr });
     }
+    // Side by side the two maps are drawn at the same scale (a title that wraps in one pane
+    // must not make its map smaller than the other's).
+    const cell = Math.min(...sizes.map((x) => x.cell));
+    for (const { p, margin, dpr } of sizes) p.renderer.resize(Math.max(40, (w * cell + 2 * margin) / dpr), Math.max(40, (h * cell + 2 * margin) / dpr));
     this.requestDraw();
   }
 

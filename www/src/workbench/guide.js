@@ -152,12 +152,12 @@ export class Guide {
     const counters = panes.map((p) => (p.search ? p.search.counters() : /** @type {wasm_bindgen.SearchCounters} */ ({})));
     const text = s.say({ scans: this.scans, counters });
     const more = k < this.stops.length - 1 || !atEnd ? " Press Play to go on." : "";
-    this.render(text + (this.pausedAt === s.t ? more : ""), s.t === t ? "stop" : "after", s.id);
+    this.render(text + (this.pausedAt === s.t ? more : ""), s.t !== t ? "after" : atEnd ? "end" : "stop", s.id);
   }
 
   /**
    * @param {string} text
-   * @param {string} [kind] "intro", "stop" (exactly at a stop), "after"
+   * @param {string} [kind] "intro", "stop" (exactly at a stop), "end" (at the last event), "after"
    * @param {string} [stop] the stop's id
    */
   render(text, kind = "", stop = "") {
