@@ -199,7 +199,7 @@ impl JsExperiment {
     #[wasm_bindgen(js_name = drawMap, unchecked_return_type = "ExperimentMap")]
     pub fn draw_map(&self, rate: f64, index: u32) -> std::result::Result<JsValue, JsError> {
         let config = self.inner.config();
-        if !config.rates.iter().any(|&r| r == rate) {
+        if !config.rates.contains(&rate) {
             return Err(super::js_err(Error::Parameter(format!(
                 "rate {rate} is not one of this experiment's ({:?})",
                 config.rates
