@@ -336,6 +336,7 @@ test("a failing map of the Experiment opens in the panes with one click: the sam
   s.free();
   g.free();
   assert.ok(await page.isVisible("#pane-1 canvas"));
+  assert.match(await page.textContent("#lesson-say"), new RegExp(`Experiment map ${f.mapIndex} at 35 % obstacles: pane B \\(improved-strict\\) found no path`));
   await screenshot(page, "page-lessons-experiment-failure-opened.png");
   assert.deepEqual(errors, []);
   await context.close();

@@ -174,6 +174,7 @@ export class App {
       this.timeline.t = 0;
       this.rebuildNow();
       this.timeline.toEnd();
+      this.guide.other(`Experiment map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % obstacles: pane B (${f.algorithm}) found no path where A* found one. Press Play to watch both searches from the start, or pick a lesson.`);
       this.mapPanel.fillMapForm();
       this.persistSoon();
       return true;
@@ -433,7 +434,7 @@ export class App {
 
   /** Whether the page sizes the maps for the view scrolled to the playback bar (Large type on a short screen). */
   scrollsToPlayback() {
-    return document.documentElement.classList.contains("large") && window.innerWidth > 760 && window.innerHeight < 900;
+    return document.documentElement.classList.contains("large") && window.innerWidth > 760 && window.innerHeight < 1100;
   }
 
   /** In that view: scrolls the playback bar to the top (a lesson put on screen, Large type turned on). */

@@ -550,7 +550,7 @@ export class ExperimentPanel {
       el("p", { class: "help", text: "Open one in the panes: the same map, start and goal as in the run, A* in pane A and the search that failed in pane B, at the end, with the experiment's tie-break, ω and c_min." }),
       el("ol", { class: "exp-fail-list" }, shown.map((f, k) => el("li", { "data-rate": f.rate, "data-map": f.mapIndex, "data-algorithm": f.algorithm }, [
         `${Math.round(f.rate * 1000) / 10} %, map ${f.mapIndex}: ${SERIES[f.algorithm] ? SERIES[f.algorithm].label : f.algorithm} — S (${f.start.x}, ${f.start.y}), E (${f.goal.x}, ${f.goal.y}) `,
-        el("button", { type: "button", class: "exp-open", id: `exp-open-${k}`, text: "Open in the panes", onclick: () => this.onOpenMap(f, config) }),
+        el("button", { type: "button", class: "exp-open", id: `exp-open-${k}`, text: "Open in the panes", "aria-label": `Open map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % in the panes`, onclick: () => this.onOpenMap(f, config) }),
       ]))),
       fails.length > shown.length ? el("p", { class: "help", text: `… and ${int(fails.length - shown.length)} more (the first 50 are listed).` }) : "",
     );

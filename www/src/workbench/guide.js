@@ -102,6 +102,17 @@ export class Guide {
     this.root.dataset.lesson = l.id;
   }
 
+  /**
+   * Something else than a lesson was put on screen (an Experiment map): no lesson, and the
+   * sentence says what it is.
+   * @param {string} text
+   */
+  other(text) {
+    this.leave();
+    this.lesson = null;
+    this.render(text);
+  }
+
   /** The panes changed (options, map): the lesson's stops no longer apply. */
   leave() {
     if (!this.lesson || !this.intact) return;
