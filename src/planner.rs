@@ -351,6 +351,9 @@ impl StepSearch for Planned {
     fn frame(&self) -> &Frame {
         each!(self, s => StepSearch::frame(s))
     }
+    fn frame_mut(&mut self) -> Option<&mut Frame> {
+        each!(self, s => StepSearch::frame_mut(s))
+    }
     fn cell_info(&self, id: u32) -> CellInfo {
         each!(self, s => StepSearch::cell_info(s, id))
     }

@@ -167,6 +167,9 @@ impl StepSearch for Bfs {
     fn frame(&self) -> &Frame {
         &self.frame
     }
+    fn frame_mut(&mut self) -> Option<&mut Frame> {
+        Some(&mut self.frame)
+    }
     fn cell_info(&self, id: u32) -> CellInfo {
         let i = id as usize;
         let p = self.frame.grid.point(id);

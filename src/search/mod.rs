@@ -304,6 +304,13 @@ pub trait StepSearch: Iterator<Item = Event> {
         None
     }
 
+    /// The frame, for an edit of the grid in place ([`Frame::set_blocked_unread`]):
+    /// given by the planners whose other state does not depend on the walls (the
+    /// best-first searches and BFS); `None` for the others, which must be planned again.
+    fn frame_mut(&mut self) -> Option<&mut Frame> {
+        None
+    }
+
     /// Runs to the end and returns the result.
     fn run_to_end(&mut self) -> Outcome {
         while self.next().is_some() {}
@@ -451,6 +458,56 @@ impl Frame {
         *s = state as u8;
     }
 
+    /// Whether the search so far has read cell `id` of the grid: a search looks at the
+    /// walls only round the cells it expands (their neighbours, and for a diagonal move
+    /// the two cells beside it), so a cell is read once a cell within one step of it in
+    /// the 8 directions (itself included) was expanded (state closed or path).
+    pub fn has_read(&self, id: u32) -> bool {
+        read_round(&self.state, self.grid.width(), self.grid.height(), id)
+    }
+
+    /// Puts a wall on (or takes it off) cell `p` in place, when the search so far has
+    /// not read it ([`has_read`](Self::has_read)): the state is then exactly that of a
+    /// new search on the edited grid after as many events, and the events that follow
+    /// are that search's. Returns false, changing nothing, when the cell was read (plan
+    /// again), and an error for a cell outside the grid or an endpoint.
+    pub fn set_blocked_unread(&mut self, p: Point, blocked: bool) -> Result<bool> {
+        let id = self.grid.checked_id(p)?;
+        if p == self.start || p == self.goal {
+            return Err(crate::error::Error::Parameter(format!(
+                "({}, {}) is the start or the goal: it cannot be a wall",
+                p.x, p.y
+            )));
+        }
+        if self.grid.is_blocked(id) == blocked {
+            return Ok(true);
+        }
+        if self.has_read(id) {
+            return Ok(false);
+        }
+        // Unread, so its state is still the grid's flag (free 0, blocked 1).
+        Arc::make_mut(&mut self.grid).set_blocked(p, blocked)?;
+        self.state[id as usize] = blocked as u8;
+        Ok(true)
+    }
+
+    /// Puts a wall on (or takes it off) cell `p` whether or not the search read it,
+    /// leaving the states of the cells it touched as they are: call
+    /// [`StepSearch::restart`] next, which sets those back from the edited grid. Errors
+    /// as [`set_blocked_unread`](Self::set_blocked_unread).
+    pub fn set_blocked_for_restart(&mut self, p: Point, blocked: bool) -> Result<()> {
+        if !self.set_blocked_unread(p, blocked)? {
+            let id = self.grid.id(p);
+            Arc::make_mut(&mut self.grid).set_blocked(p, blocked)?;
+            // A cell the search never set keeps the grid's flag; the others are reset by
+            // the restart.
+            if self.state[id as usize] <= CellState::Blocked as u8 {
+                self.state[id as usize] = blocked as u8;
+            }
+        }
+        Ok(())
+    }
+
     /// The path found (start first; empty until [`found`](Self::found)).
     #[inline]
     pub fn path(&self) -> &[u32] {
@@ -497,6 +554,21 @@ impl Frame {
         }
         event
     }
+}
+
+/// Whether a cell within one step of `id` (8 directions, itself included) is expanded in
+/// `states` (closed or on the path): see [`Frame::has_read`].
+pub fn read_round(states: &[u8], width: u32, height: u32, id: u32) -> bool {
+    let (x, y) = (id % width, id / width);
+    for ny in y.saturating_sub(1)..=(y + 1).min(height - 1) {
+        for nx in x.saturating_sub(1)..=(x + 1).min(width - 1) {
+            let s = states[(ny * width + nx) as usize];
+            if s == CellState::Closed as u8 || s == CellState::Path as u8 {
+                return true;
+            }
+        }
+    }
+    false
 }
 
 /// Walks parent pointers from `goal` back to the start and returns start → goal.

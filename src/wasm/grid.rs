@@ -140,7 +140,7 @@ impl JsGrid {
 }
 
 /// `true`/`false`, or 1/0; anything else (`"yes"`, `{}`, `2`, `undefined`) is an error.
-fn blocked_arg(v: &JsValue) -> Result<bool, Error> {
+pub(super) fn blocked_arg(v: &JsValue) -> Result<bool, Error> {
     if let Some(b) = v.as_bool() {
         return Ok(b);
     }

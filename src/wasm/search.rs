@@ -210,6 +210,49 @@ impl Search {
         Uint32Array::from(self.session.search().path())
     }
 
+    /// Puts a wall on (`true` or 1) or takes it off (`false` or 0) the cell at (x, y) of
+    /// this search's own grid without planning again, when the search so far has not
+    /// looked at that cell: then the state is exactly that of a new search on the edited
+    /// grid after as many events, and the steps that follow are that search's. Returns
+    /// `"same"` (the complete run never looks at the cell: every event, the end and the
+    /// result stay), `"changed"` (a later event does, or the run is not known yet: run it
+    /// again for its length and result), `"restarted"` (the search had looked at the
+    /// cell: it starts over on the edited grid, at event 0, reusing its memory) or
+    /// `"rebuild"` (not done, the grid unchanged: ACO and MILP are planned anew). Throws
+    /// for a cell outside the grid, the start or the goal.
+    #[wasm_bindgen(js_name = setBlocked, unchecked_return_type = "\"same\" | \"changed\" | \"restarted\" | \"rebuild\"")]
+    pub fn set_blocked(
+        &mut self,
+        x: f64,
+        y: f64,
+        #[wasm_bindgen(unchecked_param_type = "boolean | 0 | 1")] blocked: JsValue,
+    ) -> Result<String, JsError> {
+        let blocked = super::grid::blocked_arg(&blocked).map_err(js_err)?;
+        let p = point_arg(x, y, "cell").map_err(js_err)?;
+        let edit = self
+            .session
+            .set_blocked(p, blocked, &mut self.record.borrow_mut())
+            .map_err(js_err)?;
+        Ok(edit.word().to_string())
+    }
+
+    /// The colour `paint` gives the cell at (x, y) now, as 0xRRGGBBAA: for updating a few
+    /// pixels of a painted image after an edit in place.
+    #[wasm_bindgen(js_name = cellRgba)]
+    pub fn cell_rgba(&self, x: f64, y: f64) -> Result<u32, JsError> {
+        let p = point_arg(x, y, "cell").map_err(js_err)?;
+        let grid = self.session.grid();
+        let id = grid.checked_id(p).map_err(js_err)?;
+        let rgba = if p == self.session.start() {
+            paint::START
+        } else if p == self.session.goal() {
+            paint::GOAL
+        } else {
+            paint::color(self.session.search().states()[id as usize])
+        };
+        Ok(u32::from_be_bytes(rgba))
+    }
+
     /// Number of events done so far.
     #[wasm_bindgen(getter, js_name = eventIndex)]
     pub fn event_index(&self) -> f64 {

@@ -9,7 +9,7 @@ use std::sync::Arc;
 use crate::error::Result;
 use crate::grid::{Grid, Point};
 use crate::planner::{plan_shared, Planned, PlannerOptions};
-use crate::search::{CellInfo, Event, Outcome, StepSearch};
+use crate::search::{read_round, CellInfo, Event, Outcome, StepSearch};
 
 /// What the last [`Session::step`] changed. Its buffers are reused from call to call,
 /// so stepping allocates nothing once they have grown.
@@ -96,20 +96,51 @@ pub fn current_after(event: &Event, before: Option<u32>) -> Option<u32> {
 /// assert_eq!(s.event_index(), 1);
 /// ```
 pub struct Session {
-    grid: Arc<Grid>,
     start: Point,
     goal: Point,
     options: PlannerOptions,
     search: Planned,
+    /// The cell states at the end of the complete run, once it is known (a run, or steps
+    /// to the end): which cells the whole search reads, for [`Session::set_blocked`].
+    end_states: Option<Vec<u8>>,
+}
+
+/// What [`Session::set_blocked`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WallEdit {
+    /// Done in place, and the complete run reads the cell nowhere: every event, the end
+    /// and the result are those of before.
+    Same,
+    /// Done in place: the state now is that of a new search after as many events, but
+    /// a later event reads the cell, so the rest of the run (its length, its result)
+    /// may differ; or the complete run is not known yet.
+    Changed,
+    /// The search so far has read the cell: it was started over on the edited grid
+    /// (event 0, no event recorded yet), reusing its buffers.
+    Restarted,
+    /// Not done: this planner (ACO, MILP) is planned again on the edited grid.
+    Rebuild,
+}
+
+impl WallEdit {
+    /// The word the page gets: `"same"`, `"changed"` or `"rebuild"`.
+    pub fn word(self) -> &'static str {
+        match self {
+            WallEdit::Same => "same",
+            WallEdit::Changed => "changed",
+            WallEdit::Restarted => "restarted",
+            WallEdit::Rebuild => "rebuild",
+        }
+    }
 }
 
 impl Session {
     /// Plans a search; every bad input (endpoints, options) is an error here.
     pub fn new(grid: &Grid, start: Point, goal: Point, options: PlannerOptions) -> Result<Self> {
-        let grid = Arc::new(grid.clone());
-        let search = plan_shared(Arc::clone(&grid), start, goal, &options)?;
+        // The planner holds the only copy, so an edit in place does not copy the grid.
+        let search = plan_shared(Arc::new(grid.clone()), start, goal, &options)?;
         Ok(Session {
-            grid,
+            end_states: None,
             start,
             goal,
             options,
@@ -124,7 +155,65 @@ impl Session {
 
     /// The grid searched.
     pub fn grid(&self) -> &Grid {
-        &self.grid
+        self.search.grid()
+    }
+
+    /// Puts a wall on (or takes it off) the cell `p` without planning again. When the
+    /// search so far has not read that cell ([`crate::search::Frame::has_read`]) the
+    /// state is exactly that of a new search on the edited grid after as many events,
+    /// and stepping on gives that search's events; otherwise the search starts over on
+    /// the edited grid (`rec` is reset). See [`WallEdit`]. Errors: a cell outside the
+    /// grid, the start or the goal.
+    pub fn set_blocked(
+        &mut self,
+        p: Point,
+        blocked: bool,
+        rec: &mut StepRecord,
+    ) -> Result<WallEdit> {
+        let id = self.grid().checked_id(p)?;
+        if p == self.start || p == self.goal {
+            return Err(crate::error::Error::Parameter(format!(
+                "({}, {}) is the start or the goal: it cannot be a wall",
+                p.x, p.y
+            )));
+        }
+        if self.grid().is_blocked(id) == blocked {
+            return Ok(WallEdit::Same);
+        }
+        let Some(frame) = self.search.frame_mut() else {
+            return Ok(WallEdit::Rebuild);
+        };
+        if !frame.has_read(id) {
+            frame.set_blocked_unread(p, blocked)?;
+        } else {
+            frame.set_blocked_for_restart(p, blocked)?;
+            self.end_states = None;
+            self.reset(rec)?;
+            return Ok(WallEdit::Restarted);
+        }
+        let (w, h) = (self.grid().width(), self.grid().height());
+        Ok(match self.end_states.as_mut() {
+            Some(end) if !read_round(end, w, h, id) => {
+                end[id as usize] = blocked as u8;
+                WallEdit::Same
+            }
+            _ => {
+                self.end_states = None;
+                WallEdit::Changed
+            }
+        })
+    }
+
+    /// Whether the complete run is known (see [`WallEdit::Same`]).
+    pub fn knows_end(&self) -> bool {
+        self.end_states.is_some()
+    }
+
+    /// Keeps the final states once the search has ended (the first time only).
+    fn note_end(&mut self) {
+        if self.end_states.is_none() && self.search.is_finished() {
+            self.end_states = Some(self.search.states().to_vec());
+        }
     }
 
     /// The start cell.
@@ -157,6 +246,7 @@ impl Session {
             }
         }
         self.finish_record(rec);
+        self.note_end();
     }
 
     /// Runs to the end and returns the result, through the planner's own
@@ -176,9 +266,10 @@ impl Session {
                 },
                 None => Event::Exhausted,
             });
-            rec.current = outcome.found.then(|| self.grid.id(self.goal));
+            rec.current = outcome.found.then(|| self.grid().id(self.goal));
         }
         self.finish_record(rec);
+        self.note_end();
         outcome
     }
 
@@ -217,12 +308,13 @@ impl Session {
         }
         rec.current = current;
         self.finish_record(rec);
+        self.note_end();
         Ok(self.event_index())
     }
 
     /// Everything known about the cell at `(x, y)`, or an error if it lies outside.
     pub fn inspect(&self, x: u32, y: u32) -> Result<CellInfo> {
-        let id = self.grid.checked_id(Point::new(x, y))?;
+        let id = self.grid().checked_id(Point::new(x, y))?;
         Ok(self.search.cell_info(id))
     }
 
@@ -336,5 +428,111 @@ mod tests {
         assert!(rec.last.is_some());
         assert!(s.inspect(20, 0).is_err());
         assert!(s.inspect(19, 19).unwrap().g.is_some());
+    }
+
+    /// Every event (cell lists and last event) and the states after each, to the end.
+    fn rest(s: &mut Session) -> Vec<(StepRecord, Vec<u8>)> {
+        let mut out = Vec::new();
+        let mut rec = StepRecord::default();
+        loop {
+            s.step(1, &mut rec);
+            if rec.events == 0 {
+                return out;
+            }
+            out.push((rec.clone(), s.search().states().to_vec()));
+        }
+    }
+
+    #[test]
+    fn a_wall_set_in_place_gives_the_search_of_the_edited_grid() {
+        use crate::grid::Neighborhood;
+        let (s, g) = (Point::new(2, 3), Point::new(17, 12));
+        let mut applied = [0usize; 3];
+        for seed in 0..6u64 {
+            let grid = Grid::random(20, 16, 0.2, seed, &[s, g]).unwrap();
+            for (alg, filter, nb) in [
+                (Algorithm::Bfs, FilterMode::Off, Neighborhood::Four),
+                (Algorithm::Dijkstra, FilterMode::Off, Neighborhood::Eight),
+                (Algorithm::Astar, FilterMode::Off, Neighborhood::Eight),
+                (Algorithm::CpAstar, FilterMode::Off, Neighborhood::Four),
+                (Algorithm::Improved, FilterMode::Strict, Neighborhood::Four),
+                (
+                    Algorithm::Improved,
+                    FilterMode::Deferred,
+                    Neighborhood::Eight,
+                ),
+            ] {
+                let opts = PlannerOptions {
+                    filter,
+                    neighborhood: nb,
+                    ..PlannerOptions::new(alg)
+                };
+                let mut whole = Session::new(&grid, s, g, opts).unwrap();
+                let total = whole.run(&mut StepRecord::default()).counters.events;
+                for (i, k) in [0, 1, total / 3, total / 2, total].into_iter().enumerate() {
+                    // A cell somewhere, a different one each time.
+                    let cell = Point::new(
+                        (seed as u32 * 7 + i as u32 * 5) % 20,
+                        (seed as u32 * 3 + i as u32 * 11) % 16,
+                    );
+                    if cell == s || cell == g {
+                        continue;
+                    }
+                    let mut a = Session::new(&grid, s, g, opts).unwrap();
+                    a.run(&mut StepRecord::default());
+                    let mut rec = StepRecord::default();
+                    a.seek(k, &mut rec).unwrap();
+                    let blocked = !grid.is_blocked(grid.id(cell));
+                    let edit = a.set_blocked(cell, blocked, &mut rec).unwrap();
+                    applied[edit as usize] += 1;
+                    let mut edited = grid.clone();
+                    edited.set_blocked(cell, blocked).unwrap();
+                    assert_eq!(a.grid(), &edited);
+                    let mut fresh = Session::new(&edited, s, g, opts).unwrap();
+                    let mut frec = StepRecord::default();
+                    if edit == WallEdit::Restarted {
+                        assert_eq!((a.event_index(), rec.last, rec.current), (0, None, None));
+                    } else {
+                        fresh.seek(k, &mut frec).unwrap();
+                    }
+                    let what = format!(
+                        "{alg:?} {filter:?} {nb:?} seed {seed}, {cell:?} at event {k}: {edit:?}"
+                    );
+                    assert_eq!(a.search().states(), fresh.search().states(), "{what}");
+                    let (ra, rf) = (rest(&mut a), rest(&mut fresh));
+                    assert_eq!(ra, rf, "{what}");
+                    assert_eq!(a.search().outcome(), fresh.search().outcome(), "{what}");
+                    if edit == WallEdit::Same {
+                        assert_eq!(a.event_index(), total, "{what}");
+                        assert_eq!(a.search().length(), whole.search().length(), "{what}");
+                    }
+                    // A reset replays the edited grid too.
+                    a.seek(k, &mut rec).unwrap();
+                    fresh.seek(k, &mut frec).unwrap();
+                    assert_eq!(
+                        a.search().states(),
+                        fresh.search().states(),
+                        "{what}, after a seek back"
+                    );
+                }
+            }
+        }
+        // Each outcome happened (the test sees every case but Rebuild, which is ACO's).
+        assert!(applied[..3].iter().all(|&n| n > 0), "{applied:?}");
+        // ACO is always planned again; endpoints are refused.
+        let grid = Grid::random(20, 16, 0.2, 1, &[s, g]).unwrap();
+        let mut aco = Session::new(&grid, s, g, PlannerOptions::new(Algorithm::Aco)).unwrap();
+        let free = (0..16)
+            .flat_map(|y| (0..20).map(move |x| Point::new(x, y)))
+            .find(|&p| p != s && p != g && !grid.is_blocked(grid.id(p)))
+            .unwrap();
+        let mut rec = StepRecord::default();
+        assert_eq!(
+            aco.set_blocked(free, true, &mut rec).unwrap(),
+            WallEdit::Rebuild
+        );
+        assert_eq!(aco.grid(), &grid);
+        assert!(aco.set_blocked(s, true, &mut rec).is_err());
+        assert!(aco.set_blocked(Point::new(20, 0), true, &mut rec).is_err());
     }
 }

@@ -12,6 +12,7 @@ import { wasm } from "../core/wasm.js";
  *   | { kind: "edited" } | { kind: "file", name: string }} MapSource
  */
 /** @typedef {"grid" | "walls" | "endpoints"} ChangeKind */
+/** One wall set or taken off (what a "walls" change did). @typedef {{ x: number, y: number, blocked: boolean }} WallChange */
 
 /** The largest side the page shows (the core allows more; the page would be too slow). */
 export const MAX_PAGE_SIDE = 1024;
@@ -56,7 +57,7 @@ export class MapModel {
     this.goal = { x: 1, y: 0 };
     /** @type {MapSource | null} */
     this.source = null;
-    /** @type {((kind: ChangeKind) => void)[]} */
+    /** @type {((kind: ChangeKind, wall?: WallChange) => void)[]} */
     this.listeners = [];
   }
 
@@ -70,14 +71,14 @@ export class MapModel {
   }
 
   /**
-   * Calls fn(kind) after every change.
-   * @param {(kind: ChangeKind) => void} fn
+   * Calls fn(kind, wall) after every change (`wall`: the cell, for one wall set or taken off).
+   * @param {(kind: ChangeKind, wall?: WallChange) => void} fn
    */
   onChange(fn) { this.listeners.push(fn); }
 
-  /** @param {ChangeKind} kind */
-  emit(kind) {
-    for (const fn of this.listeners) fn(kind);
+  /** @param {ChangeKind} kind @param {WallChange} [wall] */
+  emit(kind, wall) {
+    for (const fn of this.listeners) fn(kind, wall);
   }
 
   /**
@@ -192,7 +193,7 @@ export class MapModel {
     if (this.g.isBlocked(x, y) === blocked) return false;
     this.g.setBlocked(x, y, blocked);
     this.source = { kind: "edited" };
-    this.emit("walls");
+    this.emit("walls", { x, y, blocked });
     return true;
   }
 

@@ -14,7 +14,7 @@ import { Renderer } from "./render.js";
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../map/model.js").MapModel} MapModel */
 /** @typedef {import("../core/format.js").XY} XY */
-/** The optimum a pane is compared with. @typedef {{ found: boolean, length: number | null, name: string, error?: string }} Reference */
+/** The optimum a pane is compared with (`onPath`: the cells of a shortest path). @typedef {{ found: boolean, length: number | null, name: string, error?: string, onPath?: Set<number> | null }} Reference */
 /** What a pane draws besides its search. @typedef {{ model: MapModel, showCone: boolean, hover: XY | null, exact?: ArrayLike<number> | null }} View */
 
 const LETTERS = ["A", "B"];
@@ -32,6 +32,9 @@ export class Pane {
     /** @type {wasm_bindgen.Search | null} */
     this.search = null;
     this.total = 0; // events of the whole search
+    /** Whether a wall edited in place changed the rest of the run: total, the result and
+     * the final counters are those of before until completeRun(). */
+    this.runStale = false;
     /** @type {wasm_bindgen.SearchCounters | null} counters at the end */
     this.final = null;
     /** @type {boolean | null} */
@@ -178,14 +181,8 @@ export class Pane {
       if (problem) throw new Error(problem);
       const s = new wasm.Search(model.g, model.start.x, model.start.y, model.goal.x, model.goal.y, toWasmOptions(this.opts));
       this.search = s;
-      const res = s.run();
-      this.final = s.counters();
-      this.total = this.final.events;
-      this.finalFound = !!res.found;
-      this.finalLength = res.length === undefined ? null : res.length;
-      this.runMicros = res.micros;
+      this.finishRun();
       this.showOptimality(s.admissibility());
-      s.reset();
     } catch (e) {
       this.dispose();
       this.error = errText(e);
@@ -193,6 +190,61 @@ export class Pane {
     }
     this.updateHead();
     return this.error;
+  }
+
+  /**
+   * Runs the search to its end to learn its length (for the timeline), result and final
+   * counters; the search is left at its end (goTo takes it back where the timeline is).
+   */
+  finishRun() {
+    const s = this.search;
+    if (!s) return;
+    const res = s.run();
+    this.final = s.counters();
+    this.total = this.final.events;
+    this.finalFound = !!res.found;
+    this.finalLength = res.length === undefined ? null : res.length;
+    this.runMicros = res.micros;
+    this.runStale = false;
+    const r = s.step(0);
+    this.last = r.last;
+    this.current = r.current;
+  }
+
+  /**
+   * After walls were edited in place in a way that changes the rest of the run: runs it to
+   * the end again and comes back to the event shown.
+   */
+  completeRun() {
+    const s = this.search;
+    if (!s || !this.runStale) return;
+    const t = s.eventIndex;
+    this.finishRun();
+    this.goTo(t);
+  }
+
+  /**
+   * A wall set or taken off on the map, in this pane's search (Search.setBlocked): done in
+   * place when the search has not looked at the cell yet (its state is then that of a new
+   * search on the edited map at the same event), else the search starts over on the edited
+   * map and the caller takes it back to the timeline's event (goTo). The rest of the run
+   * is run again later (runStale, completeRun). Returns false when a new search must be
+   * built (ACO).
+   * @param {{ x: number, y: number, blocked: boolean }} wall
+   * @returns {"same" | "changed" | "restarted" | false}
+   */
+  editWall(wall) {
+    const s = this.search;
+    if (!s) return false;
+    const r = s.setBlocked(wall.x, wall.y, wall.blocked);
+    if (r === "rebuild") return false;
+    if (r !== "same") this.runStale = true;
+    if (r === "restarted") {
+      this.last = null;
+      this.current = null;
+      this.renderer.painted = null; // the whole picture changes
+    } else this.renderer.invalidateCell(wall.y * s.width + wall.x);
+    return r;
   }
 
   /**
@@ -205,7 +257,13 @@ export class Pane {
     const k = Math.max(0, Math.min(t, this.total));
     const cur = s.eventIndex;
     if (k === cur && (k === 0 || this.last)) return;
-    if (k > cur) {
+    if (k > cur + 1000) {
+      // A jump: no per-event change lists.
+      s.seek(k);
+      const r = s.step(0);
+      this.last = r.last;
+      this.current = r.current;
+    } else if (k > cur) {
       const r = s.step(k - cur);
       this.last = r.last || this.last;
       this.current = r.current;
@@ -328,7 +386,7 @@ export class Pane {
     this.canvas.setAttribute("aria-label", `Map of pane ${this.letter}, ${knownPlanner(this.opts.algorithm).label}: event ${this.eventIndex} of ${this.total}, ` +
       `${c.expanded} expanded, ${c.openSize} in OPEN` + (filters(this.opts) ? `, ${c.filtered} filtered` : "") +
       (done ? (this.finalFound ? `, path found, length ${fmt(this.finalLength, 2)}` : ", no path found") : ""));
-    this.progress.textContent = `event ${int(this.eventIndex)} of ${int(this.total)}` + (done ? " · finished" : "");
+    this.progress.textContent = `event ${int(this.eventIndex)} of ${this.runStale ? "… (the map changed: counted when you stop drawing)" : int(this.total)}` + (done ? " · finished" : "");
     if (!done) {
       set("length", "…");
       set("deviation", "…");

@@ -32,6 +32,11 @@ export class Renderer {
     this.ui = 1;
     /** Device pixels kept free round the map (see layout). */
     this.margin = 0;
+    /** @type {wasm_bindgen.Search | null} the search `image` shows, at event `paintedAt` */
+    this.painted = null;
+    this.paintedAt = -1;
+    /** @type {number[]} cells changed in place since (walls edited without a new search) */
+    this.dirty = [];
   }
 
   /**
@@ -66,6 +71,7 @@ export class Renderer {
       this.cells.width = w;
       this.cells.height = h;
       this.image = this.cellsCtx.createImageData(w, h);
+      this.painted = null;
     }
     this.layout();
   }
@@ -118,16 +124,53 @@ export class Renderer {
    */
   drawSearch(search) {
     const t0 = performance.now();
-    search.paint(this.image);
+    const at = search.eventIndex;
+    if (this.painted === search && this.paintedAt === at) {
+      // The same search at the same event: only cells edited in place since have changed.
+      this.patch(search);
+    } else {
+      search.paint(this.image);
+      this.cellsCtx.putImageData(this.image, 0, 0);
+      this.painted = search;
+      this.paintedAt = at;
+    }
+    this.dirty.length = 0;
     return this.blit(t0);
   }
 
   /**
-   * The ImageData to the 1-px canvas, scaled onto the visible one; ms since t0.
+   * Cell `id` changed in place (a wall edited without a new search): the next drawSearch
+   * of the same search at the same event repaints only such cells.
+   * @param {number} id
+   */
+  invalidateCell(id) { this.dirty.push(id); }
+
+  /**
+   * Repaints the dirty cells (their colours as search.paint gives them) into the image and
+   * the 1-px canvas.
+   * @param {wasm_bindgen.Search} search
+   */
+  patch(search) {
+    if (!this.dirty.length) return;
+    const d = this.image.data, w = this.w;
+    let x0 = w, y0 = this.h, x1 = -1, y1 = -1;
+    for (const id of this.dirty) {
+      const x = id % w, y = Math.floor(id / w);
+      const c = search.cellRgba(x, y), i = id * 4;
+      d[i] = c >>> 24;
+      d[i + 1] = (c >>> 16) & 255;
+      d[i + 2] = (c >>> 8) & 255;
+      d[i + 3] = c & 255;
+      x0 = Math.min(x0, x); y0 = Math.min(y0, y); x1 = Math.max(x1, x); y1 = Math.max(y1, y);
+    }
+    this.cellsCtx.putImageData(this.image, 0, 0, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  }
+
+  /**
+   * The 1-px canvas scaled onto the visible one; ms since t0.
    * @param {number} t0
    */
   blit(t0) {
-    this.cellsCtx.putImageData(this.image, 0, 0);
     const ctx = this.ctx;
     ctx.fillStyle = "#e8e8e8";
     ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);

@@ -15,10 +15,12 @@ export class Timeline {
   /**
    * @param {() => Clocked[]} panes the active panes
    * @param {() => void} onChange redraw hook
+   * @param {() => void} [prepare] called before the clock moves (brings the panes' lengths up to date)
    */
-  constructor(panes, onChange) {
+  constructor(panes, onChange, prepare) {
     this.panes = panes;
     this.onChange = onChange;
+    this.prepare = prepare || (() => {});
     this.t = 0;
     this.speed = 20;
     this.playing = false;
@@ -42,6 +44,12 @@ export class Timeline {
   /** Moves every pane to event t (clamped), then tells the page. */
   /** @param {number} t */
   seek(t) {
+    this.prepare();
+    this.moveTo(t);
+  }
+
+  /** The same without prepare (after the panes were rebuilt). @param {number} t */
+  moveTo(t) {
     this.t = Math.max(0, Math.min(Math.round(t), this.total));
     for (const p of this.panes()) p.goTo(this.t);
     if (this.atEnd) this.pause();
@@ -57,6 +65,7 @@ export class Timeline {
 
   play() {
     if (this.playing) return;
+    this.prepare();
     if (this.atEnd) this.seek(0); // play again from the start
     this.playing = true;
     this.acc = 0;
@@ -95,5 +104,5 @@ export class Timeline {
   }
 
   /** After the panes were rebuilt (map or options changed): keep t where it was, if it fits. */
-  rebuilt() { this.seek(this.t); }
+  rebuilt() { this.moveTo(this.t); }
 }

@@ -43,8 +43,14 @@ export class App {
     this.hover = null;
     /** @type {{ pane: number, x: number, y: number, w: number } | null} where the hover card goes */
     this.tipAt = null;
-    /** @type {Record<number, Reference>} the optimum per neighbourhood */
+    /** @type {Record<number, Reference>} the optimum per neighbourhood (see refFor) */
     this.refs = {};
+    /** @type {Record<number, wasm_bindgen.Search>} the searches that found it, kept for edits in place */
+    this.refSearches = {};
+    /** @type {Record<number, boolean>} a kept search that was edited and must be run again */
+    this.refStale = {};
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.settleTimer = undefined;
     this.drawPending = false;
     this.rebuildPending = false;
     this.layoutPending = false;
@@ -58,7 +64,7 @@ export class App {
     this.persistTimer = undefined;
     /** @type {{ id: string, title: string, hash: string } | null} the lesson on screen, as its link names it */
     this.lessonMark = null;
-    this.timeline = new Timeline(() => this.activePanes(), () => this.requestDraw());
+    this.timeline = new Timeline(() => this.activePanes(), () => this.requestDraw(), () => this.completeRuns());
     this.editor = new Editor(this.model, currentTool, (c, e) => this.setHover(c, e));
     for (const p of this.panes) this.editor.attach(p.canvas, p.renderer);
     this.inspector = new Inspector(byId("inspector-body"));
@@ -77,7 +83,7 @@ export class App {
       this.persistSoon();
     });
     this.playback = new Playback(this);
-    this.model.onChange((kind) => this.mapChanged(kind));
+    this.model.onChange((kind, wall) => this.mapChanged(kind, wall));
     this.wireSettings();
     wireShareLink(this);
     const ro = new ResizeObserver(() => this.layoutSoon());
@@ -88,8 +94,11 @@ export class App {
 
   activePanes() { return this.compare ? this.panes : [this.panes[0]]; }
 
-  /** @param {ChangeKind} kind */
-  mapChanged(kind) {
+  /**
+   * @param {ChangeKind} kind
+   * @param {import("../map/model.js").WallChange} [wall] the cell, for one wall edited
+   */
+  mapChanged(kind, wall) {
     // A cell under the pointer may not exist on the new map (a smaller size): forget it
     // until the pointer moves again.
     if (this.hover && !this.model.contains(this.hover.x, this.hover.y)) {
@@ -97,10 +106,82 @@ export class App {
       this.tipAt = null;
     }
     this.exact.mapChanged();
-    this.requestRebuild();
+    if (!(kind === "walls" && wall && this.editWall(wall))) this.requestRebuild();
     this.mapPanel.mapChanged(kind);
     if (kind === "grid") this.layoutSoon();
     this.persistSoon();
+  }
+
+  /**
+   * One wall edited, incrementally: each pane's search takes it in place when it has not
+   * looked at that cell yet (Search.setBlocked: the state is then exactly that of a new
+   * search on the edited map), only the other panes are built again; the optimum is kept
+   * when its search never looked at the cell, else found again when next needed. What
+   * only the end of a run gives (the timeline's length, the verdict) is brought up to date
+   * once the edits stop (completeRuns). Returns false when everything must be rebuilt.
+   * @param {import("../map/model.js").WallChange} wall
+   */
+  editWall(wall) {
+    if (this.rebuildPending || this.activePanes().some((p) => !p.search)) return false;
+    const t = this.timeline.t, wasAtEnd = t >= this.timeline.total;
+    const results = this.activePanes().map((p) => ({ p, r: p.editWall(wall) }));
+    const id = wall.y * this.model.width + wall.x;
+    for (const k of Object.keys(this.refSearches)) {
+      const nb = Number(k), s = this.refSearches[nb];
+      const r = s.setBlocked(wall.x, wall.y, wall.blocked);
+      if (r === "same") continue;
+      if (r === "rebuild") {
+        s.free();
+        delete this.refSearches[nb];
+      } else this.refStale[nb] = true; // on the edited map, to be run again (refFor)
+      // A wall added off a shortest path leaves the optimum's length as it is (that path
+      // still exists and walls make nothing shorter); anything else finds it again.
+      const ref = this.refs[nb];
+      if (!(ref && wall.blocked && ref.onPath && !ref.onPath.has(id))) delete this.refs[nb];
+    }
+    let moved = false;
+    for (const { p, r } of results) {
+      if (r === "restarted") moved = true;
+      if (r !== false) continue;
+      moved = true;
+      const err = p.build(this.model);
+      if (err) message(`Pane ${p.letter} (${plannerSpec(p.opts.algorithm)?.label ?? p.opts.algorithm}) cannot run: ${err}`, "error", "pane-" + p.index);
+      else clearMessage("pane-" + p.index);
+    }
+    if (moved) {
+      // The end of the timeline is shown: the runs are needed now.
+      if (wasAtEnd) {
+        for (const p of this.activePanes()) if (p.runStale) p.finishRun(); // left at its end
+        this.timeline.t = this.timeline.total;
+      }
+      this.timeline.rebuilt();
+    } else this.requestDraw();
+    clearTimeout(this.settleTimer);
+    this.settleTimer = setTimeout(() => this.settle(), 200);
+    return true;
+  }
+
+  /** After edits in place: the runs they changed are run to the end again (see Pane.completeRun). */
+  completeRuns() {
+    let any = false;
+    for (const p of this.activePanes()) {
+      if (p.runStale) {
+        p.completeRun();
+        any = true;
+      }
+    }
+    if (any) this.requestDraw();
+  }
+
+  /** The edits have stopped (no drag going on): complete the runs, update the link. */
+  settle() {
+    if (this.editor.drag) {
+      this.settleTimer = setTimeout(() => this.settle(), 200);
+      return;
+    }
+    this.completeRuns();
+    this.timeline.rebuilt();
+    updateHash(this);
   }
 
   /**
@@ -220,10 +301,8 @@ export class App {
     if (!this.model.grid) return;
     const t0 = performance.now();
     const wasAtEnd = this.timeline.t >= this.timeline.total;
-    this.refs = {};
+    this.dropRefs();
     for (const p of this.activePanes()) {
-      const nb = Number(p.opts.neighborhood);
-      if (!this.refs[nb]) this.refs[nb] = this.reference(nb);
       const err = p.build(this.model);
       if (err) message(`Pane ${p.letter} (${plannerSpec(p.opts.algorithm)?.label ?? p.opts.algorithm}) cannot run: ${err}`, "error", "pane-" + p.index);
       else clearMessage("pane-" + p.index);
@@ -236,8 +315,38 @@ export class App {
     if (!updateHash(this).lesson) this.guide.leave();
   }
 
+  /** Forgets the optimum (the map or the endpoints changed). */
+  dropRefs() {
+    for (const s of Object.values(this.refSearches)) s.free();
+    this.refSearches = {};
+    this.refStale = {};
+    this.refs = {};
+  }
+
   /**
-   * The optimum for a neighbourhood: BFS on 4-grids, Dijkstra on 8-grids.
+   * The optimum for a neighbourhood (BFS on 4-grids, Dijkstra on 8-grids), found when
+   * first needed on this map.
+   * @param {number} nb
+   * @returns {Reference}
+   */
+  refFor(nb) {
+    if (!this.refs[nb]) this.refs[nb] = this.reference(nb);
+    return this.refs[nb];
+  }
+
+  /**
+   * The search behind the optimum, run to its end on the current map (for its path).
+   * @param {number} nb
+   * @returns {wasm_bindgen.Search | null}
+   */
+  refSearch(nb) {
+    if (this.refStale[nb]) delete this.refs[nb];
+    this.refFor(nb);
+    return this.refSearches[nb] || null;
+  }
+
+  /**
+   * Runs the optimum's search (the kept one when there is one: it follows the edits).
    * @param {number} nb
    * @returns {Reference}
    */
@@ -246,10 +355,12 @@ export class App {
     const name = opts.algorithm === "bfs" ? "BFS" : "Dijkstra";
     const m = this.model;
     try {
-      const s = new wasm.Search(m.g, m.start.x, m.start.y, m.goal.x, m.goal.y, opts);
+      const s = this.refSearches[nb] || new wasm.Search(m.g, m.start.x, m.start.y, m.goal.x, m.goal.y, opts);
+      this.refSearches[nb] = s;
+      delete this.refStale[nb];
       const r = s.run();
-      s.free();
-      return { found: !!r.found, length: r.found ? r.length : null, name };
+      const found = !!r.found;
+      return { found, length: found ? r.length : null, name, onPath: found ? new Set(s.path()) : null };
     } catch (e) {
       return { found: false, length: null, name, error: errText(e) };
     }
@@ -273,7 +384,7 @@ export class App {
     const now = performance.now();
     for (const p of this.activePanes()) {
       p.draw(view);
-      p.updateCounters(this.refs[Number(p.opts.neighborhood)]);
+      p.updateCounters(p.finished ? this.refFor(Number(p.opts.neighborhood)) : undefined);
       // While playing, the lists follow at most 5 times a second (they cost a queue copy and
       // a table each); stepped or paused, every frame.
       if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) p.openView.update(p.search, p.opts, this.hover);

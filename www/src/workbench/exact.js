@@ -264,7 +264,7 @@ export class ExactPanel {
   compareText(r) {
     if (!r.found || r.length === null) return "";
     const parts = [];
-    const ref = this.app.refs && this.app.refs[r.neighborhood];
+    const ref = this.app.refFor(r.neighborhood);
     if (ref && ref.found && ref.length !== null) parts.push(Math.abs(ref.length - r.length) < 1e-9 ? `= ${ref.name} ${fmt(ref.length, 3)}` : `${ref.name}: ${fmt(ref.length, 3)}`);
     for (const p of this.app.activePanes()) {
       if (p.finished && p.finalFound && p.finalLength !== null && Number(p.opts.neighborhood) === r.neighborhood) {

@@ -1,0 +1,159 @@
+// Drawing walls on the map is incremental (issue 11, "drawing walls on a 1024² map"): a
+// wall the searches have not looked at yet is set in place in each pane's search
+// (Search.setBlocked), a search that has looked at it starts over on the edited map, and
+// what only the end of a run gives is brought up to date when the drag ends. These tests
+// check that whatever the page did, it shows exactly what a full rebuild on the edited map
+// shows: the panes' pixels, the cell states, the counters, the timeline.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launchBrowser } from "./helpers/browser.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, cellPoint } from "./page_helpers.mjs";
+
+let browser;
+before(async () => {
+  requirePkg();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** What the page shows, everything a full rebuild must reproduce. */
+function snapshot() {
+  const a = CA.app;
+  return {
+    t: a.timeline.t,
+    total: a.timeline.total,
+    panes: a.activePanes().map((p) => ({
+      pixels: p.canvas.toDataURL(),
+      states: Array.from(p.search.states()).join(""),
+      counters: JSON.stringify(p.search.counters()),
+      shown: [...p.root.querySelectorAll("[data-counter]")].map((d) => d.textContent).join("|"),
+      progress: p.progress.textContent,
+      callout: p.callout.hidden ? "" : p.callout.textContent,
+      total: p.total,
+      found: p.finalFound,
+      length: p.finalLength,
+    })),
+  };
+}
+
+/** The same after rebuilding every search from scratch on the map as it is now. */
+async function rebuiltSnapshot(page) {
+  return page.evaluate(async (snap) => {
+    CA.app.rebuildNow();
+    CA.app.drawNow();
+    return (0, eval)(`(${snap})`)();
+  }, snapshot.toString());
+}
+
+/** Drags pane A's mouse over cells (x0..x1, y) with the Draw tool; returns whether each pane's search object was kept. */
+async function drag(page, x0, x1, y, { release = true } = {}) {
+  await page.evaluate(() => document.querySelector('input[name="tool"][value="draw"]').click());
+  const before = await page.evaluate(() => { window.__kept = CA.app.panes.map((p) => p.search); });
+  void before;
+  let p = await cellPoint(page, 0, x0, y);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  for (let x = x0 + 1; x <= x1; x++) {
+    p = await cellPoint(page, 0, x, y);
+    await page.mouse.move(p.x, p.y);
+  }
+  if (release) await page.mouse.up();
+  return page.evaluate(() => CA.app.panes.map((p, i) => p.search === window.__kept[i]));
+}
+
+/** Asserts two snapshots equal, naming the fields that differ (pixels and states are long). */
+function same(a, b, what) {
+  const diffs = [];
+  if (a.t !== b.t || a.total !== b.total) diffs.push(`timeline ${a.t}/${a.total} vs ${b.t}/${b.total}`);
+  a.panes.forEach((p, i) => {
+    for (const k of Object.keys(p)) {
+      if (JSON.stringify(p[k]) !== JSON.stringify(b.panes[i][k])) diffs.push(`pane ${i} ${k}` + (k === "pixels" || k === "states" ? "" : `: ${JSON.stringify(p[k])} vs ${JSON.stringify(b.panes[i][k])}`));
+    }
+  });
+  assert.deepEqual(diffs, [], `${what}: incremental vs full rebuild`);
+}
+
+const open = async (hash) => {
+  const r = await openPage(browser, PAGE_FILE_URL + hash, { viewport: { width: 1440, height: 900 } });
+  await settle(r.page);
+  return r;
+};
+
+test("a wall drawn at event 0 is set in place in both searches and gives what a full rebuild gives", async () => {
+  const { page, context, errors } = await open("#w=64&h=64&rate=0.2&seed=3&cmp=1");
+  await page.evaluate(() => CA.app.timeline.toStart());
+  await settle(page);
+  // While the pointer is still down (before the runs are brought up to date): the pixels
+  // and states already equal those of a rebuild at this event.
+  const kept = await drag(page, 20, 40, 30, { release: false });
+  assert.deepEqual(kept, [true, true], "both searches were edited in place, not built again");
+  await settle(page);
+  const during = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+  assert.match(during.panes[0].progress, /…/, "the run's length waits for the end of the drag, and says so");
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  await settle(page);
+  const inc = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+  const full = await rebuiltSnapshot(page);
+  for (const i of [0, 1]) {
+    assert.equal(during.panes[i].pixels, full.panes[i].pixels, `pane ${i}: pixels while drawing`);
+    assert.equal(during.panes[i].states, full.panes[i].states, `pane ${i}: states while drawing`);
+  }
+  same(inc, full, "drawn at event 0");
+  assert.equal(inc.t, 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("walls drawn in the middle of the search and at its end give what a full rebuild gives", async () => {
+  const { page, context, errors } = await open("#w=64&h=64&rate=0.15&seed=5&cmp=1");
+  const total = await page.evaluate(() => CA.app.timeline.total);
+  // Rows the search has reached and rows it has not, at three moments.
+  for (const [t, y] of [[Math.floor(total / 3), 10], [Math.floor(total / 3), 40], [total, 25], [total, 52]]) {
+    await page.evaluate((t) => CA.app.timeline.seek(t), t);
+    await settle(page);
+    await drag(page, 8, 50, y);
+    await page.waitForTimeout(400);
+    await settle(page);
+    const inc = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+    const full = await rebuiltSnapshot(page);
+    same(inc, full, `walls on row ${y} at event ${t}`);
+    // Erasing them again, with the Erase tool.
+    await page.evaluate(() => document.querySelector('input[name="tool"][value="erase"]').click());
+    let p = await cellPoint(page, 0, 8, y);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    for (let x = 9; x <= 50; x += 3) {
+      p = await cellPoint(page, 0, x, y);
+      await page.mouse.move(p.x, p.y);
+    }
+    await page.mouse.up();
+    await page.waitForTimeout(400);
+    await settle(page);
+    const inc2 = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+    const full2 = await rebuiltSnapshot(page);
+    same(inc2, full2, `erased on row ${y} at event ${t}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("the optimum follows the edits: the verdict after drawing equals a fresh page's", async () => {
+  const { page, context, errors } = await open("#w=40&h=30&rate=0&seed=1&cmp=1");
+  await page.evaluate(() => CA.app.timeline.toEnd());
+  await settle(page);
+  // A wall across the map with one gap: both the panes' lengths and the optimum change.
+  await drag(page, 0, 38, 15);
+  await page.waitForTimeout(400);
+  await settle(page);
+  const inc = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+  const ref = await page.evaluate(() => CA.app.refFor(4).length);
+  const full = await rebuiltSnapshot(page);
+  same(inc, full, "a wall across the map");
+  const fresh = await page.evaluate(() => CA.app.refFor(4).length);
+  assert.equal(ref, fresh);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
