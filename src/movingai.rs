@@ -127,6 +127,21 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                 message: format!("the map has more than the {height} rows its header gives"),
             });
         }
+        // The usual row is ASCII of the right length, all of it known terrain: read as
+        // bytes. Anything else takes the path below, which names the fault.
+        if line.len() == width as usize {
+            let start = blocked.len();
+            let mut known = true;
+            blocked.extend(line.bytes().map(|b| {
+                known &= matches!(b, b'.' | b'G' | b'S' | b'@' | b'O' | b'T' | b'W');
+                matches!(b, b'@' | b'O' | b'T' | b'W')
+            }));
+            if known {
+                rows += 1;
+                continue;
+            }
+            blocked.truncate(start);
+        }
         let count = line.chars().count();
         if count != width as usize {
             return Err(Error::Parse {

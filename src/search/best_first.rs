@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::bucket::{floor_bucket, BucketQueue, FloorQueue};
+use super::bucket::{floor_bucket, BucketQueue, FloorQueue, LevelQueue};
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::{Error, Result};
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -211,9 +211,12 @@ enum Open {
     /// order as one heap.
     Floors(FloorQueue<Entry>),
     /// Integer F and H (4-connected, Manhattan or zero heuristic, no cross-product or
-    /// cosine term): a bucket per F, a sub-bucket per integer tie key. `top` bounds H
-    /// on the grid, for the low-G key.
+    /// cosine term), tie-break high-g or low-g: a bucket per F, a sub-bucket per integer
+    /// tie key. `top` bounds H on the grid, for the low-G key.
     Buckets { queue: BucketQueue, top: u32 },
+    /// Integer F, tie-break fifo or lifo: a level per F and nothing else (the tie is the
+    /// insertion order).
+    Levels(LevelQueue),
 }
 
 impl Open {
@@ -222,7 +225,10 @@ impl Open {
             && matches!(cfg.heuristic, Heuristic::Manhattan | Heuristic::Zero)
             && cfg.cross == 0.0
             && cfg.omega == 0.0;
-        if integer_f {
+        let keyless = matches!(cfg.tie, TieBreak::Fifo | TieBreak::Lifo);
+        if integer_f && keyless {
+            Open::Levels(LevelQueue::new(cfg.tie == TieBreak::Lifo))
+        } else if integer_f {
             Open::Buckets {
                 queue: BucketQueue::new(cfg.tie == TieBreak::Lifo),
                 top: 0,
@@ -236,6 +242,7 @@ impl Open {
         match self {
             Open::Heap(heap) => heap.clear(),
             Open::Floors(queue) => queue.clear(),
+            Open::Levels(queue) => queue.clear(),
             Open::Buckets { queue, top } => {
                 queue.clear();
                 *top = grid.width() + grid.height();
@@ -431,6 +438,17 @@ impl BestFirst {
                 }
                 None
             }
+            Open::Levels(queue) => {
+                while let Some((f, cell)) = queue.pop() {
+                    let c = cell as usize;
+                    let f = f as f64;
+                    if self.frame.byte(cell) == CellState::Open as u8 && f == self.g[c] + self.h[c]
+                    {
+                        return Some((cell, f));
+                    }
+                }
+                None
+            }
         }
     }
 
@@ -446,7 +464,11 @@ impl BestFirst {
     // Always inlined: an outlined call costs the heap path a few percent.
     #[inline(always)]
     fn push_open(&mut self, cell: u32) {
-        if let Open::Buckets { queue, top } = &mut self.open {
+        if let Open::Levels(queue) = &mut self.open {
+            self.seq += 1;
+            let (g, h) = (self.g[cell as usize], self.h[cell as usize]);
+            queue.push((g + h) as u32, cell);
+        } else if let Open::Buckets { queue, top } = &mut self.open {
             // The insertion number is implicit in the bucket order, but the counter
             // still advances: the deferred heap shares it.
             self.seq += 1;
@@ -462,7 +484,7 @@ impl BestFirst {
             match &mut self.open {
                 Open::Floors(queue) => queue.push(floor_bucket(from_order_bits(e.f)), e),
                 Open::Heap(heap) => heap.push(e),
-                Open::Buckets { .. } => {}
+                Open::Buckets { .. } | Open::Levels(_) => {}
             }
         }
     }
@@ -575,30 +597,57 @@ impl BestFirst {
             phase,
             ..
         } = self;
-        let tie = cfg.tie;
+        let (tie, goal) = (cfg.tie, frame.goal);
+        let heuristic = cfg.heuristic;
+        // One copy of the loop per queue for its usual heuristic, where the estimate is
+        // inlined, and one for the others, which dispatch on the heuristic per cell.
+        // The neighbourhood is a constant of each copy too: integer F (the bucket and
+        // level queues) means 4-connected.
+        macro_rules! run {
+            ($queue:expr, $usual:ident, $eight:expr) => {
+                match heuristic {
+                    Heuristic::$usual => {
+                        plain_loop::<_, _, $eight>($queue, frame, cfg, g, h, parent, seq, |p| {
+                            Heuristic::$usual.estimate(p, goal)
+                        })
+                    }
+                    other => plain_loop::<_, _, $eight>(
+                        $queue,
+                        frame,
+                        cfg,
+                        g,
+                        h,
+                        parent,
+                        seq,
+                        move |p| other.estimate(p, goal),
+                    ),
+                }
+            };
+        }
         *phase = match open {
-            Open::Buckets { queue, top } => plain_loop(
+            Open::Levels(queue) => {
+                // Moved out for the loop, so that its fields stay in registers (the
+                // compiler cannot tell the cell arrays' stores from the queue's fields).
+                let mut plain = PlainLevels {
+                    queue: std::mem::take(queue),
+                };
+                let phase = run!(&mut plain, Manhattan, false);
+                *queue = plain.queue;
+                phase
+            }
+            Open::Buckets { queue, top } => run!(
                 &mut PlainBuckets {
                     queue,
                     top: *top,
                     tie,
                 },
-                frame,
-                cfg,
-                g,
-                h,
-                parent,
-                seq,
+                Manhattan,
+                false
             ),
-            Open::Floors(queue) => plain_loop(
-                &mut PlainFloors { queue, tie },
-                frame,
-                cfg,
-                g,
-                h,
-                parent,
-                seq,
-            ),
+            Open::Floors(queue) if cfg.neighborhood == Neighborhood::Eight => {
+                run!(&mut PlainFloors { queue, tie }, Octile, true)
+            }
+            Open::Floors(queue) => run!(&mut PlainFloors { queue, tie }, Euclidean, false),
             Open::Heap(_) => unreachable!("the plain loop never runs on the reference heap"),
         };
     }
@@ -743,11 +792,41 @@ impl StepSearch for BestFirst {
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
 /// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
+///
+/// Without cosine term or filter the staleness test needs only the cell's state: an
+/// entry is queued again only for a smaller G, whose F is then no larger (addition is
+/// monotone), so an older entry of a cell still in OPEN can come out first only with an
+/// F equal to today's — which is the case the full test accepts too. Debug builds check
+/// the F (the tests run every configuration).
 trait PlainQueue {
     /// Queues `cell` whose g and h are `g` and `h`; `seq` is its insertion number.
     fn push(&mut self, cell: u32, g: f64, h: f64, seq: u32);
     /// The best live cell of OPEN.
     fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32>;
+}
+
+const OPEN: u8 = CellState::Open as u8;
+
+struct PlainLevels {
+    queue: LevelQueue,
+}
+
+impl PlainQueue for PlainLevels {
+    #[inline(always)]
+    fn push(&mut self, cell: u32, g: f64, h: f64, _seq: u32) {
+        self.queue.push((g + h) as u32, cell);
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
+        while let Some((f, cell)) = self.queue.pop() {
+            let c = cell as usize;
+            if state[c] == OPEN {
+                debug_assert_eq!(f as f64, g[c] + h[c]);
+                return Some(cell);
+            }
+        }
+        None
+    }
 }
 
 struct PlainBuckets<'a> {
@@ -770,7 +849,8 @@ impl PlainQueue for PlainBuckets<'_> {
     fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
         while let Some((f, cell)) = self.queue.pop() {
             let c = cell as usize;
-            if state[c] == CellState::Open as u8 && f as f64 == g[c] + h[c] {
+            if state[c] == OPEN {
+                debug_assert_eq!(f as f64, g[c] + h[c]);
                 return Some(cell);
             }
         }
@@ -809,7 +889,8 @@ impl PlainQueue for PlainFloors<'_> {
     fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
         while let Some(e) = self.queue.pop() {
             let c = e.cell as usize;
-            if state[c] == CellState::Open as u8 && e.f == order_bits(g[c] + h[c]) {
+            if state[c] == OPEN {
+                debug_assert_eq!(e.f, order_bits(g[c] + h[c]));
                 return Some(e.cell);
             }
         }
@@ -821,10 +902,19 @@ impl PlainQueue for PlainFloors<'_> {
 /// expansion or to exhaustion; returns the phase that follows. It makes exactly the
 /// transitions that stepping makes there — the same pops, the same neighbours in the
 /// same order (those of [`Grid::neighbors`]), the same g, h, parents, states, insertion
-/// numbers and counters — but builds no event and keeps its state in locals. Tests
-/// compare it with stepping for every configuration it serves.
+/// numbers and counters — but builds no event and keeps its state in locals. `estimate`
+/// is `cfg.heuristic` towards the goal. Tests compare it with stepping for every
+/// configuration it serves.
+///
+/// What makes it cheap: the state byte of a neighbour says all it needs (an obstacle is
+/// [`CellState::Blocked`], so the grid is not read, and the diagonals' corner rule reads
+/// the orthogonal states already loaded); the counters that follow from others (cells
+/// opened: the frame's list of touched cells grows by one per cell opened; events: one
+/// per pop, cell opened and cell updated) are worked out once at the end; the largest
+/// OPEN is taken before each pop, where every maximum is seen.
 #[inline(always)]
-fn plain_loop<Q: PlainQueue>(
+#[allow(clippy::too_many_arguments)]
+fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
     queue: &mut Q,
     frame: &mut Frame,
     cfg: &BestFirstConfig,
@@ -832,106 +922,150 @@ fn plain_loop<Q: PlainQueue>(
     h: &mut [f64],
     parent: &mut [u32],
     seq: &mut u32,
+    estimate: E,
 ) -> Phase {
     const D: f64 = std::f64::consts::SQRT_2;
-    let grid = Arc::clone(&frame.grid);
-    let blocked = grid.cells();
-    let free = |c: u32| !blocked[c as usize];
-    let (w, height) = (grid.width(), grid.height());
+    const FREE: u8 = CellState::Free as u8;
+    const BLOCKED: u8 = CellState::Blocked as u8;
+    let (w, height) = (frame.grid.width(), frame.grid.height());
     let (start, goal_point) = (frame.start, frame.goal);
-    let goal = grid.id(goal_point);
-    let eight = cfg.neighborhood == Neighborhood::Eight;
-    let (heuristic, cross) = (cfg.heuristic, cfg.cross);
+    let goal = frame.grid.id(goal_point);
+    debug_assert_eq!(EIGHT, cfg.neighborhood == Neighborhood::Eight);
+    let cross = cfg.cross;
     let Frame {
         state,
-        touched,
+        touched: touched_list,
         counters,
         ..
     } = frame;
+    // Moved out for the loop, as the queue (see `run_plain`).
+    let mut touched = std::mem::take(touched_list);
+    // One length for every per-cell array, so that one register serves all their bounds.
+    let cells = state.len();
+    let (state, g, h, parent) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+    );
+    let touched_before = touched.len();
     let mut c = *counters;
+    let (mut open, mut max_open) = (c.open_size, c.max_open);
+    let (mut expanded, mut updated, mut exhausted) = (0u64, 0u64, false);
     let mut s = *seq;
     let phase = loop {
+        max_open = max_open.max(open);
         let Some(q) = queue.pop_live(state, g, h) else {
             // No deferred queue without the filter: the search is exhausted.
-            c.events += 1;
+            exhausted = true;
             break Phase::Done;
         };
         state[q as usize] = CellState::Closed as u8;
-        c.open_size -= 1;
-        c.expanded += 1;
-        c.events += 1;
+        open -= 1;
+        expanded += 1;
         if q == goal {
             break Phase::Found;
         }
         let gq = g[q as usize];
         let (x, y) = (q % w, q / w);
-        // What `BestFirst::relax` does for neighbour `n` at `p`, a step of `cost` away
-        // (a macro, so that every call site is inlined).
+        // What `BestFirst::relax` does for a neighbour in state `st`: cell `$n` at
+        // (`$x`, `$y`), a step of `$cost` away (a macro, so that every call site is
+        // inlined; the cell id is formed only where the cell exists).
         macro_rules! visit {
-            ($n:expr, $cost:expr, $p:expr) => {{
-                let n: u32 = $n;
-                let i = n as usize;
-                let st = state[i];
-                let ng = gq + $cost;
-                if st == CellState::Free as u8 {
-                    let p: Point = $p;
+            ($st:expr, $n:expr, $cost:expr, $x:expr, $y:expr) => {{
+                let st: u8 = $st;
+                if st == FREE {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    let p = Point::new($x, $y);
                     // As `BestFirst::heuristic` with ω = 0.
-                    let mut hn = heuristic.estimate(p, goal_point);
+                    let mut hn = estimate(p);
                     if cross != 0.0 {
                         hn += cross * cross_product(p, start, goal_point);
                     }
                     g[i] = ng;
                     parent[i] = q;
                     h[i] = hn;
-                    state[i] = CellState::Open as u8;
+                    state[i] = OPEN;
                     touched.push(n);
-                    c.open_size += 1;
-                    c.max_open = c.max_open.max(c.open_size);
-                    c.opened += 1;
-                    c.events += 1;
+                    open += 1;
                     s += 1;
                     queue.push(n, ng, hn, s);
-                } else if st == CellState::Open as u8 && ng < g[i] {
-                    g[i] = ng;
-                    parent[i] = q;
-                    c.updated += 1;
-                    c.events += 1;
-                    s += 1;
-                    queue.push(n, ng, h[i], s);
+                } else if st == OPEN {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    if ng < g[i] {
+                        g[i] = ng;
+                        parent[i] = q;
+                        updated += 1;
+                        s += 1;
+                        queue.push(n, ng, h[i], s);
+                    }
                 }
             }};
         }
-        let right = x + 1 < w && free(q + 1);
-        let down = y + 1 < height && free(q + w);
-        let left = x > 0 && free(q - 1);
-        let up = y > 0 && free(q - w);
-        if right {
-            visit!(q + 1, 1.0, Point::new(x + 1, y));
-        }
-        if down {
-            visit!(q + w, 1.0, Point::new(x, y + 1));
-        }
-        if left {
-            visit!(q - 1, 1.0, Point::new(x - 1, y));
-        }
-        if up {
-            visit!(q - w, 1.0, Point::new(x, y - 1));
-        }
-        if eight {
-            if down && right && free(q + w + 1) {
-                visit!(q + w + 1, D, Point::new(x + 1, y + 1));
+        // The orthogonal neighbours' states, outside the grid as if blocked, read before
+        // any visit changes one (a visit changes only its own cell).
+        let right = if x + 1 < w {
+            state[q as usize + 1]
+        } else {
+            BLOCKED
+        };
+        let down = if y + 1 < height {
+            state[(q + w) as usize]
+        } else {
+            BLOCKED
+        };
+        let left = if x > 0 {
+            state[q as usize - 1]
+        } else {
+            BLOCKED
+        };
+        let up = if y > 0 {
+            state[(q - w) as usize]
+        } else {
+            BLOCKED
+        };
+        visit!(right, q + 1, 1.0, x + 1, y);
+        visit!(down, q + w, 1.0, x, y + 1);
+        visit!(left, q - 1, 1.0, x - 1, y);
+        visit!(up, q - w, 1.0, x, y - 1);
+        if EIGHT {
+            // A diagonal needs both orthogonal cells it passes free (not blocked).
+            let (right, down, left, up) = (
+                right != BLOCKED,
+                down != BLOCKED,
+                left != BLOCKED,
+                up != BLOCKED,
+            );
+            if down && right {
+                let n = q + w + 1;
+                visit!(state[n as usize], n, D, x + 1, y + 1);
             }
-            if down && left && free(q + w - 1) {
-                visit!(q + w - 1, D, Point::new(x - 1, y + 1));
+            if down && left {
+                let n = q + w - 1;
+                visit!(state[n as usize], n, D, x - 1, y + 1);
             }
-            if up && left && free(q - w - 1) {
-                visit!(q - w - 1, D, Point::new(x - 1, y - 1));
+            if up && left {
+                let n = q - w - 1;
+                visit!(state[n as usize], n, D, x - 1, y - 1);
             }
-            if up && right && free(q - w + 1) {
-                visit!(q - w + 1, D, Point::new(x + 1, y - 1));
+            if up && right {
+                let n = q - w + 1;
+                visit!(state[n as usize], n, D, x + 1, y - 1);
             }
         }
     };
+    let opened = (touched.len() - touched_before) as u64;
+    *touched_list = touched;
+    c.opened += opened;
+    c.expanded += expanded;
+    c.updated += updated;
+    c.open_size = open;
+    c.max_open = max_open;
+    c.events += expanded + opened + updated + exhausted as u64;
     *counters = c;
     *seq = s;
     phase
@@ -941,8 +1075,8 @@ fn plain_loop<Q: PlainQueue>(
 mod tests {
     use super::*;
 
-    /// The bucket queue pops exactly like the heap: for every tie-break, filter mode and
-    /// integer-F heuristic, the two OPENs give the same event sequence.
+    /// The bucket and level queues pop exactly like the heap: for every tie-break, filter
+    /// mode and integer-F heuristic, the two OPENs give the same event sequence.
     #[test]
     fn bucket_open_gives_the_heap_events() {
         let (s, g) = (Point::new(0, 0), Point::new(29, 21));
@@ -959,7 +1093,10 @@ mod tests {
                             ..BestFirstConfig::astar(Neighborhood::Four)
                         };
                         let buckets = BestFirst::new(&grid, s, g, cfg).unwrap();
-                        assert!(matches!(buckets.open, Open::Buckets { .. }));
+                        assert!(
+                            matches!(buckets.open, Open::Buckets { .. } | Open::Levels(_)),
+                            "{cfg:?}"
+                        );
                         let mut heap = buckets.clone();
                         heap.open = Open::Heap(BinaryHeap::new());
                         let (a, b): (Vec<Event>, Vec<Event>) = (buckets.collect(), heap.collect());
@@ -1138,25 +1275,31 @@ mod tests {
         }
     }
 
-    /// A restart on another grid empties the bucket queue and resizes its key range.
+    /// A restart on another grid empties the bucket (or level) queue and resizes its key
+    /// range.
     #[test]
     fn bucket_open_survives_restarts() {
-        let cfg = BestFirstConfig {
-            tie: TieBreak::LowG,
-            ..BestFirstConfig::astar(Neighborhood::Four)
-        };
-        let small = Grid::random(12, 9, 0.2, 3, &[Point::new(0, 0), Point::new(11, 8)]).unwrap();
-        let big = Grid::random(40, 33, 0.25, 4, &[Point::new(0, 0), Point::new(39, 32)]).unwrap();
-        let mut search = BestFirst::new(&small, Point::new(0, 0), Point::new(11, 8), cfg).unwrap();
-        search.next();
-        search.next();
-        for (grid, goal) in [(&big, Point::new(39, 32)), (&small, Point::new(11, 8))] {
-            search.restart_on(grid, Point::new(0, 0), goal).unwrap();
-            let mut heap = search.clone();
-            heap.open = Open::Heap(BinaryHeap::new());
-            let a: Vec<Event> = search.by_ref().collect();
-            let b: Vec<Event> = heap.collect();
-            assert_eq!(a, b);
+        for tie in [TieBreak::LowG, TieBreak::Fifo, TieBreak::Lifo] {
+            let cfg = BestFirstConfig {
+                tie,
+                ..BestFirstConfig::astar(Neighborhood::Four)
+            };
+            let small =
+                Grid::random(12, 9, 0.2, 3, &[Point::new(0, 0), Point::new(11, 8)]).unwrap();
+            let big =
+                Grid::random(40, 33, 0.25, 4, &[Point::new(0, 0), Point::new(39, 32)]).unwrap();
+            let mut search =
+                BestFirst::new(&small, Point::new(0, 0), Point::new(11, 8), cfg).unwrap();
+            search.next();
+            search.next();
+            for (grid, goal) in [(&big, Point::new(39, 32)), (&small, Point::new(11, 8))] {
+                search.restart_on(grid, Point::new(0, 0), goal).unwrap();
+                let mut heap = search.clone();
+                heap.open = Open::Heap(BinaryHeap::new());
+                let a: Vec<Event> = search.by_ref().collect();
+                let b: Vec<Event> = heap.collect();
+                assert_eq!(a, b, "{tie:?}");
+            }
         }
     }
 }

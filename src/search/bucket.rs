@@ -151,6 +151,121 @@ impl BucketQueue {
     }
 }
 
+/// A bucket queue of cell ids keyed by a small non-negative integer `f` alone, ties in
+/// insertion order (first in first out, or last in first out): the [`BucketQueue`] of a
+/// tie-break without sub-key (fifo, lifo), one array of cells per `f` and no sub-bucket
+/// to find, so a push is an append and a pop a read.
+///
+/// ```
+/// use cosine_astar::search::bucket::LevelQueue;
+/// let mut q = LevelQueue::new(false);
+/// q.push(3, 10);
+/// q.push(2, 11);
+/// q.push(2, 12);
+/// assert_eq!(q.pop(), Some((2, 11)));
+/// assert_eq!(q.pop(), Some((2, 12)));
+/// assert_eq!(q.pop(), Some((3, 10)));
+/// assert_eq!(q.pop(), None);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct LevelQueue {
+    lifo: bool,
+    levels: Vec<Sub>,
+    /// No non-empty level lies below this `f`.
+    cursor: usize,
+    len: usize,
+    /// Arrays of drained levels, kept for reuse so that memory follows the number of
+    /// `f` values alive at once, not the number seen.
+    pool: Vec<Vec<u32>>,
+}
+
+impl LevelQueue {
+    /// An empty queue; `lifo` makes equal keys pop newest first.
+    pub fn new(lifo: bool) -> Self {
+        LevelQueue {
+            lifo,
+            ..LevelQueue::default()
+        }
+    }
+
+    /// Number of cells queued.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Empties the queue, keeping its memory.
+    pub fn clear(&mut self) {
+        if self.len > 0 {
+            for l in &mut self.levels[self.cursor..] {
+                if l.cells.capacity() > 0 {
+                    l.cells.clear();
+                    l.head = 0;
+                    self.pool.push(std::mem::take(&mut l.cells));
+                }
+            }
+        }
+        self.cursor = 0;
+        self.len = 0;
+    }
+
+    /// Queues `cell` under key `f`.
+    #[inline(always)]
+    pub fn push(&mut self, f: u32, cell: u32) {
+        let f = f as usize;
+        if f >= self.levels.len() {
+            self.levels.resize_with(f + 1, Sub::default);
+        }
+        let l = &mut self.levels[f];
+        if l.cells.capacity() == 0 {
+            l.cells = self.pool.pop().unwrap_or_default();
+        }
+        l.cells.push(cell);
+        // An empty queue may have a stale cursor above `f`, so this also covers it.
+        if f < self.cursor || self.len == 0 {
+            self.cursor = f;
+        }
+        self.len += 1;
+    }
+
+    /// Removes the first (or last) cell in of the smallest `f`; returns `f` and the cell.
+    #[inline(always)]
+    pub fn pop(&mut self) -> Option<(u32, u32)> {
+        if self.len == 0 {
+            return None;
+        }
+        loop {
+            let l = &mut self.levels[self.cursor];
+            let cell = if self.lifo {
+                l.cells.pop()
+            } else if l.head < l.cells.len() {
+                let c = l.cells[l.head];
+                l.head += 1;
+                Some(c)
+            } else {
+                None
+            };
+            match cell {
+                Some(c) => {
+                    self.len -= 1;
+                    if l.head == l.cells.len() {
+                        // Drained: the array goes back to the pool (rare: once per level).
+                        l.cells.clear();
+                        l.head = 0;
+                        self.pool.push(std::mem::take(&mut l.cells));
+                    }
+                    return Some((self.cursor as u32, c));
+                }
+                None => self.cursor += 1,
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +309,47 @@ mod tests {
                 }
             }
             while let Some(std::cmp::Reverse((f, _, _, c))) = heap.pop() {
+                assert_eq!(q.pop(), Some((f, c)));
+            }
+            assert_eq!(q.pop(), None);
+        }
+    }
+
+    /// The level queue pops like a binary heap on (f, insertion number), either way.
+    #[test]
+    fn level_queue_pops_in_heap_order() {
+        for lifo in [false, true] {
+            let mut q = LevelQueue::new(lifo);
+            let mut heap = BinaryHeap::new();
+            let mut x: u64 = 777;
+            let mut rnd = |m: u64| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                x % m
+            };
+            for round in 0..3 {
+                for i in 0..3000u32 {
+                    let seq = round * 3000 + i;
+                    if rnd(3) == 0 {
+                        let a = q.pop();
+                        let b = heap.pop().map(|std::cmp::Reverse((f, _, c))| (f, c));
+                        assert_eq!(a, b, "round {round} seq {seq}");
+                    } else {
+                        let f = rnd(25) as u32 + 3 * round;
+                        let order = if lifo { u32::MAX - seq } else { seq };
+                        q.push(f, seq);
+                        heap.push(std::cmp::Reverse((f, order, seq)));
+                    }
+                    assert_eq!(q.len(), heap.len());
+                }
+                if round == 1 {
+                    q.clear();
+                    heap.clear();
+                    assert!(q.is_empty() && q.pop().is_none());
+                }
+            }
+            while let Some(std::cmp::Reverse((f, _, c))) = heap.pop() {
                 assert_eq!(q.pop(), Some((f, c)));
             }
             assert_eq!(q.pop(), None);

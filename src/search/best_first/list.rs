@@ -19,6 +19,7 @@ impl Open {
             Open::Buckets { queue, .. } => {
                 queue.pop().map(|(f, c)| (order_bits(f as f64), None, c))
             }
+            Open::Levels(queue) => queue.pop().map(|(f, c)| (order_bits(f as f64), None, c)),
         }
     }
 }
