@@ -212,6 +212,28 @@ test("settings are one click away: each Show button opens its section, by mouse 
   await context.close();
 });
 
+test("a link carries the sections shown (show=), and a bad name is said", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#w=20&h=20&rate=0.1&seed=2&a=astar&b=improved&cmp=1&show=exact,map", { firstVisit: true });
+  assert.ok(await page.isVisible("#exact"));
+  assert.ok(await page.isVisible("#map-panel"));
+  assert.equal(await page.isVisible("#planner-0"), false);
+  assert.equal(await page.isVisible("#experiment"), false);
+  assert.match(await page.evaluate(() => location.hash), /&show=map,exact$/);
+  await page.click("#show-planners");
+  await page.waitForFunction(() => /&show=planners,map,exact$/.test(location.hash));
+  await page.click("#show-map");
+  await page.click("#show-exact");
+  await page.click("#show-planners");
+  await page.waitForFunction(() => !/show=/.test(location.hash));
+  assert.deepEqual(errors, []);
+  await context.close();
+  const bad = await openPage(browser, PAGE_FILE_URL + "#w=20&h=20&rate=0.1&seed=2&show=exact,nope", { firstVisit: true });
+  const text = await bad.page.textContent("#messages");
+  assert.match(text, /show=exact,nope” names no section “nope” \(sections: planners, map, exact, experiment\)/);
+  assert.deepEqual(bad.errors, []);
+  await bad.context.close();
+});
+
 for (const large of [false, true]) {
   test(`1024×768${large ? " with Large type" : ""}: both maps, the highlighted pseudo-code line and the inspector's numbers on one screen`, async () => {
     const context = await browser.newContext({ viewport: { width: 1024, height: 768 } });

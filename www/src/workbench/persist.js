@@ -34,6 +34,7 @@ import { PANEL_IDS } from "./disclosure.js";
  * @property {string} [lesson] a lesson's id or number, as written
  * @property {(PaneOptions | null)[]} panes
  * @property {boolean} [compare]
+ * @property {string[]} [panels] the sections shown (`show=`)
  */
 
 const KEY = "cosine-astar.page.v1";
@@ -481,6 +482,12 @@ export function decodeHash(hash) {
     if (!p) throw new Error(`link: “${k}=${val(k)}” is not “x,y”`);
     return p;
   };
+  if (q.has("show")) {
+    const ids = (q.get("show") || "").split(",").filter((x) => x !== "");
+    const bad = ids.find((x) => !PANEL_IDS.includes(x));
+    if (bad !== undefined) throw new Error(`link: “show=${val("show")}” names no section “${shown(bad).slice(1, -1)}” (sections: ${PANEL_IDS.join(", ")})`);
+    out.panels = ids;
+  }
   if (q.has("lesson")) {
     out.lesson = q.get("lesson") || "";
     return out; // a lesson is its own map and planners

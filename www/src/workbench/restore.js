@@ -145,7 +145,7 @@ export function restore(app) {
     for (const r of document.querySelectorAll('input[name="tool"]')) if (r instanceof HTMLInputElement && r.value === s.tool) r.checked = true;
   }
   if (s.stepUnit === "expand" || s.stepUnit === "event") selectById("pb-unit").value = s.stepUnit;
-  app.disclosure.set(s.panels || []);
+  app.disclosure.set(link.panels || s.panels || []);
   const speedInput = inputById("pb-speed");
   const speed = s.speed !== undefined ? s.speed : sliderToSpeed(Number(speedInput.value));
   app.timeline.speed = speed;
@@ -247,7 +247,9 @@ export function currentLink(app) {
   const full = encodeHash(app.model, app.activePanes().map((p) => p.opts), app.compare);
   const mark = app.lessonMark;
   if (mark && mark.hash === full.hash) return { hash: "#lesson=" + mark.id, tooLarge: 0, lesson: mark.title };
-  return { ...full, lesson: null };
+  // The sections shown travel too (a lesson's link stays its name alone).
+  const shownPanels = app.disclosure.get();
+  return { ...full, hash: full.hash + (shownPanels.length ? "&show=" + shownPanels.join(",") : ""), lesson: null };
 }
 
 /**
