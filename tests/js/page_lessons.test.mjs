@@ -133,6 +133,17 @@ test("lesson 2 pauses by itself at the first filtered cell, when B's OPEN runs e
   assert.match(await page.textContent("#lesson-say"), /no longer pauses by itself/);
   const end = await playToPause(page);
   assert.equal(end.t, end.total, "plays through to the end");
+  // A wall drawn in the lesson (edited in place, no rebuild) turns the stops off too.
+  await page.click("#lesson-gap");
+  await settle(page);
+  assert.match(await page.textContent("#lesson-say"), /^Press Play/);
+  await page.focus("#pane-0 canvas");
+  await page.keyboard.press("ArrowUp"); // the cursor starts on S
+  await page.keyboard.press("Enter");
+  assert.equal(await page.evaluate(() => CA.app.model.g.isBlocked(CA.app.model.start.x, CA.app.model.start.y - 1)), true, "a wall was drawn");
+  await settle(page);
+  assert.match(await page.textContent("#lesson-say"), /no longer pauses by itself/);
+  assert.equal(await page.evaluate(() => CA.app.guide.stopBetween(0, 1e9)), null);
   assert.deepEqual(errors, []);
   await context.close();
 });

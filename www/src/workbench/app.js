@@ -106,6 +106,9 @@ export class App {
       this.tipAt = null;
     }
     this.exact.mapChanged();
+    // The lesson's stops were found on the map as it was (a lesson putting its own map on
+    // screen starts them again after this).
+    this.guide.leave();
     if (!(kind === "walls" && wall && this.editWall(wall))) this.requestRebuild();
     this.mapPanel.mapChanged(kind);
     if (kind === "grid") this.layoutSoon();
