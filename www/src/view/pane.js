@@ -442,7 +442,7 @@ export class Pane {
         (this.opts.algorithm === "aco" ? "ACO keeps the best path its ants walked; nothing guarantees it is the shortest." : "") +
         (this.opts.algorithm === "improved" ? "H₁ = H − ω·cos θ is not consistent, so the first path to reach G need not be the shortest; how often depends on ω and the tie-break." : ""));
     } else if (this.opts.algorithm === "improved" && this.opts.filter !== "off" && c.filtered === 0) {
-      say("info", "The filter never fired: every cell reached lies inside the cone. (With S and G at opposite corners the whole map is inside the 60° cone.)");
+      say("info", "The filter never fired: every cell reached lies inside the cone. (With S and E at opposite corners the whole map is inside the 60° cone.)");
     } else if (this.opts.algorithm === "improved" && this.opts.filter === "deferred" && c.released > 0) {
       say("info", `OPEN ran empty ${int(c.released)} times; the deferred queue handed filtered cells back, so the search stayed complete.`);
     }

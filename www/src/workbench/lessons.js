@@ -76,7 +76,7 @@ export const LESSONS = [
     intro: "Press Play (Space), or step with →: both planners start from S; watch which cells each one takes out of OPEN.",
     stops: [
       { id: "spread", at: nthExpansion(1, 60),
-        say: ({ counters: c }) => `After ${n0(c[1].expanded)} expansions B (improved A*) keeps to the line S→E while A spreads over the S–E rectangle: in A's OPEN list every F is the same, so FIFO takes the oldest; in B's, H₁ = H − ω·cos θ tells the cells apart.` },
+        say: ({ counters: c }) => `After ${n0(c[1].expanded)} expansions B (improved A*) has run along the line S→E while A grows from S into the S–E rectangle: in A's OPEN list the cells towards E all have the same F, so FIFO takes the oldest; in B's, H₁ = H − ω·cos θ tells them apart.` },
       { id: "b-found", at: endOf(1, true),
         say: ({ counters: c, scans: s }) => `B reached E after ${n0(c[1].expanded)} expansions (path length ${len(s[1].length)}); A has expanded ${n0(c[0].expanded)} and is still filling the rectangle. Press Play to let A finish.` },
       { id: "a-found", at: endOf(0, true),
