@@ -1,4 +1,4 @@
-// The MILP planner in WebAssembly (Node's V8, as in the page's Chromium): the issue's
+// The MILP planner in WebAssembly (Node's V8, as in the page's Chromium): the MILP
 // benchmark maps, 80×80 at 20 % obstacles corner to corner, both neighbourhoods, the same
 // seeds as benches/milp.rs. Goal: ≤ 10 s per solve in the page.
 //

@@ -1,4 +1,4 @@
-//! The MILP planner on the benchmark maps: 80×80, 20 % obstacles, corner to
+//! The MILP planner on its benchmark maps: 80×80, 20 % obstacles, corner to
 //! corner, both neighbourhoods, three seeds each. Goal: ≤ 3 s per solve natively (the
 //! page's goal, ≤ 10 s in wasm, is measured by benches/milp.mjs).
 //!

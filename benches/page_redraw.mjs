@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// Benchmark: how long the teaching page takes to redraw a 512×512 map (the target is
-// under 5 ms), measured in headless chromium on the real page: the state-to-pixel pass of one
+// Benchmark: how long the teaching page takes to redraw a 512×512 map (the target: under
+// 5 ms), measured in headless chromium on the real page: the state-to-pixel pass of one
 // pane (pixels painted in Rust + putImageData + scaled drawImage), the pane with its overlays,
 // and a whole frame of both panes with counters. Also the rebuild after an edit on that map.
 //

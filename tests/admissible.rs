@@ -1,6 +1,6 @@
 //! `admissible::admissibility` against the planners themselves: whenever it says a
 //! planner is guaranteed optimal, the planner's path is as short as the ground truth's,
-//! on random grids and options; and the counterexamples are flagged.
+//! on random grids and options; and known counterexamples (CP-A*'s 389 against 387) are flagged.
 //!
 //! Longer: `PROPTEST_CASES=20000 cargo test --test admissible` (about a minute).
 

@@ -375,7 +375,7 @@ fn a_byte_order_mark_is_accepted_and_echoed_input_is_escaped_and_cut() {
 
 #[test]
 fn answers_say_whether_they_are_guaranteed_optimal() {
-    // The CP-A* counterexample of the issue: 389 where BFS gives 387.
+    // A map where CP-A* with the default cross weight is not optimal: 389 where BFS gives 387.
     let base = [
         "plan", "--random", "208x393", "--rate", "0.2", "--seed", "298799", "--start", "31,32",
         "--goal", "123,327", "--format", "json",

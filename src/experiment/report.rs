@@ -7,8 +7,9 @@ use serde::Serialize;
 use super::config::{ExpAlgorithm, SweepParam};
 use super::run::{Acc, Experiment};
 
-/// One row of a report. It serialises to exactly the keys of the issue, plus `omega` or
-/// `min_cos` in a sweep.
+/// One row of a report. It serialises to exactly the keys `experiment --format json` and
+/// the page's `report()` promise (`rate`, `algorithm`, `maps`, `success_rate`, …, see
+/// `docs/js-api.md`), plus `omega` or `min_cos` in a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Row {
     /// Obstacle rate.
