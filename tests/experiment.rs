@@ -234,7 +234,7 @@ fn unreachable_maps_are_redrawn_and_counted() {
         size: 30,
         rates: vec![0.40],
         maps: 5,
-        algorithms: vec![ExpAlgorithm::Bfs],
+        algorithms: vec![ExpAlgorithm::BFS],
         ..ExperimentConfig::default()
     };
     let r = run(config, false);
@@ -245,7 +245,7 @@ fn unreachable_maps_are_redrawn_and_counted() {
         size: 30,
         rates: vec![0.9],
         maps: 1,
-        algorithms: vec![ExpAlgorithm::Bfs],
+        algorithms: vec![ExpAlgorithm::BFS],
         ..ExperimentConfig::default()
     };
     assert!(Experiment::new(hopeless).unwrap().step(None).is_err());
@@ -282,7 +282,7 @@ fn time_ratio_is_against_astar_at_the_same_rate() {
     assert_eq!(row(&r, 0.1, "astar").time_ratio_vs_astar, Some(1.0));
     let without = run(
         ExperimentConfig {
-            algorithms: vec![ExpAlgorithm::Bfs, ExpAlgorithm::ImprovedStrict],
+            algorithms: vec![ExpAlgorithm::BFS, ExpAlgorithm::IMPROVED_STRICT],
             ..small(Pairs::Corners)
         },
         true,
@@ -294,9 +294,9 @@ fn time_ratio_is_against_astar_at_the_same_rate() {
 fn sweeps_vary_only_the_improved_rows() {
     let config = ExperimentConfig {
         algorithms: vec![
-            ExpAlgorithm::Astar,
-            ExpAlgorithm::ImprovedStrict,
-            ExpAlgorithm::ImprovedDeferred,
+            ExpAlgorithm::ASTAR,
+            ExpAlgorithm::IMPROVED_STRICT,
+            ExpAlgorithm::IMPROVED_DEFERRED,
         ],
         sweep: Some(Sweep {
             param: SweepParam::MinCos,
@@ -398,6 +398,30 @@ fn bad_configurations_are_errors() {
         serde_json::from_str(r#"{"size":30,"pairs":"random","algorithms":["bfs","aco"]}"#).unwrap();
     assert_eq!(json.size, 30);
     assert_eq!(json.maps, 100);
+    assert_eq!(json.algorithms, [ExpAlgorithm::BFS, ExpAlgorithm::ACO]);
+    // Every algorithm crosses JSON by its name and comes back the same, with the planner
+    // and filter its name says.
+    for &a in ExpAlgorithm::ALL {
+        let text = serde_json::to_string(&a).unwrap();
+        assert_eq!(text, format!("\"{}\"", a.name()));
+        assert_eq!(serde_json::from_str::<ExpAlgorithm>(&text).unwrap(), a);
+        let o = a.options(&PlannerOptions::default());
+        assert_eq!(o.algorithm, a.algorithm());
+        let planner = a.name().split('-').next().unwrap();
+        if a.is_improved() {
+            assert_eq!(planner, "improved");
+            assert_eq!(a.name(), format!("improved-{}", o.filter.name()));
+        } else {
+            assert_eq!(a.name(), o.algorithm.name(), "{planner}");
+        }
+    }
+    let e = serde_json::from_str::<ExperimentConfig>(r#"{"algorithms":["astra"]}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("unknown algorithm `astra`") && e.contains("improved-deferred"),
+        "{e}"
+    );
 }
 
 fn cli(args: &[&str]) -> std::process::Output {

@@ -124,7 +124,10 @@ fn experiment_config_defaults_and_errors() {
     let e = new_err(js(r#"{"pairs": "diagonal"}"#));
     assert!(e.contains("unknown variant `diagonal`"), "{e}");
     let e = new_err(js(r#"{"algorithms": ["astra"]}"#));
-    assert!(e.contains("unknown variant `astra`"), "{e}");
+    assert!(
+        e.contains("`algorithms[0]`") && e.contains("unknown algorithm `astra`"),
+        "{e}"
+    );
     let e = new_err(js("[1, 2]"));
     assert!(e.contains("must be a plain object"), "{e}");
     let e = new_err(JsValue::from_f64(3.0));

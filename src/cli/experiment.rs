@@ -145,9 +145,9 @@ impl ExperimentArgs {
             (_, false) => self.algos.clone(),
             (None, true) => ExpAlgorithm::DEFAULT.to_vec(),
             (Some(_), true) => vec![
-                ExpAlgorithm::Astar,
-                ExpAlgorithm::ImprovedStrict,
-                ExpAlgorithm::ImprovedDeferred,
+                ExpAlgorithm::ASTAR,
+                ExpAlgorithm::IMPROVED_STRICT,
+                ExpAlgorithm::IMPROVED_DEFERRED,
             ],
         };
         let base = PlannerOptions::default();

@@ -45,93 +45,113 @@ impl FromStr for Pairs {
     }
 }
 
-/// An algorithm as the experiment names it.
+/// An algorithm as the experiment names it: a planner, and for improved A\* which filter
+/// (the experiment compares the three). Its name is the planner's (`astar`), or
+/// `improved-` and the filter's (`improved-strict`); `improved` alone is the paper's,
+/// `improved-strict`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ExpAlgorithm {
-    /// Breadth-first search (the reference).
-    Bfs,
-    /// Dijkstra's algorithm.
-    Dijkstra,
-    /// Plain A\*.
-    Astar,
-    /// A\* with the cross-product tie-breaker.
-    CpAstar,
-    /// Improved A\*, the paper's strict filter (incomplete).
-    ImprovedStrict,
-    /// Improved A\*, filtered cells deferred (complete).
-    ImprovedDeferred,
-    /// Improved A\* with the cosine term but no filter.
-    ImprovedOff,
-    /// Ant colony optimisation.
-    Aco,
+#[serde(into = "&'static str", try_from = "String")]
+pub struct ExpAlgorithm {
+    algorithm: Algorithm,
+    /// The filter, for improved A\* only.
+    filter: Option<FilterMode>,
 }
 
 impl ExpAlgorithm {
-    /// Every algorithm the experiment knows.
+    const fn planner(algorithm: Algorithm) -> Self {
+        ExpAlgorithm {
+            algorithm,
+            filter: None,
+        }
+    }
+    const fn improved(filter: FilterMode) -> Self {
+        ExpAlgorithm {
+            algorithm: Algorithm::Improved,
+            filter: Some(filter),
+        }
+    }
+
+    /// Breadth-first search (the reference).
+    pub const BFS: Self = Self::planner(Algorithm::Bfs);
+    /// Dijkstra's algorithm.
+    pub const DIJKSTRA: Self = Self::planner(Algorithm::Dijkstra);
+    /// Plain A\*.
+    pub const ASTAR: Self = Self::planner(Algorithm::Astar);
+    /// A\* with the cross-product tie-breaker.
+    pub const CP_ASTAR: Self = Self::planner(Algorithm::CpAstar);
+    /// Improved A\*, the paper's strict filter (incomplete).
+    pub const IMPROVED_STRICT: Self = Self::improved(FilterMode::Strict);
+    /// Improved A\*, filtered cells deferred (complete).
+    pub const IMPROVED_DEFERRED: Self = Self::improved(FilterMode::Deferred);
+    /// Improved A\* with the cosine term but no filter.
+    pub const IMPROVED_OFF: Self = Self::improved(FilterMode::Off);
+    /// Ant colony optimisation.
+    pub const ACO: Self = Self::planner(Algorithm::Aco);
+
+    /// Every algorithm the experiment knows (every planner but the MILP, whose solves
+    /// take seconds a map; improved A\* once per filter).
     pub const ALL: &'static [ExpAlgorithm] = &[
-        ExpAlgorithm::Bfs,
-        ExpAlgorithm::Dijkstra,
-        ExpAlgorithm::Astar,
-        ExpAlgorithm::CpAstar,
-        ExpAlgorithm::ImprovedStrict,
-        ExpAlgorithm::ImprovedDeferred,
-        ExpAlgorithm::ImprovedOff,
-        ExpAlgorithm::Aco,
+        Self::BFS,
+        Self::DIJKSTRA,
+        Self::ASTAR,
+        Self::CP_ASTAR,
+        Self::IMPROVED_STRICT,
+        Self::IMPROVED_DEFERRED,
+        Self::IMPROVED_OFF,
+        Self::ACO,
     ];
 
     /// The paper's line-up, in the order of the tables.
     pub const DEFAULT: [ExpAlgorithm; 6] = [
-        ExpAlgorithm::Bfs,
-        ExpAlgorithm::Astar,
-        ExpAlgorithm::CpAstar,
-        ExpAlgorithm::ImprovedStrict,
-        ExpAlgorithm::ImprovedDeferred,
-        ExpAlgorithm::Aco,
+        Self::BFS,
+        Self::ASTAR,
+        Self::CP_ASTAR,
+        Self::IMPROVED_STRICT,
+        Self::IMPROVED_DEFERRED,
+        Self::ACO,
     ];
+
+    /// The planner it runs.
+    pub fn algorithm(self) -> Algorithm {
+        self.algorithm
+    }
 
     /// The name used on the command line and in JSON rows.
     pub fn name(self) -> &'static str {
-        match self {
-            ExpAlgorithm::Bfs => "bfs",
-            ExpAlgorithm::Dijkstra => "dijkstra",
-            ExpAlgorithm::Astar => "astar",
-            ExpAlgorithm::CpAstar => "cp-astar",
-            ExpAlgorithm::ImprovedStrict => "improved-strict",
-            ExpAlgorithm::ImprovedDeferred => "improved-deferred",
-            ExpAlgorithm::ImprovedOff => "improved-off",
-            ExpAlgorithm::Aco => "aco",
+        match self.filter {
+            None => self.algorithm.name(),
+            Some(FilterMode::Strict) => "improved-strict",
+            Some(FilterMode::Deferred) => "improved-deferred",
+            Some(FilterMode::Off) => "improved-off",
         }
     }
 
     /// Whether ω and c_min change this algorithm (so a sweep varies it).
     pub fn is_improved(self) -> bool {
-        matches!(
-            self,
-            ExpAlgorithm::ImprovedStrict
-                | ExpAlgorithm::ImprovedDeferred
-                | ExpAlgorithm::ImprovedOff
-        )
+        self.algorithm == Algorithm::Improved
     }
 
     /// The planner options for this algorithm, the rest taken from `base`.
     pub fn options(self, base: &PlannerOptions) -> PlannerOptions {
-        let (algorithm, filter) = match self {
-            ExpAlgorithm::Bfs => (Algorithm::Bfs, base.filter),
-            ExpAlgorithm::Dijkstra => (Algorithm::Dijkstra, base.filter),
-            ExpAlgorithm::Astar => (Algorithm::Astar, base.filter),
-            ExpAlgorithm::CpAstar => (Algorithm::CpAstar, base.filter),
-            ExpAlgorithm::ImprovedStrict => (Algorithm::Improved, FilterMode::Strict),
-            ExpAlgorithm::ImprovedDeferred => (Algorithm::Improved, FilterMode::Deferred),
-            ExpAlgorithm::ImprovedOff => (Algorithm::Improved, FilterMode::Off),
-            ExpAlgorithm::Aco => (Algorithm::Aco, base.filter),
-        };
         PlannerOptions {
-            algorithm,
-            filter,
+            algorithm: self.algorithm,
+            filter: self.filter.unwrap_or(base.filter),
             cosine: true,
             ..*base
         }
+    }
+}
+
+impl From<ExpAlgorithm> for &'static str {
+    fn from(a: ExpAlgorithm) -> &'static str {
+        a.name()
+    }
+}
+
+impl TryFrom<String> for ExpAlgorithm {
+    type Error = Error;
+    fn try_from(s: String) -> Result<ExpAlgorithm> {
+        s.parse()
     }
 }
 
@@ -140,7 +160,7 @@ impl FromStr for ExpAlgorithm {
     /// Parses a name; `improved` means `improved-strict`, the paper's.
     fn from_str(s: &str) -> Result<ExpAlgorithm> {
         if s == "improved" {
-            return Ok(ExpAlgorithm::ImprovedStrict);
+            return Ok(ExpAlgorithm::IMPROVED_STRICT);
         }
         crate::planner::parse_name(s, "algorithm", ExpAlgorithm::ALL, |a| a.name())
     }

@@ -91,7 +91,7 @@ impl Experiment {
             let astar = self
                 .variants
                 .iter()
-                .position(|v| v.algorithm == ExpAlgorithm::Astar)
+                .position(|v| v.algorithm == ExpAlgorithm::ASTAR)
                 .and_then(|i| mean_time(&accs[i]));
             for (variant, a) in self.variants.iter().zip(accs) {
                 let per_map = |x: f64| if a.maps > 0 { x / a.maps as f64 } else { 0.0 };
