@@ -8,6 +8,8 @@
 //! those [`PlannerOptions::validate`] enforces, and a test below checks that they agree.
 //! It crosses as JSON through [`super::convert::to_js`], like every other result, and its
 //! TypeScript types (`Catalog`, `CatalogOption`, …) are generated from the structs below.
+//! (The file is long because it holds the words the page shows for every planner and
+//! option: one place for them is the point.)
 
 use serde::Serialize;
 use tsify_next::Tsify;
