@@ -3,7 +3,9 @@
 // same pkg files, and the catalog agrees with what the wasm planner itself accepts.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launchBrowser } from "./helpers/browser.mjs";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { launchBrowser, PKG_DIR } from "./helpers/browser.mjs";
 import { PAGE_FILE_URL, requirePkg, openPage, settle, wasmInNode } from "./page_helpers.mjs";
 
 let browser, raw, cat, api;
@@ -36,6 +38,29 @@ test("catalog() is plain data: every option, planner, palette entry and limit", 
   for (const a of cat.algorithms) for (const k of a.options) assert.ok(keys.includes(k), `${a.name} reads ${k}`);
   assert.deepEqual(cat.tieBreaks.map((t) => t.value), ["fifo", "lifo", "high-g", "low-g"]);
   assert.deepEqual(cat.filterModes.map((t) => t.value).sort(), ["deferred", "off", "strict"]);
+});
+
+/** The keys an interface of the .d.ts declares (its doc comments skipped), sorted. */
+function declaredKeys(dts, name) {
+  const m = dts.match(new RegExp(`export interface ${name} \\{([\\s\\S]*?)\\n\\s*\\}`));
+  assert.ok(m, `no interface ${name} in the .d.ts`);
+  const body = m[1].replace(/\/\*\*[\s\S]*?\*\//g, "");
+  return [...body.matchAll(/^\s*(\w+)\??:/gm)].map((k) => k[1]).sort();
+}
+
+test("the .d.ts types catalog() with exactly the keys it returns (generated from catalog.rs)", () => {
+  const dts = readFileSync(join(PKG_DIR, "cosine_astar.d.ts"), "utf8");
+  assert.match(dts, /function catalog\(\): Catalog;/);
+  const keys = (o) => Object.keys(o).sort();
+  assert.deepEqual(keys(cat), declaredKeys(dts, "Catalog"));
+  for (const o of cat.options) assert.deepEqual(keys(o), declaredKeys(dts, "CatalogOption"), o.key);
+  for (const a of cat.algorithms) assert.deepEqual(keys(a), declaredKeys(dts, "CatalogAlgorithm"), a.name);
+  for (const c of [...cat.tieBreaks, ...cat.filterModes, ...cat.heuristics]) assert.deepEqual(keys(c), declaredKeys(dts, "CatalogChoice"));
+  assert.deepEqual(keys(cat.palette), declaredKeys(dts, "CatalogPalette"));
+  assert.deepEqual(keys(cat.palette.states[0]), declaredKeys(dts, "CatalogStateColor"));
+  assert.deepEqual(keys(cat.limits), declaredKeys(dts, "CatalogLimits"));
+  assert.deepEqual(keys(cat.experiment), declaredKeys(dts, "CatalogExperiment"));
+  assert.deepEqual(keys(cat.experiment.algorithms[0]), declaredKeys(dts, "CatalogExperimentAlgorithm"));
 });
 
 /** SearchOptions with one option set, as the page sends it. */
