@@ -5,7 +5,7 @@ use serde::Serialize;
 use super::config::{ExperimentConfig, Variant};
 use super::maps::{draw_map_within, mix, DrawnMap, EARLY_GIVE_UP, MAX_REDRAWS};
 use super::report::Report;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::grid::Point;
 use crate::planner::{plan, PlannerOptions};
 use crate::search::Outcome;
@@ -207,7 +207,17 @@ fn run_search(
     clock: Option<&mut (dyn FnMut() -> f64 + '_)>,
     config: &ExperimentConfig,
 ) -> Result<SearchResult> {
-    let once = || Ok::<_, Error>(plan(&map.grid, map.start, map.goal, options)?.run_to_end());
+    // One search, planned once and restarted for each repetition (a restart costs what
+    // the last search touched and gives exactly a new search's run).
+    let mut search = plan(&map.grid, map.start, map.goal, options)?;
+    let mut planned = true;
+    let mut once = || -> Result<Outcome> {
+        if !planned {
+            search.restart(map.start, map.goal)?;
+        }
+        planned = false;
+        Ok(search.run_to_end())
+    };
     let Some(clock) = clock else {
         let out = once()?;
         return Ok(SearchResult {

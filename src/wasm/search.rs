@@ -266,6 +266,22 @@ impl Search {
             .map_err(js_err)
     }
 
+    /// A new problem from (sx, sy) to (gx, gy) on the same grid with the same options,
+    /// reusing this search: it starts over in place, costing what the last search
+    /// touched (no copy of the grid, no new memory). What follows is exactly a new
+    /// `Search` on these endpoints. Bad endpoints throw and change nothing.
+    #[wasm_bindgen(js_name = setEndpoints)]
+    pub fn set_endpoints(&mut self, sx: f64, sy: f64, gx: f64, gy: f64) -> Result<(), JsError> {
+        let start = point_arg(sx, sy, "start").map_err(js_err)?;
+        let goal = point_arg(gx, gy, "goal").map_err(js_err)?;
+        self.session
+            .set_endpoints(start, goal, &mut self.record.borrow_mut())
+            .map_err(js_err)?;
+        self.admissibility =
+            admissibility(self.session.grid(), start, goal, self.session.options());
+        Ok(())
+    }
+
     /// The state after exactly `k` events (or the end if there are fewer); returns the
     /// event index reached. Going back replays from the start.
     pub fn seek(&mut self, k: f64) -> Result<f64, JsError> {

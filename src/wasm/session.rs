@@ -284,6 +284,23 @@ impl Session {
         Ok(())
     }
 
+    /// A new problem on the same grid with the same options: the planner's own
+    /// [`StepSearch::restart`] from `start` to `goal`, which reuses every buffer and costs
+    /// what the last search touched, not the grid (no copy, no new memory). The events
+    /// that follow are those of a new session on these endpoints. On an error (an
+    /// endpoint outside the grid or blocked) nothing changes.
+    pub fn set_endpoints(&mut self, start: Point, goal: Point, rec: &mut StepRecord) -> Result<()> {
+        self.search.restart(start, goal)?;
+        self.start = start;
+        self.goal = goal;
+        self.end_states = None;
+        rec.clear_changes();
+        rec.current = None;
+        rec.last = None;
+        self.finish_record(rec);
+        Ok(())
+    }
+
     /// The state after exactly `k` events (or the end, if the search has fewer); returns
     /// the event index reached. Going back replays from the start: searches are
     /// deterministic, so the replay passes through the very same states.
@@ -338,6 +355,66 @@ mod tests {
             ..PlannerOptions::new(alg)
         };
         Session::new(&grid, s, g, opts).unwrap()
+    }
+
+    /// New endpoints restart the session in place: the events, the result and the
+    /// states are those of a new session on them; bad endpoints change nothing.
+    #[test]
+    fn new_endpoints_give_a_new_sessions_events() {
+        let (s, g) = (Point::new(0, 0), Point::new(19, 19));
+        let (s2, g2) = (Point::new(3, 17), Point::new(16, 2));
+        let grid = Grid::random(20, 20, 0.25, 3, &[s, g, s2, g2]).unwrap();
+        let blocked = (0..grid.len() as u32)
+            .map(|c| grid.point(c))
+            .find(|&p| grid.is_blocked(grid.id(p)))
+            .unwrap();
+        for alg in [
+            Algorithm::Bfs,
+            Algorithm::Dijkstra,
+            Algorithm::Astar,
+            Algorithm::CpAstar,
+            Algorithm::Improved,
+            Algorithm::Aco,
+        ] {
+            let opts = PlannerOptions {
+                filter: FilterMode::Deferred,
+                ..PlannerOptions::new(alg)
+            };
+            let mut reused = Session::new(&grid, s, g, opts).unwrap();
+            let mut rec = StepRecord::default();
+            reused.step(25, &mut rec);
+            reused.run(&mut rec);
+            let before = reused.search().outcome();
+            assert!(reused.set_endpoints(blocked, g2, &mut rec).is_err());
+            assert_eq!(reused.search().outcome(), before, "{alg:?}: unchanged");
+            reused.set_endpoints(s2, g2, &mut rec).unwrap();
+            assert!(!rec.finished && rec.last.is_none(), "{alg:?}");
+            assert_eq!((reused.start(), reused.goal()), (s2, g2));
+            let mut fresh = Session::new(&grid, s2, g2, opts).unwrap();
+            assert_eq!(reused.search().states(), fresh.search().states());
+            let mut frec = StepRecord::default();
+            loop {
+                reused.step(1, &mut rec);
+                fresh.step(1, &mut frec);
+                assert_eq!(rec.last, frec.last, "{alg:?}");
+                assert_eq!(rec.opened, frec.opened, "{alg:?}");
+                assert_eq!(reused.search().states(), fresh.search().states());
+                if frec.finished {
+                    break;
+                }
+            }
+            assert!(rec.finished);
+            assert_eq!(
+                reused.search().outcome(),
+                fresh.search().outcome(),
+                "{alg:?}"
+            );
+            // And run() after new endpoints gives a new session's result too.
+            reused.set_endpoints(s, g, &mut rec).unwrap();
+            let whole = reused.run(&mut rec);
+            let mut again = Session::new(&grid, s, g, opts).unwrap();
+            assert_eq!(whole, again.run(&mut StepRecord::default()), "{alg:?}");
+        }
     }
 
     #[test]

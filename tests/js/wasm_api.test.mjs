@@ -45,6 +45,31 @@ test("bad input throws a clear Error and leaves every instance usable", () => {
   s.free();
 });
 
+test("setEndpoints reuses a search: the same run as a new Search; bad endpoints throw and change nothing", () => {
+  const grid = Grid.random(40, 30, 0.25, 9, 0, 0, 39, 29);
+  grid.setBlocked(5, 20, false);
+  grid.setBlocked(30, 3, false);
+  const reused = new Search(grid, 0, 0, 39, 29);
+  reused.run();
+  const first = JSON.stringify(reused.path());
+  throwsError(() => reused.setEndpoints(40, 0, 30, 3), /start \(40, 0\) is outside the 40×30 grid/);
+  assert.equal(JSON.stringify(reused.path()), first);
+  for (const [sx, sy, gx, gy] of [[5, 20, 30, 3], [30, 3, 5, 20], [0, 0, 39, 29]]) {
+    reused.setEndpoints(sx, sy, gx, gy);
+    assert.equal(reused.eventIndex, 0);
+    const fresh = new Search(grid, sx, sy, gx, gy);
+    const a = reused.run();
+    const b = fresh.run();
+    delete a.micros;
+    delete b.micros;
+    assert.deepEqual(a, b);
+    assert.deepEqual([...reused.states()], [...fresh.states()]);
+    assert.deepEqual([reused.start, reused.goal], [fresh.start, fresh.goal]);
+    fresh.free();
+  }
+  reused.free();
+});
+
 test("a BigInt seed and the equal number give the same map", () => {
   assert.equal(Grid.random(30, 30, 0.3, 12n, 0, 0, 29, 29).toMap(), Grid.random(30, 30, 0.3, 12, 0, 0, 29, 29).toMap());
   throwsError(() => Grid.random(30, 30, 0.3, -1n, 0, 0, 29, 29), /seed/);
