@@ -471,15 +471,16 @@ fn help_names_the_problem_key_and_every_planner() {
 fn a_closed_pipe_ends_the_program_quietly() {
     use std::os::unix::process::ExitStatusExt;
     // A reader that has gone: the first write raises SIGPIPE, which ends the program
-    // without a message (as `| head` expects), never a panic.
-    let mut child = bin()
+    // without a message (as `| head` expects), never a panic. The read end is closed
+    // before the program starts, so a fast program cannot write before the reader goes.
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let o = bin()
         .args(["plan", "--random", "100x100", "--format", "text"])
-        .stdout(Stdio::piped())
+        .stdout(writer)
         .stderr(Stdio::piped())
-        .spawn()
+        .output()
         .unwrap();
-    drop(child.stdout.take());
-    let o = child.wait_with_output().unwrap();
     assert_eq!(
         o.status.signal(),
         Some(libc_sigpipe()),
