@@ -123,6 +123,12 @@ pub struct CatalogPalette {
     pub start: String,
     /// The goal cell.
     pub goal: String,
+    /// "Where A and B differ": cells only the first pane expanded.
+    #[serde(rename = "onlyA")]
+    pub only_a: String,
+    /// Cells only the second pane expanded.
+    #[serde(rename = "onlyB")]
+    pub only_b: String,
 }
 
 /// Sizes the core accepts.
@@ -559,6 +565,8 @@ pub fn catalog() -> Catalog {
                 .collect(),
             start: hex(START),
             goal: hex(GOAL),
+            only_a: hex(super::paint::ONLY_A),
+            only_b: hex(super::paint::ONLY_B),
         },
         limits: CatalogLimits {
             max_side: MAX_SIDE,

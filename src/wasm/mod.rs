@@ -18,6 +18,7 @@ pub mod grid;
 pub mod memory;
 pub mod milp;
 mod open_list;
+pub mod overlay;
 pub mod paint;
 pub mod search;
 pub mod session;

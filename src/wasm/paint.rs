@@ -21,6 +21,52 @@ pub const START: [u8; 4] = [0x00, 0x9e, 0x73, 0xff];
 /// The goal cell: vermillion.
 pub const GOAL: [u8; 4] = [0xd5, 0x5e, 0x00, 0xff];
 
+/// Where two searches differ: cells only the first expanded (blue).
+pub const ONLY_A: [u8; 4] = [0x00, 0x72, 0xb2, 0xff];
+/// Cells only the second expanded (vermillion).
+pub const ONLY_B: [u8; 4] = [0xd5, 0x5e, 0x00, 0xff];
+/// The white veil over the cells both or neither expanded.
+pub const VEIL: [u8; 4] = [0xff, 0xff, 0xff, 0xc8];
+/// cos θ heat map: kept cells from light (at c_min) to dark blue (cos θ = 1) ...
+pub const HEAT_KEPT: [[u8; 3]; 2] = [[0xd8, 0xe9, 0xf5], [0x00, 0x5a, 0x8c]];
+/// ... filtered cells from light (just below c_min) to reddish purple (cos θ = −1).
+pub const HEAT_FILTERED: [[u8; 3]; 2] = [[0xf5, 0xe1, 0xec], [0x9e, 0x3d, 0x74]];
+
+/// The heat-map colour of `cos` for a filter at `min_cos` (opaque).
+///
+/// ```
+/// use cosine_astar::wasm::paint::{heat, HEAT_KEPT, HEAT_FILTERED};
+/// assert_eq!(&heat(1.0, 0.5)[..3], &HEAT_KEPT[1]);
+/// assert_eq!(&heat(-1.0, 0.5)[..3], &HEAT_FILTERED[1]);
+/// assert_eq!(&heat(0.5, 0.5)[..3], &HEAT_KEPT[0]);
+/// ```
+pub fn heat(cos: f64, min_cos: f64) -> [u8; 4] {
+    let (ends, t) = if cos >= min_cos {
+        (
+            HEAT_KEPT,
+            if min_cos < 1.0 {
+                (cos - min_cos) / (1.0 - min_cos)
+            } else {
+                1.0
+            },
+        )
+    } else {
+        (
+            HEAT_FILTERED,
+            if min_cos > -1.0 {
+                (min_cos - cos) / (min_cos + 1.0)
+            } else {
+                1.0
+            },
+        )
+    };
+    let t = t.clamp(0.0, 1.0);
+    let mix = |i: usize| {
+        (f64::from(ends[0][i]) + t * (f64::from(ends[1][i]) - f64::from(ends[0][i]))).round() as u8
+    };
+    [mix(0), mix(1), mix(2), 0xff]
+}
+
 /// The colour of one state byte (bytes that are no state paint as free).
 pub fn color(state: u8) -> [u8; 4] {
     PALETTE

@@ -302,22 +302,7 @@ impl Search {
             return self.image().map(Into::into);
         };
         let (w, h) = (self.session.grid().width(), self.session.grid().height());
-        let get = |k: &str| Reflect::get(&image, &JsValue::from_str(k)).ok();
-        let size = (
-            get("width").and_then(|v| v.as_f64()),
-            get("height").and_then(|v| v.as_f64()),
-        );
-        if size != (Some(f64::from(w)), Some(f64::from(h))) {
-            return Err(JsError::new(&format!(
-                "paint needs an ImageData of the grid's size {w}×{h}"
-            )));
-        }
-        let data = get("data")
-            .and_then(|d| d.dyn_into::<Uint8ClampedArray>().ok())
-            .filter(|d| d.length() as usize == w as usize * h as usize * 4)
-            .ok_or_else(|| {
-                JsError::new("paint needs an ImageData whose data is a Uint8ClampedArray")
-            })?;
+        let data = image_data(&image, w, h, "paint")?;
         self.fill_rgba()?;
         data.copy_from(&self.rgba);
         Ok(image)
@@ -401,6 +386,34 @@ extern "C" {
     type Freeable;
     #[wasm_bindgen(method, catch)]
     fn free(this: &Freeable) -> Result<(), JsValue>;
+}
+
+/// The pixels of `image` (an ImageData or look-alike of `w`×`h`), checked; `what` names
+/// the method in the error.
+pub(super) fn image_data(
+    image: &JsValue,
+    w: u32,
+    h: u32,
+    what: &str,
+) -> Result<Uint8ClampedArray, JsError> {
+    let get = |k: &str| Reflect::get(image, &JsValue::from_str(k)).ok();
+    let size = (
+        get("width").and_then(|v| v.as_f64()),
+        get("height").and_then(|v| v.as_f64()),
+    );
+    if size != (Some(f64::from(w)), Some(f64::from(h))) {
+        return Err(JsError::new(&format!(
+            "{what} needs an ImageData of the grid's size {w}×{h}"
+        )));
+    }
+    get("data")
+        .and_then(|d| d.dyn_into::<Uint8ClampedArray>().ok())
+        .filter(|d| d.length() as usize == w as usize * h as usize * 4)
+        .ok_or_else(|| {
+            JsError::new(&format!(
+                "{what} needs an ImageData whose data is a Uint8ClampedArray"
+            ))
+        })
 }
 
 impl Search {

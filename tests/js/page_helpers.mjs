@@ -139,7 +139,7 @@ let oracle = null;
 export function wasmInNode() {
   if (oracle) return oracle;
   requirePkg();
-  const ctx = vm.createContext({ atob, TextDecoder, TextEncoder, WebAssembly, console, performance, Uint8Array, FinalizationRegistry, WeakRef });
+  const ctx = vm.createContext({ atob, TextDecoder, TextEncoder, WebAssembly, console, performance, Uint8Array, Uint8ClampedArray, FinalizationRegistry, WeakRef });
   ctx.self = ctx;
   ctx.globalThis = ctx;
   vm.runInContext(readFileSync(join(PKG_DIR, "cosine_astar.js"), "utf8") + "\n;globalThis.wasm_bindgen = wasm_bindgen;", ctx, { filename: "cosine_astar.js" });

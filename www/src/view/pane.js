@@ -7,6 +7,7 @@ import { wasm } from "../core/wasm.js";
 import { colors } from "../palette.js";
 import { checkOptions, defaultOptions, describe, filters, knownPlanner, tieName, toWasmOptions } from "../planners.js";
 import { stateWord, whyText } from "./inspector.js";
+import * as layers from "./layers.js";
 import * as overlay from "./overlay.js";
 import { OpenListView } from "./open-list.js";
 import { Renderer } from "./render.js";
@@ -15,7 +16,7 @@ import { Renderer } from "./render.js";
 /** @typedef {import("../map/model.js").MapModel} MapModel */
 /** @typedef {import("../core/format.js").XY} XY */
 /** The optimum a pane is compared with (`onPath`: the cells of a shortest path). @typedef {{ found: boolean, length: number | null, name: string, error?: string, onPath?: Set<number> | null }} Reference */
-/** What a pane draws besides its search. @typedef {{ model: MapModel, showCone: boolean, hover: XY | null, exact?: ArrayLike<number> | null }} View */
+/** What a pane draws besides its search (`layers`: the Overlays panel's choice for a pane). @typedef {{ model: MapModel, showCone: boolean, hover: XY | null, exact?: ArrayLike<number> | null, layers?: (p: Pane) => import("../workbench/views.js").Layers | null }} View */
 
 const LETTERS = ["A", "B"];
 
@@ -35,6 +36,10 @@ export class Pane {
     /** Whether a wall edited in place changed the rest of the run: total, the result and
      * the final counters are those of before until completeRun(). */
     this.runStale = false;
+    /** @type {wasm_bindgen.Difference | null} what "Where A and B differ" drew last */
+    this.diffShown = null;
+    /** Whether numbers were drawn on the cells last time (they are not on small cells). */
+    this.numbersShown = false;
     /** @type {wasm_bindgen.SearchCounters | null} counters at the end */
     this.final = null;
     /** @type {boolean | null} */
@@ -306,11 +311,19 @@ export class Pane {
       return;
     }
     this.drawMs = r.drawSearch(this.search);
+    const L = view.layers ? view.layers(this) : null;
+    this.diffShown = null;
+    this.numbersShown = false;
+    r.numbersDrawn = [];
+    if (L && L.heat !== null) layers.heat(r, this.search, L.heat);
+    if (L && L.diff) this.diffShown = layers.difference(r, L.diff.a, L.diff.b);
     if (view.showCone) {
       if (filters(this.opts)) overlay.cone(r, m.start, m.goal, this.opts.minCos);
       overlay.vector(r, m.start, m.goal);
     }
+    if (L && L.numbers !== "off") this.numbersShown = layers.numbers(r, this.search, L.numbers, this.opts.algorithm === "improved" && !!this.opts.cosine && Number(this.opts.omega) !== 0);
     if (this.finished && this.finalFound) overlay.path(r, this.search.path(), m.width);
+    if (L && L.cut) layers.cutPath(r, L.cut.path, L.cut.cells, m.width);
     if (view.exact) overlay.exactPath(r, view.exact, m.width);
     const cur = this.finished ? null : this.currentCell();
     if (cur !== null && cur !== undefined) {

@@ -37,6 +37,38 @@ export class Renderer {
     this.paintedAt = -1;
     /** @type {number[]} cells changed in place since (walls edited without a new search) */
     this.dirty = [];
+    /** A second 1-pixel-per-cell image for overlays (made when first used). */
+    this.layer = document.createElement("canvas");
+    this.layerCtx = need2d(this.layer.getContext("2d"));
+    /** @type {ImageData | null} */
+    this.layerData = null;
+    /** @type {[number, string, string][]} the numbers drawn on cells last: cell, text, colour */
+    this.numbersDrawn = [];
+  }
+
+  /** The overlay image, of the map's size. */
+  get layerImage() {
+    if (!this.layerData || this.layerData.width !== this.w || this.layerData.height !== this.h) {
+      this.layer.width = this.w;
+      this.layer.height = this.h;
+      this.layerData = this.layerCtx.createImageData(this.w, this.h);
+    }
+    return this.layerData;
+  }
+
+  /**
+   * The overlay image scaled over the cells (grid lines on top again).
+   * @param {number} alpha
+   */
+  drawLayer(alpha) {
+    this.layerCtx.putImageData(this.layerImage, 0, 0);
+    const ctx = this.ctx;
+    ctx.save();
+    ctx.globalAlpha = alpha;
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(this.layer, this.ox, this.oy, this.cell * this.w, this.cell * this.h);
+    ctx.restore();
+    if (this.cell >= 7) this.drawGridLines();
   }
 
   /**

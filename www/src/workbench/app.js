@@ -22,6 +22,7 @@ import { Disclosure } from "./disclosure.js";
 import { Guide } from "./guide.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
+import { ViewsPanel } from "./views.js";
 import { currentTool, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
@@ -83,6 +84,7 @@ export class App {
       this.persistSoon();
     });
     this.playback = new Playback(this);
+    this.views = new ViewsPanel(byId("views"), byId("views-line"), this);
     this.model.onChange((kind, wall) => this.mapChanged(kind, wall));
     this.wireSettings();
     wireShareLink(this);
@@ -383,7 +385,7 @@ export class App {
     // Searches built on the previous map are never drawn over the new one (sizes differ).
     if (this.rebuildPending) this.rebuildNow();
     if (this.hover && !m.contains(this.hover.x, this.hover.y)) this.hover = null;
-    const view = { model: m, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath() };
+    const view = this.currentView();
     const now = performance.now();
     for (const p of this.activePanes()) {
       p.draw(view);
@@ -393,12 +395,18 @@ export class App {
       if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) p.openView.update(p.search, p.opts, this.hover);
     }
     if (!this.timeline.playing || now - (this.openShownAt || 0) > 200) this.openShownAt = now;
+    this.views.describe();
     this.placeTips();
     this.guide.update(this.timeline.t, this.activePanes(), this.timeline.atEnd);
     this.updateCompareLine();
     this.playback.update();
     this.updateWhy();
     this.updateDebug();
+  }
+
+  /** What the panes draw besides their searches, now. @returns {import("../view/pane.js").View} */
+  currentView() {
+    return { model: this.model, showCone: this.showCone, hover: this.hover, exact: this.exact.overlayPath(), layers: (/** @type {Pane} */ p) => this.views.layersFor(p) };
   }
 
   /** One sentence comparing B with A at this moment of the timeline. */

@@ -10,6 +10,7 @@ export const PANELS = [
   { id: "map", label: "Map & walls", title: "Map size, obstacles, seed; drawing walls, moving S and E; .map files", targets: ["map-panel"] },
   { id: "exact", label: "Exact", title: "The paper's §III-B model solved exactly for this map", targets: ["exact"] },
   { id: "experiment", label: "Experiment", title: "The paper's §V experiment run in this page", targets: ["experiment"] },
+  { id: "views", label: "Overlays & slides", title: "Where A and B differ, numbers on cells, the cos θ heat map; the view as a PNG, the animation as a video", targets: ["views"] },
 ];
 /** @type {string[]} */
 export const PANEL_IDS = PANELS.map((p) => p.id);
