@@ -169,6 +169,8 @@ test("stepping by expansion lands on the followed pane's expansions, forwards an
   }
   assert.deepEqual(seen.map((s) => s.kind), ["expand", "expand", "expand", "expand", "expand"]);
   assert.deepEqual(seen.map((s) => s.expanded), [1, 2, 3, 4, 5]);
+  // The sentence is written by the redraw that follows the key (an animation frame later).
+  await settle(page);
   assert.match(await page.textContent("#event-line"), /^B: Event \d+: \(\d+, \d+\) has the lowest F in OPEN \([0-9.]+\)/);
   await page.keyboard.press("ArrowLeft");
   assert.deepEqual(await at(), seen[3]);

@@ -240,7 +240,7 @@ test("a link carries the sections shown (show=), and a bad name is said", async 
   await context.close();
   const bad = await openPage(browser, PAGE_FILE_URL + "#w=20&h=20&rate=0.1&seed=2&show=exact,nope", { firstVisit: true });
   const text = await bad.page.textContent("#messages");
-  assert.match(text, /show=exact,nope” names no section “nope” \(sections: planners, map, exact, experiment\)/);
+  assert.match(text, /show=exact,nope” names no section “nope” \(sections: planners, map, exact, experiment, views\)/);
   assert.deepEqual(bad.errors, []);
   await bad.context.close();
 });
