@@ -185,7 +185,13 @@ test("a shared link does not silently replace the user's own map: it is kept and
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
   await loadMapText(page, GOOD_MAP, "mine.map");
   await page.waitForFunction((t) => (JSON.parse(localStorage.getItem(CA.STORAGE_KEY) || "{}").map || {}).text === t, GOOD_MAP);
-  const link = await openPage(browser, PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved", { context });
+  // The link opens in the same tab (a reload with the link's hash). A second tab opened right
+  // after the write sometimes finds the file:// storage without it in this headless Chromium
+  // (about 1 run in 4, even 10 s later, while the writing tab reads it): not what is tested here.
+  await page.goto(PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved");
+  await page.reload();
+  await settle(page);
+  const link = { page, errors };
   const st = await pageState(link.page);
   assert.match(st.mapText, /height 20\nwidth 30/);
   const ms = await messages(link.page);
@@ -202,7 +208,6 @@ test("a shared link does not silently replace the user's own map: it is kept and
   assert.equal(back.mapText, GOOD_MAP);
   assert.equal(await link.page.isHidden("#previous-map"), true);
   assert.deepEqual(errors, []);
-  assert.deepEqual(link.errors, []);
   await context.close();
 });
 
