@@ -50,7 +50,7 @@ export class Timeline {
 
   /** The same without prepare (after the panes were rebuilt). @param {number} t */
   moveTo(t) {
-    this.t = Math.max(0, Math.min(Math.round(t), this.total));
+    this.t = Number.isFinite(t) ? Math.max(0, Math.min(Math.round(t), this.total)) : this.t; // NaN keeps the place
     for (const p of this.panes()) p.goTo(this.t);
     if (this.atEnd) this.pause();
     this.onChange();
