@@ -4,7 +4,7 @@
 #   ./tasks.sh setup   install the toolchain pieces (idempotent, seconds when done)
 #   ./tasks.sh build   setup + release wasm for the page in www/pkg/, the page's bundle in www/dist/
 #   ./tasks.sh demo    build + open www/index.html   (demo --serve [PORT]: serve www/ over HTTP)
-#   ./tasks.sh test    every check and test: fmt, clippy, the core without features, cargo test,
+#   ./tasks.sh test    every check and test: fmt, clippy, the core without features, cargo test, rustdoc (-D warnings),
 #                      wasm-pack test, build, tsc, JS/browser tests
 #   ./tasks.sh bench   cargo bench, then node benches/*.mjs (if any)
 #
@@ -280,6 +280,8 @@ cmd_test() {
   stage features check_features
   stage cargo-test cargo test --all-targets
   stage doc-test cargo test --doc
+  # Broken intra-doc links fail too (the API docs are part of what a newcomer reads).
+  stage docs env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
   stage wasm-test wasm-pack test --node
   stage build cmd_build
   # The page's JavaScript, type-checked (JSDoc + checkJs) against wasm-bindgen's .d.ts.

@@ -18,7 +18,7 @@
 //!   evaporates, `τ ← (1 − ρ)·τ`, then each ant that reached the goal adds `Q / L` to
 //!   every cell of its path, `L` being the path cost (Ant System, pheromone on cells).
 //! * **Result**: the cheapest path any ant found in any iteration (the first one found
-//!   among equals). Work is counted in ant moves ([`Counters::expanded`]).
+//!   among equals). Work is counted in ant moves ([`Counters::expanded`](crate::search::Counters::expanded)).
 //!
 //! Everything random comes from one ChaCha8 stream seeded by [`AcoOptions::seed`], drawn
 //! as `u32`s, and the powers use the pure-Rust `libm`, so a run gives the same path

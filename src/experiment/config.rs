@@ -251,7 +251,7 @@ pub struct ExperimentConfig {
     /// ("wall clock" by default; the CLI uses "thread CPU time").
     pub clock: String,
     /// Batches timed per search, the fastest kept (1..=100; 3 by default). A search that
-    /// alone lasts longer than [`LONG_SEARCH_US`] is timed once.
+    /// alone lasts longer than [`LONG_SEARCH_US`](super::LONG_SEARCH_US) is timed once.
     pub batches: u32,
 }
 

@@ -68,7 +68,7 @@ pub struct RateSummary {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Report {
-    /// [`ExperimentConfig::describe`]: the tie-break and everything else.
+    /// [`ExperimentConfig::describe`](super::ExperimentConfig::describe): the tie-break and everything else.
     pub description: String,
     /// One per rate and variant, rate-major.
     pub rows: Vec<Row>,

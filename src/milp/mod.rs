@@ -164,7 +164,7 @@ enum Phase {
 ///
 /// Its events are few: solving happens in [`Milp::advance`] (or in full on the first
 /// [`Iterator::next`]), after which the search emits one [`Event::Found`] (the path
-/// cells become [`CellState::Path`]) or [`Event::Exhausted`]. For a page that must not
+/// cells become [`CellState::Path`](crate::search::CellState::Path)) or [`Event::Exhausted`]. For a page that must not
 /// freeze, call [`Milp::advance`] with a small time budget until it returns an event.
 pub struct Milp {
     frame: Frame,

@@ -4,7 +4,7 @@
 //! OPEN uses lazy deletion (an improved cell is pushed again and the stale entry skipped
 //! when popped), and every per-cell quantity is a flat array, so the loop allocates
 //! nothing once the buffers have grown to the grid. OPEN is a binary heap in general and
-//! a [`BucketQueue`] when every F is an integer (see [`Open`]); both pop in exactly the
+//! a [`BucketQueue`] when every F is an integer (see `Open`); both pop in exactly the
 //! same order, so the choice never changes an event.
 
 use std::cmp::Ordering;

@@ -173,7 +173,7 @@ impl Frame {
 
     /// Puts a wall on (or takes it off) cell `p` whether or not the search read it,
     /// leaving the states of the cells it touched as they are: call
-    /// [`StepSearch::restart`] next, which sets those back from the edited grid. Errors
+    /// [`StepSearch::restart`](super::StepSearch::restart) next, which sets those back from the edited grid. Errors
     /// as [`set_blocked_unread`](Self::set_blocked_unread).
     pub fn set_blocked_for_restart(&mut self, p: Point, blocked: bool) -> Result<()> {
         if !self.set_blocked_unread(p, blocked)? {
@@ -211,7 +211,7 @@ impl Frame {
     }
 
     /// A path from start to goal of cost `length` was found: keeps it (what
-    /// [`StepSearch::path`] and [`StepSearch::length`] give), marks its cells
+    /// [`StepSearch::path`](super::StepSearch::path) and [`StepSearch::length`](super::StepSearch::length) give), marks its cells
     /// [`CellState::Path`] and returns the [`Event::Found`]. Every planner ends a
     /// successful search here.
     pub fn found_path(&mut self, path: Vec<u32>, length: f64) -> Event {

@@ -7,7 +7,7 @@
 //! back exactly the same double; NaN and ±∞, which JSON cannot hold, become `null`.
 //!
 //! **In:** an options or configuration object is read as JSON data and deserialized with
-//! the types' own `deny_unknown_fields`, every error naming its key: [`read`]
+//! the types' own `deny_unknown_fields`, every error naming its key: `read`
 //! ([`JsReader`], [`from_value`], [`options_from_js`]).
 //!
 //! The result types below derive [`Tsify`], which writes their TypeScript declarations

@@ -88,7 +88,7 @@ impl TieBreak {
     }
 }
 
-/// Which terms make up F in a [`BestFirst`] search.
+/// Which terms make up F in a [`BestFirst`](super::BestFirst) search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BestFirstConfig {
     /// 4- or 8-connected moves.
