@@ -864,3 +864,104 @@ fn results_say_whether_the_path_is_guaranteed_shortest() {
     let (ok, alternative) = verdict(20.0, 20.0, r#"{"algorithm":"dijkstra"}"#);
     assert!(ok && alternative.is_null());
 }
+
+// ---------------------------------------------------------------- results built in JS
+
+/// `run()` and `counters()` build their objects in JS from numbers in wasm memory
+/// (`src/wasm/built.rs`); they are exactly the objects of the JSON route (the same keys in
+/// the same order, the same values), checked here against `JSON.parse` of the serde JSON of
+/// the same results, computed natively by a `Session` on the same grid: before the first
+/// event, midway, at the end, for every planner, found and not found, on a grid large
+/// enough that wasm memory grows between calls.
+#[wasm_bindgen_test]
+fn results_built_in_js_are_the_json_results() {
+    use cosine_astar::admissible::admissibility;
+    use cosine_astar::planner::PlannerOptions;
+    use cosine_astar::search::StepSearch;
+    use cosine_astar::wasm::convert::{to_json, RunResult, SearchCounters};
+    use cosine_astar::wasm::session::{Session, StepRecord};
+    let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
+    let parsed = |json: String| text(&js_sys::JSON::parse(&json).unwrap());
+    let mut walled = JsGrid::empty(16.0, 16.0).unwrap();
+    for x in 0..16 {
+        walled
+            .set_blocked(f64::from(x), 8.0, JsValue::TRUE)
+            .unwrap();
+    }
+    let grids = [grid16(), walled, JsGrid::empty(300.0, 300.0).unwrap()];
+    let mut compared = 0;
+    for grid in &grids {
+        let (w, h) = (grid.width(), grid.height());
+        let (s, g) = if w == 16 {
+            (golden::START, golden::GOAL)
+        } else {
+            ((0, 0), (w - 1, h - 1))
+        };
+        let (s, g) = if grid.is_blocked(1.0, 8.0).unwrap() {
+            ((0, 0), (15, 15))
+        } else {
+            (s, g)
+        };
+        for options in golden::CASES {
+            let opts: PlannerOptions = serde_json::from_str(options).unwrap();
+            if w > 16 && opts.algorithm == cosine_astar::planner::Algorithm::Aco {
+                continue;
+            }
+            let core = grid.core();
+            let (sp, gp) = (
+                cosine_astar::grid::Point::new(s.0, s.1),
+                cosine_astar::grid::Point::new(g.0, g.1),
+            );
+            let mut native = Session::new(core, sp, gp, opts).unwrap();
+            let mut rec = StepRecord::default();
+            let mut ours = Search::new(
+                grid,
+                s.0 as f64,
+                s.1 as f64,
+                g.0 as f64,
+                g.1 as f64,
+                Some(to_arg(js(options))),
+            )
+            .unwrap();
+            for k in [0.0, 7.0] {
+                ours.step(Some(k)).unwrap();
+                native.step(k as u32, &mut rec);
+                let c = SearchCounters::of(&native.search().counters(), native.search());
+                assert_eq!(
+                    text(&ours.counters().unwrap()),
+                    parsed(to_json(&c).unwrap()),
+                    "{options} after {k}"
+                );
+            }
+            let run = ours.run().unwrap();
+            let outcome = native.run(&mut rec);
+            let admissible = admissibility(core, sp, gp, native.options()).admissible;
+            let want = RunResult::of(&outcome, native.search(), num(&run, "micros"), admissible);
+            assert_eq!(text(&run), parsed(to_json(&want).unwrap()), "{options}");
+            let c = SearchCounters::of(&native.search().counters(), native.search());
+            assert_eq!(
+                text(&ours.counters().unwrap()),
+                parsed(to_json(&c).unwrap()),
+                "{options} at the end"
+            );
+            // A second run() of a finished search gives the same result again.
+            let again = ours.run().unwrap();
+            Reflect::set(&again, &"micros".into(), &get(&run, "micros")).unwrap();
+            assert_eq!(text(&again), text(&run), "{options}: run again");
+            compared += 1;
+        }
+    }
+    assert!(compared >= 24, "{compared}");
+    // Both outcomes were seen: a path and none.
+    let none = grids[1].core();
+    assert!(cosine_astar::planner::plan(
+        none,
+        cosine_astar::grid::Point::new(0, 0),
+        cosine_astar::grid::Point::new(15, 15),
+        &PlannerOptions::default()
+    )
+    .unwrap()
+    .run_to_end()
+    .length
+    .is_none());
+}

@@ -25,8 +25,13 @@ pub fn reserve(bytes: u64, what: &str) -> Result<()> {
         ))
     };
     let n = usize::try_from(bytes).map_err(|_| too_much())?;
-    let mut probe: Vec<u8> = Vec::new();
-    probe.try_reserve_exact(n).map_err(|_| too_much())
+    let fits = || Vec::<u8>::new().try_reserve_exact(n).is_ok();
+    // The planners kept for reuse (`session::release_pool`) go first.
+    if fits() || (super::session::release_pool() > 0 && fits()) {
+        Ok(())
+    } else {
+        Err(too_much())
+    }
 }
 
 /// Bytes a search over `cells` cells needs, its own copy of the grid included: per cell a

@@ -11,6 +11,7 @@
 //! [`paint`], which `cargo test` covers; the bindings only convert values.
 
 pub mod args;
+pub mod built;
 pub mod catalog;
 pub mod convert;
 pub mod experiment;

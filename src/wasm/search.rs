@@ -11,7 +11,7 @@ use wasm_bindgen::{Clamped, JsCast};
 use super::convert::{self, CellInspection, RunResult, SearchCounters};
 use super::grid::JsGrid;
 use super::session::{Session, StepRecord};
-use super::{args, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
+use super::{args, built, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
 use crate::admissible::{admissibility, Admissibility};
 use crate::planner::PlannerOptions;
 use crate::search::StepSearch;
@@ -157,12 +157,12 @@ impl Search {
         let outcome = self.session.run(&mut self.record.borrow_mut());
         let micros = (now_ms() - t0) * 1000.0;
         let admissible = self.admissibility.admissible;
-        convert::to_js(&RunResult::of(
+        Ok(built::run_result(&RunResult::of(
             &outcome,
             self.session.search(),
             micros,
             admissible,
-        ))
+        )))
     }
 
     /// Whether this planner is guaranteed to return a shortest path (when it finds one)
@@ -202,7 +202,10 @@ impl Search {
     #[wasm_bindgen(unchecked_return_type = "SearchCounters")]
     pub fn counters(&self) -> Result<JsValue, JsError> {
         let search = self.session.search();
-        convert::to_js(&SearchCounters::of(&search.counters(), search))
+        Ok(built::counters(&SearchCounters::of(
+            &search.counters(),
+            search,
+        )))
     }
 
     /// The path found, as cell ids from start to goal (empty until found).

@@ -4,6 +4,8 @@
 //! This layer is plain Rust (no JavaScript types), so `cargo test` covers it natively;
 //! the bindings in [`crate::wasm`] only convert its values.
 
+use std::cell::RefCell;
+use std::mem::ManuallyDrop;
 use std::sync::Arc;
 
 use crate::error::Result;
@@ -99,7 +101,8 @@ pub struct Session {
     start: Point,
     goal: Point,
     options: PlannerOptions,
-    search: Planned,
+    /// Always set; taken out only when the session is dropped, to be kept for reuse.
+    search: ManuallyDrop<Planned>,
     /// The cell states at the end of the complete run, once it is known (a run, or steps
     /// to the end): which cells the whole search reads, for [`Session::set_blocked`].
     end_states: Option<Vec<u8>>,
@@ -136,15 +139,32 @@ impl WallEdit {
 
 impl Session {
     /// Plans a search; every bad input (endpoints, options) is an error here.
+    ///
+    /// A best-first or breadth-first planner with the same options that an earlier session
+    /// left behind (see [`release_pool`]) is restarted on `grid` instead of a new one being built: its
+    /// buffers are reused, and a grid equal to the one it holds is not copied. A restarted
+    /// planner is exactly a new one (`StepSearch::restart` and `restart_on` promise it, the
+    /// core's tests and `tests/wasm.rs` check it), so this changes the cost only.
     pub fn new(grid: &Grid, start: Point, goal: Point, options: PlannerOptions) -> Result<Self> {
-        // The planner holds the only copy, so an edit in place does not copy the grid.
-        let search = plan_shared(Arc::new(grid.clone()), start, goal, &options)?;
+        // (Pooled options are valid: they were planned with.)
+        let search = match take_pooled(&options) {
+            Some(Planned::BestFirst(mut b)) => {
+                b.restart_on(grid, start, goal)?;
+                Planned::BestFirst(b)
+            }
+            Some(Planned::Bfs(mut b)) => {
+                b.restart_on(grid, start, goal)?;
+                Planned::Bfs(b)
+            }
+            // The planner holds the only copy, so an edit in place does not copy the grid.
+            _ => plan_shared(Arc::new(grid.clone()), start, goal, &options)?,
+        };
         Ok(Session {
             end_states: None,
             start,
             goal,
             options,
-            search,
+            search: ManuallyDrop::new(search),
         })
     }
 
@@ -341,11 +361,168 @@ impl Session {
     }
 }
 
+/// Planners of dropped sessions kept for the next [`Session::new`] with the same options
+/// (newest last): a page or a benchmark that makes a new `Search` per problem and frees
+/// the last one then pays neither the allocation of the per-cell arrays nor their filling.
+/// Only best-first and breadth-first planners on grids of at most [`POOL_CELLS`] cells are
+/// kept, at most [`POOL_SIZE`] of them; [`release_pool`] gives their memory back (done
+/// before reporting that wasm memory is exhausted).
+struct Pooled {
+    options: PlannerOptions,
+    planner: Planned,
+}
+
+/// The most planners kept for reuse (see [`release_pool`]).
+pub const POOL_SIZE: usize = 2;
+/// The largest grid (cells) whose planner is kept for reuse: 512×512, about 6 MB of buffers.
+pub const POOL_CELLS: usize = 1 << 18;
+
+thread_local! {
+    static POOL: RefCell<Vec<Pooled>> = const { RefCell::new(Vec::new()) };
+}
+
+fn take_pooled(options: &PlannerOptions) -> Option<Planned> {
+    POOL.with(|p| {
+        let mut pool = p.borrow_mut();
+        let i = pool.iter().rposition(|k| k.options == *options)?;
+        Some(pool.remove(i).planner)
+    })
+}
+
+/// Frees the planners kept for reuse; returns how many there were.
+pub fn release_pool() -> usize {
+    POOL.with(|p| std::mem::take(&mut *p.borrow_mut()).len())
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        // SAFETY: `search` is not used again: this is the session's last use.
+        let planner = unsafe { ManuallyDrop::take(&mut self.search) };
+        let keep = matches!(planner, Planned::BestFirst(_) | Planned::Bfs(_))
+            && planner.grid().len() <= POOL_CELLS;
+        if keep {
+            let options = self.options;
+            // `try_with`: nothing is kept while the thread's storage is being torn down.
+            let _ = POOL.try_with(|p| {
+                let mut pool = p.borrow_mut();
+                if pool.len() == POOL_SIZE {
+                    pool.remove(0);
+                }
+                pool.push(Pooled { options, planner });
+            });
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::planner::Algorithm;
     use crate::search::FilterMode;
+
+    /// A session made after others were dropped (its planner taken from the pool and
+    /// restarted on another grid, size or endpoints) steps through exactly the events of
+    /// a planner built afresh, and ends in its states and outcome; its run to the end too.
+    #[test]
+    fn a_pooled_planner_is_a_new_one() {
+        use crate::grid::Neighborhood;
+        use crate::search::TieBreak;
+        release_pool();
+        let grids: Vec<(Grid, Point, Point)> = [
+            (20, 20, 0.25, 3),
+            (20, 20, 0.3, 4),
+            (13, 9, 0.2, 5),
+            (20, 20, 0.0, 6),
+        ]
+        .into_iter()
+        .map(|(w, h, rate, seed)| {
+            let (s, g) = (Point::new(0, 0), Point::new(w - 1, h - 1));
+            (Grid::random(w, h, rate, seed, &[s, g]).unwrap(), s, g)
+        })
+        .collect();
+        let mut reused = 0;
+        for alg in [
+            Algorithm::Bfs,
+            Algorithm::Dijkstra,
+            Algorithm::Astar,
+            Algorithm::CpAstar,
+            Algorithm::Improved,
+        ] {
+            for (nb, tie) in [
+                (Neighborhood::Four, TieBreak::Fifo),
+                (Neighborhood::Eight, TieBreak::Lifo),
+                (Neighborhood::Four, TieBreak::HighG),
+            ] {
+                let opts = PlannerOptions {
+                    filter: FilterMode::Deferred,
+                    neighborhood: nb,
+                    tie,
+                    ..PlannerOptions::new(alg)
+                };
+                for (round, (grid, s, g)) in grids.iter().enumerate() {
+                    let pooled = POOL.with(|p| p.borrow().iter().any(|k| k.options == opts));
+                    assert_eq!(
+                        pooled,
+                        round > 0,
+                        "{opts:?}: the last session's planner is kept"
+                    );
+                    reused += usize::from(pooled);
+                    let mut session = Session::new(grid, *s, *g, opts).unwrap();
+                    let mut fresh = plan_shared(Arc::new(grid.clone()), *s, *g, &opts).unwrap();
+                    assert_eq!(session.search().states(), fresh.states());
+                    let mut rec = StepRecord::default();
+                    let mut events = 0;
+                    loop {
+                        session.step(1, &mut rec);
+                        let want = fresh.next();
+                        assert_eq!(
+                            rec.last.filter(|_| rec.events == 1),
+                            want,
+                            "{opts:?} round {round}, event {events}"
+                        );
+                        if want.is_none() {
+                            break;
+                        }
+                        events += 1;
+                    }
+                    assert_eq!(
+                        session.search().states(),
+                        fresh.states(),
+                        "{opts:?} round {round}"
+                    );
+                    assert_eq!(
+                        session.search().outcome(),
+                        fresh.outcome(),
+                        "{opts:?} round {round}"
+                    );
+                    // And a run to the end from a pooled planner.
+                    drop(session);
+                    let mut session = Session::new(grid, *s, *g, opts).unwrap();
+                    let outcome = session.run(&mut StepRecord::default());
+                    assert_eq!(outcome, fresh.outcome(), "{opts:?} round {round}: run");
+                }
+            }
+        }
+        assert!(reused > 40, "{reused}");
+        // Bad endpoints are refused on a pooled planner as on a new one.
+        let (grid, s, _) = &grids[0];
+        drop(Session::new(
+            grid,
+            *s,
+            Point::new(1, 1),
+            PlannerOptions::default(),
+        ));
+        let e = Session::new(grid, *s, Point::new(20, 0), PlannerOptions::default()).err();
+        let want = plan_shared(
+            Arc::new(grid.clone()),
+            *s,
+            Point::new(20, 0),
+            &PlannerOptions::default(),
+        )
+        .err();
+        assert_eq!(e.map(|e| e.to_string()), want.map(|e| e.to_string()));
+        assert!(release_pool() <= POOL_SIZE);
+    }
 
     fn session(alg: Algorithm) -> Session {
         let (s, g) = (Point::new(0, 0), Point::new(19, 19));
