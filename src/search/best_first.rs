@@ -22,7 +22,7 @@ mod list;
 mod plain;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
-use plain::{plain_loop, PlainBuckets, PlainFloors, PlainLevels};
+use plain::{plain_loop, plain_loop4, PlainBuckets, PlainFloors, PlainLevels};
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
 /// values, so the heap compares integers only: this is the hottest comparison of the
@@ -147,6 +147,8 @@ pub struct BestFirst {
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
+    /// Scratch of the 4-connected plain loop: the cells it opened (one a cell at most).
+    opened: Vec<u32>,
     open: Open,
     deferred: BinaryHeap<Entry>,
     seq: u32,
@@ -176,6 +178,7 @@ impl BestFirst {
             g: Vec::new(),
             h: Vec::new(),
             parent: Vec::new(),
+            opened: Vec::new(),
             open: Open::for_config(&cfg),
             deferred: BinaryHeap::new(),
             seq: 0,
@@ -208,6 +211,9 @@ impl BestFirst {
         self.g.resize(n, f64::INFINITY);
         self.h.resize(n, f64::NAN);
         self.parent.resize(n, NO_PARENT);
+        if matches!(self.open, Open::Levels(_) | Open::Buckets { .. }) {
+            self.opened.resize(n, 0);
+        }
         self.open.clear(grid);
         self.deferred.clear();
         self.seq = 0;
@@ -458,6 +464,7 @@ impl BestFirst {
             g,
             h,
             parent,
+            opened,
             open,
             seq,
             phase,
@@ -490,26 +497,36 @@ impl BestFirst {
                 }
             };
         }
+        // Integer F (the level and bucket queues): 4-connected, the Manhattan or zero
+        // heuristic, no cross term.
+        macro_rules! run4 {
+            ($queue:expr) => {
+                if heuristic == Heuristic::Manhattan {
+                    plain_loop4::<_, true>($queue, frame, g, h, parent, opened, seq)
+                } else {
+                    debug_assert_eq!(heuristic, Heuristic::Zero);
+                    plain_loop4::<_, false>($queue, frame, g, h, parent, opened, seq)
+                }
+            };
+        }
         *phase = match open {
-            Open::Levels(queue) => {
-                // Moved out for the loop, so that its fields stay in registers (the
-                // compiler cannot tell the cell arrays' stores from the queue's fields).
-                let mut plain = PlainLevels {
-                    queue: std::mem::take(queue),
-                };
-                let phase = run!(&mut plain, Manhattan, false);
-                *queue = plain.queue;
+            Open::Levels(queue) if queue.lifo => {
+                let mut plain = PlainLevels::<true>::take(queue);
+                let phase = run4!(&mut plain);
+                plain.put_back(queue);
                 phase
             }
-            Open::Buckets { queue, top } => run!(
-                &mut PlainBuckets {
-                    queue,
-                    top: *top,
-                    tie,
-                },
-                Manhattan,
-                false
-            ),
+            Open::Levels(queue) => {
+                let mut plain = PlainLevels::<false>::take(queue);
+                let phase = run4!(&mut plain);
+                plain.put_back(queue);
+                phase
+            }
+            Open::Buckets { queue, top } => run4!(&mut PlainBuckets {
+                queue,
+                top: *top,
+                tie,
+            }),
             Open::Floors(queue) if cfg.neighborhood == Neighborhood::Eight => {
                 run!(&mut PlainFloors { queue, tie }, Octile, true)
             }

@@ -44,10 +44,10 @@ struct Bucket {
 }
 
 #[derive(Debug, Clone, Default)]
-struct Sub {
-    cells: Vec<u32>,
+pub(super) struct Sub {
+    pub(super) cells: Vec<u32>,
     /// Next cell to pop (first in first out); unused when last in first out.
-    head: usize,
+    pub(super) head: usize,
 }
 
 impl BucketQueue {
@@ -169,14 +169,14 @@ impl BucketQueue {
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct LevelQueue {
-    lifo: bool,
-    levels: Vec<Sub>,
+    pub(super) lifo: bool,
+    pub(super) levels: Vec<Sub>,
     /// No non-empty level lies below this `f`.
-    cursor: usize,
-    len: usize,
+    pub(super) cursor: usize,
+    pub(super) len: usize,
     /// Arrays of drained levels, kept for reuse so that memory follows the number of
     /// `f` values alive at once, not the number seen.
-    pool: Vec<Vec<u32>>,
+    pub(super) pool: Vec<Vec<u32>>,
 }
 
 impl LevelQueue {

@@ -2,6 +2,7 @@
 //! end without building events, ending in exactly the state stepping ends in.
 
 use super::*;
+use crate::search::bucket::Sub;
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
 /// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
@@ -20,22 +21,106 @@ pub(super) trait PlainQueue {
 
 const OPEN: u8 = CellState::Open as u8;
 
-pub(super) struct PlainLevels {
-    pub(super) queue: LevelQueue,
+/// OPEN of the 4-connected integer loop ([`plain_loop4`]): F and H are whole numbers.
+pub(super) trait IntQueue {
+    /// Queues `cell`, whose F is `f` and H is `h` (a whole number).
+    fn push(&mut self, f: u32, h: f64, cell: u32);
+    /// The best live cell of OPEN and its F: the first entry out whose cell is still
+    /// open (see [`PlainQueue`] for why the state alone decides).
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)>;
 }
 
-impl PlainQueue for PlainLevels {
+/// The [`LevelQueue`]'s parts, moved out for the loop so that they stay in registers
+/// (the compiler cannot tell the cell arrays' stores from the queue's fields); `LIFO`
+/// is the queue's direction. It pops exactly as [`LevelQueue::pop`]; a drained level
+/// gives its array back when the cursor passes it rather than at once.
+pub(super) struct PlainLevels<const LIFO: bool> {
+    levels: Vec<Sub>,
+    cursor: usize,
+    len: usize,
+    pool: Vec<Vec<u32>>,
+}
+
+impl<const LIFO: bool> PlainLevels<LIFO> {
+    pub(super) fn take(queue: &mut LevelQueue) -> Self {
+        debug_assert_eq!(queue.lifo, LIFO);
+        PlainLevels {
+            levels: std::mem::take(&mut queue.levels),
+            cursor: queue.cursor,
+            len: queue.len,
+            pool: std::mem::take(&mut queue.pool),
+        }
+    }
+
+    /// A push that needs memory: a new level, an array from the pool, or a larger one
+    /// (out of line, so that the loop's values stay in registers).
+    #[cold]
+    #[inline(never)]
+    fn push_cold(&mut self, f: usize, cell: u32) {
+        if f >= self.levels.len() {
+            self.levels.resize_with(f + 1, Sub::default);
+        }
+        let l = &mut self.levels[f];
+        if l.cells.capacity() == 0 {
+            l.cells = self.pool.pop().unwrap_or_default();
+        }
+        l.cells.push(cell);
+    }
+
+    /// The level at the cursor is drained: its array goes back to the pool, the cursor
+    /// moves on.
+    #[cold]
+    #[inline(never)]
+    fn drained(&mut self) {
+        let l = &mut self.levels[self.cursor];
+        l.cells.clear();
+        l.head = 0;
+        if l.cells.capacity() > 0 {
+            self.pool.push(std::mem::take(&mut l.cells));
+        }
+        self.cursor += 1;
+    }
+
+    pub(super) fn put_back(self, queue: &mut LevelQueue) {
+        queue.levels = self.levels;
+        queue.cursor = self.cursor;
+        queue.len = self.len;
+        queue.pool = self.pool;
+    }
+}
+
+impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
     #[inline(always)]
-    fn push(&mut self, cell: u32, g: f64, h: f64, _seq: u32) {
-        self.queue.push((g + h) as u32, cell);
+    fn push(&mut self, f: u32, _h: f64, cell: u32) {
+        let f = f as usize;
+        match self.levels.get_mut(f) {
+            Some(l) if l.cells.len() < l.cells.capacity() => l.cells.push(cell),
+            _ => self.push_cold(f, cell),
+        }
+        // No non-empty level lies below the cursor, empty queue or not.
+        self.cursor = self.cursor.min(f);
+        self.len += 1;
     }
     #[inline(always)]
-    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
-        while let Some((f, cell)) = self.queue.pop() {
-            let c = cell as usize;
-            if state[c] == OPEN {
-                debug_assert_eq!(f as f64, g[c] + h[c]);
-                return Some(cell);
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+        while self.len > 0 {
+            let l = &mut self.levels[self.cursor];
+            let cell = if LIFO {
+                l.cells.pop()
+            } else if l.head < l.cells.len() {
+                let c = l.cells[l.head];
+                l.head += 1;
+                Some(c)
+            } else {
+                None
+            };
+            let Some(cell) = cell else {
+                self.drained();
+                continue;
+            };
+            self.len -= 1;
+            if state[cell as usize] == OPEN {
+                return Some((self.cursor as u32, cell));
             }
         }
         None
@@ -48,23 +133,21 @@ pub(super) struct PlainBuckets<'a> {
     pub(super) tie: TieBreak,
 }
 
-impl PlainQueue for PlainBuckets<'_> {
+impl IntQueue for PlainBuckets<'_> {
     #[inline(always)]
-    fn push(&mut self, cell: u32, g: f64, h: f64, _seq: u32) {
+    fn push(&mut self, f: u32, h: f64, cell: u32) {
         let sub = match self.tie {
             TieBreak::HighG => h as u32,
             TieBreak::LowG => self.top - h as u32,
             TieBreak::Fifo | TieBreak::Lifo => 0,
         };
-        self.queue.push((g + h) as u32, sub, cell);
+        self.queue.push(f, sub, cell);
     }
     #[inline(always)]
-    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)> {
         while let Some((f, cell)) = self.queue.pop() {
-            let c = cell as usize;
-            if state[c] == OPEN {
-                debug_assert_eq!(f as f64, g[c] + h[c]);
-                return Some(cell);
+            if state[cell as usize] == OPEN {
+                return Some((f, cell));
             }
         }
         None
@@ -281,5 +364,138 @@ pub(super) fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
     c.events += expanded + opened + updated + exhausted as u64;
     *counters = c;
     *seq = s;
+    phase
+}
+
+/// [`plain_loop`] for a 4-connected grid with unit steps and the Manhattan (`MANHATTAN`)
+/// or zero heuristic, without cross term: F and H are whole numbers (the level and
+/// bucket queues). The same transitions as stepping, with three shortcuts that change
+/// no value: a neighbour's H is its parent's plus or minus one (the Manhattan distance
+/// of a unit step), so the estimate is not computed; F is formed in integers; and a
+/// neighbour's state is read when it is visited, which gives the value read before the
+/// visits, as a visit changes only its own cell.
+// Out of line: one function per queue and heuristic, whose registers serve this loop
+// alone.
+#[inline(never)]
+pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
+    queue: &mut Q,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    const FREE: u8 = CellState::Free as u8;
+    const CLOSED: u8 = CellState::Closed as u8;
+    let w = frame.grid.width();
+    let goal_point = frame.goal;
+    let (gx, gy) = (goal_point.x, goal_point.y);
+    let goal = frame.grid.id(goal_point);
+    let Frame {
+        state,
+        touched: touched_list,
+        counters,
+        ..
+    } = frame;
+    let cells = state.len();
+    let (state, g, h, parent) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+    );
+    // The cells opened, in order, for the frame's list of touched cells (appended at
+    // the end): a store and an index in the loop, no growth check.
+    let mut t = 0usize;
+    let mut c = *counters;
+    let open_before = c.open_size;
+    let (mut open, mut max_open) = (open_before, c.max_open);
+    let (mut updated, mut exhausted) = (0u64, false);
+    let phase = loop {
+        max_open = max_open.max(open);
+        let Some((fq, q)) = queue.pop_live(state) else {
+            exhausted = true;
+            break Phase::Done;
+        };
+        let qi = q as usize;
+        state[qi] = CLOSED;
+        open -= 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let ng = g[qi] + 1.0;
+        let hq = h[qi];
+        debug_assert_eq!(fq as f64, g[qi] + hq);
+        let (x, y) = (q % w, q / w);
+        // What `BestFirst::relax` does for neighbour `$n`; `$closer` says whether the
+        // step moves towards the goal: its H is then one less and its F the same as
+        // the cell expanded, otherwise one more and two more (F grows by one with the
+        // zero heuristic).
+        macro_rules! visit {
+            ($n:expr, $closer:expr) => {{
+                let n: u32 = $n;
+                let i = n as usize;
+                let st = state[i];
+                if st == FREE || (st == OPEN && ng < g[i]) {
+                    let (hn, fnew) = if !MANHATTAN {
+                        (0.0, fq + 1)
+                    } else if $closer {
+                        (hq - 1.0, fq)
+                    } else {
+                        (hq + 1.0, fq + 2)
+                    };
+                    g[i] = ng;
+                    parent[i] = q;
+                    if st == FREE {
+                        debug_assert_eq!(
+                            hn,
+                            if MANHATTAN {
+                                Heuristic::Manhattan
+                            } else {
+                                Heuristic::Zero
+                            }
+                            .estimate(Point::new(n % w, n / w), goal_point)
+                        );
+                        h[i] = hn;
+                        state[i] = OPEN;
+                        opened_cells[t] = n;
+                        t += 1;
+                        open += 1;
+                    } else {
+                        debug_assert_eq!(hn, h[i]);
+                        updated += 1;
+                    }
+                    queue.push(fnew, hn, n);
+                }
+            }};
+        }
+        // Right, down, left, up: the order of `Grid::neighbors`.
+        if x + 1 < w {
+            visit!(q + 1, x < gx);
+        }
+        if qi + (w as usize) < cells {
+            visit!(q + w, y < gy);
+        }
+        if x > 0 {
+            visit!(q - 1, x > gx);
+        }
+        if q >= w {
+            visit!(q - w, y > gy);
+        }
+    };
+    touched_list.extend_from_slice(&opened_cells[..t]);
+    let opened = t as u64;
+    // Every pop that was not stale closed a cell: OPEN lost them all.
+    let expanded = open_before + opened - open;
+    c.opened += opened;
+    c.expanded += expanded;
+    c.updated += updated;
+    c.open_size = open;
+    c.max_open = max_open;
+    c.events += expanded + opened + updated + exhausted as u64;
+    *counters = c;
+    // One insertion number per push, as stepping counts them.
+    *seq += (opened + updated) as u32;
     phase
 }
