@@ -11,7 +11,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::Arc;
 
-use super::bucket::{floor_bucket, BucketQueue, FloorQueue, LevelQueue};
+use super::bucket::{floor_bucket, BucketQueue, FloorQueue, GroupQueue, LevelQueue};
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -22,7 +22,9 @@ mod list;
 mod plain;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
-use plain::{plain_loop, plain_loop4, PlainBuckets, PlainFloors, PlainLevels};
+use plain::{
+    plain_loop, plain_loop4, plain_loop8, PlainBuckets, PlainFloors, PlainGroups, PlainLevels,
+};
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
 /// values, so the heap compares integers only: this is the hottest comparison of the
@@ -76,6 +78,11 @@ enum Open {
     /// Any F: a small heap of [`Entry`] per ⌊F⌋ (see [`FloorQueue`]), the same pop
     /// order as one heap.
     Floors(FloorQueue<Entry>),
+    /// F that repeats exactly (a sum of unit and √2 steps plus the octile, Manhattan or
+    /// zero heuristic, no cross-product or cosine term: 8-connected A\* and Dijkstra):
+    /// one group per key (F, tie) in insertion order, the groups of one ⌊F⌋ sorted (see
+    /// [`GroupQueue`]), the same pop order as one heap.
+    Groups(GroupQueue),
     /// Integer F and H (4-connected, Manhattan or zero heuristic, no cross-product or
     /// cosine term), tie-break high-g or low-g: a bucket per F, a sub-bucket per integer
     /// tie key. `top` bounds H on the grid, for the low-G key.
@@ -99,6 +106,8 @@ impl Open {
                 queue: BucketQueue::new(cfg.tie == TieBreak::Lifo),
                 top: 0,
             }
+        } else if cfg.heuristic != Heuristic::Euclidean && cfg.cross == 0.0 && cfg.omega == 0.0 {
+            Open::Groups(GroupQueue::new(cfg.tie == TieBreak::Lifo, !keyless))
         } else {
             Open::Floors(FloorQueue::default())
         }
@@ -108,6 +117,7 @@ impl Open {
         match self {
             Open::Heap(heap) => heap.clear(),
             Open::Floors(queue) => queue.clear(),
+            Open::Groups(queue) => queue.clear(),
             Open::Levels(queue) => queue.clear(),
             Open::Buckets { queue, top } => {
                 queue.clear();
@@ -147,7 +157,8 @@ pub struct BestFirst {
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
-    /// Scratch of the 4-connected plain loop: the cells it opened (one a cell at most).
+    /// Scratch of the plain loops on the level, bucket and group queues: the cells they
+    /// opened (once a cell at most).
     opened: Vec<u32>,
     open: Open,
     deferred: BinaryHeap<Entry>,
@@ -211,7 +222,10 @@ impl BestFirst {
         self.g.resize(n, f64::INFINITY);
         self.h.resize(n, f64::NAN);
         self.parent.resize(n, NO_PARENT);
-        if matches!(self.open, Open::Levels(_) | Open::Buckets { .. }) {
+        if matches!(
+            self.open,
+            Open::Levels(_) | Open::Buckets { .. } | Open::Groups(_)
+        ) {
             self.opened.resize(n, 0);
         }
         self.open.clear(grid);
@@ -288,6 +302,17 @@ impl BestFirst {
                 }
                 None
             }
+            Open::Groups(queue) => {
+                while let Some((f, _, cell)) = queue.pop() {
+                    let c = cell as usize;
+                    if self.frame.byte(cell) == CellState::Open as u8
+                        && f == order_bits(self.g[c] + self.h[c])
+                    {
+                        return Some((cell, from_order_bits(f)));
+                    }
+                }
+                None
+            }
             Open::Heap(heap) => {
                 while let Some(e) = heap.pop() {
                     let c = e.cell as usize;
@@ -355,6 +380,13 @@ impl BestFirst {
             let e = self.entry(cell);
             match &mut self.open {
                 Open::Floors(queue) => queue.push(floor_bucket(from_order_bits(e.f)), e),
+                Open::Groups(queue) => queue.push(
+                    floor_bucket(from_order_bits(e.f)),
+                    e.f,
+                    e.tie,
+                    e.seq,
+                    e.cell,
+                ),
                 Open::Heap(heap) => heap.push(e),
                 Open::Buckets { .. } | Open::Levels(_) => {}
             }
@@ -511,22 +543,32 @@ impl BestFirst {
         }
         *phase = match open {
             Open::Levels(queue) if queue.lifo => {
-                let mut plain = PlainLevels::<true>::take(queue);
-                let phase = run4!(&mut plain);
+                let (phase, plain) = run4!(PlainLevels::<true>::take(queue));
                 plain.put_back(queue);
                 phase
             }
             Open::Levels(queue) => {
-                let mut plain = PlainLevels::<false>::take(queue);
-                let phase = run4!(&mut plain);
+                let (phase, plain) = run4!(PlainLevels::<false>::take(queue));
                 plain.put_back(queue);
                 phase
             }
-            Open::Buckets { queue, top } => run4!(&mut PlainBuckets {
-                queue,
-                top: *top,
-                tie,
-            }),
+            Open::Buckets { queue, top } => {
+                run4!(PlainBuckets {
+                    queue,
+                    top: *top,
+                    tie,
+                })
+                .0
+            }
+            Open::Groups(queue)
+                if cfg.neighborhood == Neighborhood::Eight && heuristic == Heuristic::Octile =>
+            {
+                plain_loop8(queue, tie, frame, g, h, parent, opened, seq)
+            }
+            Open::Groups(queue) if cfg.neighborhood == Neighborhood::Eight => {
+                run!(&mut PlainGroups { queue, tie }, Octile, true)
+            }
+            Open::Groups(queue) => run!(&mut PlainGroups { queue, tie }, Octile, false),
             Open::Floors(queue) if cfg.neighborhood == Neighborhood::Eight => {
                 run!(&mut PlainFloors { queue, tie }, Octile, true)
             }

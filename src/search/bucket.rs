@@ -7,6 +7,8 @@
 //! (amortised) instead of the binary heap's O(log n) with 24-byte entries, and the pop
 //! order is exactly the heap's order on (F, tie key, insertion number).
 
+use std::collections::BinaryHeap;
+
 /// A monotone-friendly bucket queue of cell ids keyed by `(f, sub)`, ties in insertion
 /// order (first in first out, or last in first out).
 ///
@@ -520,5 +522,279 @@ mod floor_tests {
             assert_eq!(q.pop(), Some(e));
         }
         assert_eq!(q.pop(), None);
+    }
+}
+
+/// A queue for F that repeats exactly (8-connected grids with the octile, Manhattan or
+/// zero heuristic: F is a sum of unit and √2 steps, so many cells share one F): the
+/// entries of one F form a *group*, the groups of one ⌊F⌋ lie in a short array sorted
+/// by F, and those arrays lie in an array by ⌊F⌋, as in [`FloorQueue`]. A push finds
+/// its group by a short scan of its floor, a pop takes the next entry of the smallest
+/// group. Inside a group, without a tie key (fifo, lifo) the cells keep their insertion
+/// order (first in first out, or last in first out): a push is an append and a pop a
+/// read; with a tie key (high-g, low-g) a group is a small binary heap on (tie key,
+/// insertion number).
+///
+/// Keys are order-preserving integer images (`f`, `tie`), so the pops come in exactly
+/// the order of one binary heap on `(f, tie, insertion number)` (fifo, keyed) or
+/// `(f, −insertion number)` (lifo).
+///
+/// ```
+/// use cosine_astar::search::bucket::GroupQueue;
+/// let mut q = GroupQueue::new(false, true);
+/// q.push(1, 17, 0, 1, 10);
+/// q.push(1, 12, 5, 2, 11);
+/// q.push(1, 12, 0, 3, 12);
+/// q.push(1, 12, 0, 4, 13);
+/// let order: Vec<u32> = std::iter::from_fn(|| q.pop()).map(|(_, _, c)| c).collect();
+/// assert_eq!(order, [12, 13, 11, 10]);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct GroupQueue {
+    lifo: bool,
+    keyed: bool,
+    /// Per ⌊F⌋ bucket: its groups, sorted by F from the largest to the smallest (the
+    /// next to pop is the last).
+    floors: Vec<Vec<Group>>,
+    /// No non-empty floor lies below this index.
+    cursor: usize,
+    /// No non-empty floor lies above this index.
+    top: usize,
+    len: usize,
+    /// Arrays of drained groups, kept for reuse.
+    pool: Vec<Vec<u32>>,
+    heap_pool: Vec<BinaryHeap<Keyed>>,
+}
+
+/// An entry of a keyed group: (tie key, insertion number, cell), the smallest first.
+type Keyed = std::cmp::Reverse<(u64, u32, u32)>;
+
+#[derive(Debug, Clone, Default)]
+struct Group {
+    f: u64,
+    /// Next cell to pop (first in first out); unused when last in first out.
+    head: usize,
+    /// The cells, without tie key.
+    cells: Vec<u32>,
+    /// The entries, with a tie key.
+    heap: BinaryHeap<Keyed>,
+}
+
+impl Group {
+    #[inline(always)]
+    fn add(&mut self, keyed: bool, tie: u64, seq: u32, cell: u32) {
+        if keyed {
+            self.heap.push(std::cmp::Reverse((tie, seq, cell)));
+        } else {
+            self.cells.push(cell);
+        }
+    }
+}
+
+impl GroupQueue {
+    /// An empty queue; `lifo` makes equal F pop newest first (without tie key), `keyed`
+    /// orders equal F by the tie key, then the insertion number.
+    pub fn new(lifo: bool, keyed: bool) -> Self {
+        GroupQueue {
+            lifo: lifo && !keyed,
+            keyed,
+            ..GroupQueue::default()
+        }
+    }
+
+    /// Number of cells queued.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Empties the queue, keeping its memory; costs the range of floors used.
+    pub fn clear(&mut self) {
+        if self.len > 0 {
+            for groups in &mut self.floors[self.cursor..=self.top] {
+                for g in groups.drain(..) {
+                    Self::recycle(g, &mut self.pool, &mut self.heap_pool);
+                }
+            }
+        }
+        self.cursor = 0;
+        self.top = 0;
+        self.len = 0;
+    }
+
+    fn recycle(mut g: Group, pool: &mut Vec<Vec<u32>>, heap_pool: &mut Vec<BinaryHeap<Keyed>>) {
+        if g.cells.capacity() > 0 {
+            g.cells.clear();
+            pool.push(g.cells);
+        }
+        if g.heap.capacity() > 0 {
+            g.heap.clear();
+            heap_pool.push(g.heap);
+        }
+    }
+
+    /// Queues `cell` with key `(f, tie)` and insertion number `seq` in floor `floor`
+    /// (from [`floor_bucket`] of the F whose order bits are `f`); `tie` and `seq` are
+    /// used only by a keyed queue, where `seq` must grow from push to push.
+    #[inline(always)]
+    pub fn push(&mut self, floor: u32, f: u64, tie: u64, seq: u32, cell: u32) {
+        let fl = floor as usize;
+        if fl >= self.floors.len() {
+            self.floors.resize_with(fl + 1, Vec::new);
+        }
+        let groups = &mut self.floors[fl];
+        // The common case first: the group that pops next.
+        match groups.last_mut() {
+            Some(g) if g.f == f => g.add(self.keyed, tie, seq, cell),
+            _ => self.push_search(fl, f, tie, seq, cell),
+        }
+        if self.len == 0 {
+            self.cursor = fl;
+            self.top = fl;
+        } else if fl < self.cursor {
+            self.cursor = fl;
+        } else if fl > self.top {
+            self.top = fl;
+        }
+        self.len += 1;
+    }
+
+    /// A push whose F is not the floor's smallest: a scan from the smallest F up (F
+    /// descends along the array; a floor holds few distinct F).
+    #[inline(always)]
+    fn push_search(&mut self, fl: usize, f: u64, tie: u64, seq: u32, cell: u32) {
+        let groups = &mut self.floors[fl];
+        let mut i = groups.len();
+        while i > 0 {
+            let g = &mut groups[i - 1];
+            if g.f == f {
+                g.add(self.keyed, tie, seq, cell);
+                return;
+            }
+            if g.f > f {
+                break;
+            }
+            i -= 1;
+        }
+        self.insert_group(fl, i, f, tie, seq, cell);
+    }
+
+    /// A new group at `i` of floor `fl`, its array from the pool.
+    #[inline(never)]
+    fn insert_group(&mut self, fl: usize, i: usize, f: u64, tie: u64, seq: u32, cell: u32) {
+        let mut g = Group {
+            f,
+            head: 0,
+            cells: Vec::new(),
+            heap: BinaryHeap::new(),
+        };
+        if self.keyed {
+            g.heap = self.heap_pool.pop().unwrap_or_default();
+        } else {
+            g.cells = self.pool.pop().unwrap_or_default();
+        }
+        g.add(self.keyed, tie, seq, cell);
+        self.floors[fl].insert(i, g);
+    }
+
+    /// Removes the entry that comes next; returns its F, tie key and cell.
+    #[inline(always)]
+    pub fn pop(&mut self) -> Option<(u64, u64, u32)> {
+        if self.len == 0 {
+            return None;
+        }
+        loop {
+            let groups = &mut self.floors[self.cursor];
+            if let Some(g) = groups.last_mut() {
+                let (tie, cell, drained) = if self.keyed {
+                    let std::cmp::Reverse((tie, _, cell)) = g.heap.pop().unwrap_or_default();
+                    (tie, cell, g.heap.is_empty())
+                } else if self.lifo {
+                    let cell = g.cells.pop().unwrap_or_default();
+                    (0, cell, g.cells.is_empty())
+                } else {
+                    let c = g.cells[g.head];
+                    g.head += 1;
+                    (0, c, g.head == g.cells.len())
+                };
+                let f = g.f;
+                if drained {
+                    self.drop_group();
+                }
+                self.len -= 1;
+                return Some((f, tie, cell));
+            }
+            self.cursor += 1;
+        }
+    }
+
+    /// The smallest group of the cursor's floor is drained: its array goes back to the
+    /// pool.
+    #[inline(never)]
+    fn drop_group(&mut self) {
+        if let Some(g) = self.floors[self.cursor].pop() {
+            Self::recycle(g, &mut self.pool, &mut self.heap_pool);
+        }
+    }
+}
+
+#[cfg(test)]
+mod group_tests {
+    use super::*;
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+
+    /// Pops match one binary heap on (f, tie, ±insertion number) for random pushes and
+    /// pops with many equal keys, fifo, lifo and keyed, across clears.
+    #[test]
+    fn pops_in_heap_order() {
+        for (lifo, keyed) in [(false, false), (true, false), (false, true)] {
+            let mut q = GroupQueue::new(lifo, keyed);
+            let mut heap = BinaryHeap::new();
+            let mut x: u64 = 4242;
+            let mut rnd = |m: u64| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                x % m
+            };
+            let mut seq = 0u32;
+            for round in 0..3u32 {
+                for i in 0..4000u32 {
+                    if rnd(3) == 0 {
+                        let a = q.pop();
+                        let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
+                        assert_eq!(a, b, "lifo {lifo} keyed {keyed}, round {round} step {i}");
+                    } else {
+                        // F in [-2, 40) on a grid of 1/8 (many equal), a few huge ones.
+                        let fv = match rnd(60) {
+                            0 => 1e12,
+                            1 => -3.5,
+                            _ => (rnd(336) as f64) * 0.125 - 2.0,
+                        };
+                        let f = crate::search::best_first::order_bits(fv);
+                        let tie = if keyed { rnd(3) } else { 0 };
+                        seq += 1;
+                        let order = if lifo { u32::MAX - seq } else { seq };
+                        q.push(floor_bucket(fv), f, tie, seq, seq);
+                        heap.push(Reverse((f, tie, order, seq)));
+                    }
+                    assert_eq!(q.len(), heap.len());
+                }
+                if round == 1 {
+                    q.clear();
+                    heap.clear();
+                    assert!(q.is_empty() && q.pop().is_none());
+                }
+            }
+            while let Some(Reverse((f, t, _, c))) = heap.pop() {
+                assert_eq!(q.pop(), Some((f, t, c)));
+            }
+            assert_eq!(q.pop(), None);
+        }
     }
 }

@@ -15,6 +15,7 @@ impl Open {
         match self {
             Open::Heap(heap) => heap.pop().map(|e| (e.f, Some(e.tie), e.cell)),
             Open::Floors(queue) => queue.pop().map(|e| (e.f, Some(e.tie), e.cell)),
+            Open::Groups(queue) => queue.pop().map(|(f, tie, c)| (f, Some(tie), c)),
             // Integer G: the key is G itself, exact.
             Open::Buckets { queue, .. } => {
                 queue.pop().map(|(f, c)| (order_bits(f as f64), None, c))

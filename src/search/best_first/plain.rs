@@ -52,33 +52,44 @@ impl<const LIFO: bool> PlainLevels<LIFO> {
         }
     }
 
-    /// A push that needs memory: a new level, an array from the pool, or a larger one
-    /// (out of line, so that the loop's values stay in registers).
+    /// A push that needs memory: a new level, an array from the pool, or a larger one.
+    /// Out of line, and the vectors go by value, so that no field of the queue has its
+    /// address taken and all stay in registers in the loop.
     #[cold]
     #[inline(never)]
-    fn push_cold(&mut self, f: usize, cell: u32) {
-        if f >= self.levels.len() {
-            self.levels.resize_with(f + 1, Sub::default);
+    fn push_cold(
+        mut levels: Vec<Sub>,
+        mut pool: Vec<Vec<u32>>,
+        f: usize,
+        cell: u32,
+    ) -> (Vec<Sub>, Vec<Vec<u32>>) {
+        if f >= levels.len() {
+            levels.resize_with(f + 1, Sub::default);
         }
-        let l = &mut self.levels[f];
+        let l = &mut levels[f];
         if l.cells.capacity() == 0 {
-            l.cells = self.pool.pop().unwrap_or_default();
+            l.cells = pool.pop().unwrap_or_default();
         }
         l.cells.push(cell);
+        (levels, pool)
     }
 
-    /// The level at the cursor is drained: its array goes back to the pool, the cursor
-    /// moves on.
+    /// The level at `cursor` is drained: its array goes back to the pool (out of line,
+    /// by value, as [`push_cold`](Self::push_cold)).
     #[cold]
     #[inline(never)]
-    fn drained(&mut self) {
-        let l = &mut self.levels[self.cursor];
+    fn drained(
+        mut levels: Vec<Sub>,
+        mut pool: Vec<Vec<u32>>,
+        cursor: usize,
+    ) -> (Vec<Sub>, Vec<Vec<u32>>) {
+        let l = &mut levels[cursor];
         l.cells.clear();
         l.head = 0;
         if l.cells.capacity() > 0 {
-            self.pool.push(std::mem::take(&mut l.cells));
+            pool.push(std::mem::take(&mut l.cells));
         }
-        self.cursor += 1;
+        (levels, pool)
     }
 
     pub(super) fn put_back(self, queue: &mut LevelQueue) {
@@ -95,7 +106,13 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
         let f = f as usize;
         match self.levels.get_mut(f) {
             Some(l) if l.cells.len() < l.cells.capacity() => l.cells.push(cell),
-            _ => self.push_cold(f, cell),
+            _ => {
+                let (levels, pool) = (
+                    std::mem::take(&mut self.levels),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.levels, self.pool) = Self::push_cold(levels, pool, f, cell);
+            }
         }
         // No non-empty level lies below the cursor, empty queue or not.
         self.cursor = self.cursor.min(f);
@@ -115,7 +132,12 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
                 None
             };
             let Some(cell) = cell else {
-                self.drained();
+                let (levels, pool) = (
+                    std::mem::take(&mut self.levels),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.levels, self.pool) = Self::drained(levels, pool, self.cursor);
+                self.cursor += 1;
                 continue;
             };
             self.len -= 1;
@@ -188,6 +210,36 @@ impl PlainQueue for PlainFloors<'_> {
             if state[c] == OPEN {
                 debug_assert_eq!(e.f, order_bits(g[c] + h[c]));
                 return Some(e.cell);
+            }
+        }
+        None
+    }
+}
+
+pub(super) struct PlainGroups<'a> {
+    pub(super) queue: &'a mut GroupQueue,
+    pub(super) tie: TieBreak,
+}
+
+impl PlainQueue for PlainGroups<'_> {
+    #[inline(always)]
+    fn push(&mut self, cell: u32, g: f64, h: f64, seq: u32) {
+        let tie = match self.tie {
+            TieBreak::HighG => order_bits(-g),
+            TieBreak::LowG => order_bits(g),
+            TieBreak::Fifo | TieBreak::Lifo => 0,
+        };
+        let f = g + h;
+        self.queue
+            .push(floor_bucket(f), order_bits(f), tie, seq, cell);
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
+        while let Some((f, _, cell)) = self.queue.pop() {
+            let c = cell as usize;
+            if state[c] == OPEN {
+                debug_assert_eq!(f, order_bits(g[c] + h[c]));
+                return Some(cell);
             }
         }
         None
@@ -378,14 +430,14 @@ pub(super) fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
 // alone.
 #[inline(never)]
 pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
-    queue: &mut Q,
+    mut queue: Q,
     frame: &mut Frame,
     g: &mut [f64],
     h: &mut [f64],
     parent: &mut [u32],
     opened_cells: &mut [u32],
     seq: &mut u32,
-) -> Phase {
+) -> (Phase, Q) {
     const FREE: u8 = CellState::Free as u8;
     const CLOSED: u8 = CellState::Closed as u8;
     let w = frame.grid.width();
@@ -497,5 +549,184 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
     *counters = c;
     // One insertion number per push, as stepping counts them.
     *seq += (opened + updated) as u32;
+    (phase, queue)
+}
+
+/// [`plain_loop`] for an 8-connected grid with the octile heuristic, without cross
+/// term, on the [`GroupQueue`]: the same transitions as stepping, with the shortcuts of
+/// [`plain_loop4`] that hold here (a neighbour's state read when it is visited; a
+/// diagonal's corner rule uses the orthogonal states read by their visits, which no
+/// visit turns blocked or free; the cells opened into a scratch array), out of line so
+/// that its registers serve this loop alone.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn plain_loop8(
+    queue: &mut GroupQueue,
+    tie: TieBreak,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    const D: f64 = std::f64::consts::SQRT_2;
+    const FREE: u8 = CellState::Free as u8;
+    const CLOSED: u8 = CellState::Closed as u8;
+    const BLOCKED: u8 = CellState::Blocked as u8;
+    let (w, height) = (frame.grid.width(), frame.grid.height());
+    let goal_point = frame.goal;
+    let (gx, gy) = (goal_point.x, goal_point.y);
+    let goal = frame.grid.id(goal_point);
+    let Frame {
+        state,
+        touched: touched_list,
+        counters,
+        ..
+    } = frame;
+    let cells = state.len();
+    let (state, g, h, parent) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+    );
+    let mut t = 0usize;
+    let mut s = *seq;
+    let mut c = *counters;
+    let open_before = c.open_size;
+    let (mut open, mut max_open) = (open_before, c.max_open);
+    let (mut updated, mut exhausted) = (0u64, false);
+    let phase = loop {
+        max_open = max_open.max(open);
+        let q = loop {
+            match queue.pop() {
+                Some((f, _, cell)) => {
+                    let i = cell as usize;
+                    if state[i] == OPEN {
+                        debug_assert_eq!(f, order_bits(g[i] + h[i]));
+                        break Some(cell);
+                    }
+                }
+                None => break None,
+            }
+        };
+        let Some(q) = q else {
+            exhausted = true;
+            break Phase::Done;
+        };
+        let qi = q as usize;
+        state[qi] = CLOSED;
+        open -= 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let gq = g[qi];
+        let (x, y) = (q % w, q / w);
+        // What `BestFirst::relax` does for neighbour `$n` at (`$x`, `$y`), a step of
+        // `$cost` away, whose state is `$st`.
+        macro_rules! visit {
+            ($st:expr, $n:expr, $cost:expr, $x:expr, $y:expr) => {{
+                let st: u8 = $st;
+                if st == FREE {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    // `Heuristic::Octile.estimate`, the same operations.
+                    let (dx, dy) = ($x.abs_diff(gx) as f64, $y.abs_diff(gy) as f64);
+                    let hn = dx.max(dy) + (D - 1.0) * dx.min(dy);
+                    debug_assert_eq!(
+                        hn,
+                        Heuristic::Octile.estimate(Point::new($x, $y), goal_point)
+                    );
+                    g[i] = ng;
+                    parent[i] = q;
+                    h[i] = hn;
+                    state[i] = OPEN;
+                    opened_cells[t] = n;
+                    t += 1;
+                    open += 1;
+                    let f = ng + hn;
+                    s += 1;
+                    queue.push(floor_bucket(f), order_bits(f), tie_key(tie, ng), s, n);
+                } else if st == OPEN {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    if ng < g[i] {
+                        g[i] = ng;
+                        parent[i] = q;
+                        updated += 1;
+                        let f = ng + h[i];
+                        s += 1;
+                        queue.push(floor_bucket(f), order_bits(f), tie_key(tie, ng), s, n);
+                    }
+                }
+            }};
+        }
+        // Right, down, left, up, then the diagonals: the order of `Grid::neighbors`.
+        // Outside the grid counts as blocked.
+        let right = if x + 1 < w { state[qi + 1] } else { BLOCKED };
+        visit!(right, q + 1, 1.0, x + 1, y);
+        let down = if y + 1 < height {
+            state[qi + w as usize]
+        } else {
+            BLOCKED
+        };
+        visit!(down, q + w, 1.0, x, y + 1);
+        let left = if x > 0 { state[qi - 1] } else { BLOCKED };
+        visit!(left, q - 1, 1.0, x - 1, y);
+        let up = if y > 0 {
+            state[qi - w as usize]
+        } else {
+            BLOCKED
+        };
+        visit!(up, q - w, 1.0, x, y - 1);
+        // A diagonal needs both orthogonal cells it passes not blocked (a visit above
+        // only turned a free cell open).
+        let (right, down, left, up) = (
+            right != BLOCKED,
+            down != BLOCKED,
+            left != BLOCKED,
+            up != BLOCKED,
+        );
+        if down && right {
+            let n = q + w + 1;
+            visit!(state[n as usize], n, D, x + 1, y + 1);
+        }
+        if down && left {
+            let n = q + w - 1;
+            visit!(state[n as usize], n, D, x - 1, y + 1);
+        }
+        if up && left {
+            let n = q - w - 1;
+            visit!(state[n as usize], n, D, x - 1, y - 1);
+        }
+        if up && right {
+            let n = q - w + 1;
+            visit!(state[n as usize], n, D, x + 1, y - 1);
+        }
+    };
+    touched_list.extend_from_slice(&opened_cells[..t]);
+    let opened = t as u64;
+    let expanded = open_before + opened - open;
+    c.opened += opened;
+    c.expanded += expanded;
+    c.updated += updated;
+    c.open_size = open;
+    c.max_open = max_open;
+    c.events += expanded + opened + updated + exhausted as u64;
+    *counters = c;
+    *seq = s;
     phase
+}
+
+/// The tie key of an entry whose G is `g`, as [`BestFirst::entry`] forms it.
+#[inline(always)]
+fn tie_key(tie: TieBreak, g: f64) -> u64 {
+    match tie {
+        TieBreak::HighG => order_bits(-g),
+        TieBreak::LowG => order_bits(g),
+        TieBreak::Fifo | TieBreak::Lifo => 0,
+    }
 }

@@ -36,13 +36,13 @@ fn bucket_open_gives_the_heap_events() {
     }
 }
 
-/// The ⌊F⌋ queue pops exactly like one heap: for every tie-break, filter mode,
-/// heuristic and term (cross product, cosine with several ω) on 8- and 4-connected
-/// grids, the two OPENs give the same event sequence.
+/// The ⌊F⌋ queue and the group queue pop exactly like one heap: for every tie-break,
+/// filter mode, heuristic and term (cross product, cosine with several ω) on 8- and
+/// 4-connected grids, the two OPENs give the same event sequence.
 #[test]
 fn floor_open_gives_the_heap_events() {
     let (s, g) = (Point::new(1, 2), Point::new(28, 19));
-    let mut checked = 0;
+    let (mut checked, mut groups) = (0, 0);
     for seed in 0..4 {
         let grid = Grid::random(30, 22, 0.12 * seed as f64, seed, &[s, g]).unwrap();
         for neighborhood in [Neighborhood::Eight, Neighborhood::Four] {
@@ -71,9 +71,10 @@ fn floor_open_gives_the_heap_events() {
                                 min_cos: 0.3,
                             };
                             let floors = BestFirst::new(&grid, s, g, cfg).unwrap();
-                            if !matches!(floors.open, Open::Floors(_)) {
+                            if !matches!(floors.open, Open::Floors(_) | Open::Groups(_)) {
                                 continue;
                             }
+                            groups += matches!(floors.open, Open::Groups(_)) as usize;
                             let mut heap = floors.clone();
                             heap.open = Open::Heap(BinaryHeap::new());
                             let (a, b): (Vec<Event>, Vec<Event>) =
@@ -88,6 +89,8 @@ fn floor_open_gives_the_heap_events() {
         }
     }
     assert!(checked > 400, "{checked}");
+    // Octile on both grids, Manhattan and zero on 8-connected ones, without term.
+    assert_eq!(groups, 4 * 4 * 3 * 4, "{groups}");
 }
 
 /// The fast loop of `run_to_end` ([`BestFirst::run_plain`]) ends exactly where
