@@ -20,39 +20,56 @@ const SIDE = Number(process.argv[2]) || 1024;
 const MOVES = Number(process.argv[3]) || 20;
 const DIRS = process.argv.length > 4 ? process.argv.slice(4) : [WWW_DIR];
 
-/** In the page: until nothing is pending, then one more frame. */
+/** In the page: until nothing is pending (no rebuild, redraw or catch-up), then one more frame. */
 const idle = () =>
   new Promise((ok) => {
     const check = () => {
       const a = CA.app;
-      if (!a.drawPending && !a.rebuildPending && !a.layoutPending) ok(performance.now());
+      if (!a.drawPending && !a.rebuildPending && !a.layoutPending && !a.catchingUp && !a.frozen) ok(performance.now());
       else requestAnimationFrame(check);
     };
     requestAnimationFrame(check);
   });
 
-/** In the page: hooks that time each pointer move's work and latency. */
+/**
+ * In the page: hooks that time the main thread. Per pointer move (`rows`, the panes shown
+ * before the next move): handler = the pointermove handlers (the edit in wasm); first = the
+ * handler plus the frame that follows it (rebuild, catch-up slice, redraw): what one move
+ * costs the main thread before the page can take the next; maxFrame = the longest frame
+ * until the result is shown; work = all of it until then; latency = from the pointer event
+ * to the end of the frame that shows the updated result; frames = how many frames that took.
+ * `frames` (for the continuous drag): the main thread's time per frame, handlers included.
+ */
 function instrument() {
-  const a = CA.app, m = { work: 0, input: -1, rows: [], settle: [] };
+  const a = CA.app, m = { handler: 0, pending: 0, input: -1, cur: null, rows: [], settle: [], frameLog: [] };
   window.__drawBench = m;
-  const timed = (obj, name, after) => {
-    const f = obj[name].bind(obj);
-    obj[name] = (...args) => {
-      const t = performance.now();
-      try { return f(...args); } finally { m.work += performance.now() - t; if (after) after(); }
-    };
-  };
   for (const c of a.panes.map((p) => p.canvas)) {
-    c.addEventListener("pointermove", (e) => { m.input = e.timeStamp; m.t = performance.now(); }, { capture: true });
-    c.addEventListener("pointermove", () => { m.work += performance.now() - m.t; });
+    c.addEventListener("pointermove", (e) => { m.input = m.input < 0 ? e.timeStamp : m.input; m.t = performance.now(); }, { capture: true });
+    c.addEventListener("pointermove", () => { const d = performance.now() - m.t; m.handler += d; m.pending += d; });
   }
-  timed(a, "rebuildNow");
-  timed(a, "drawNow", () => {
-    if (m.input < 0) return;
-    m.rows.push({ work: m.work, latency: performance.now() - m.input });
-    m.input = -1;
-    m.work = 0;
-  });
+  const rebuild = a.rebuildNow.bind(a);
+  a.rebuildNow = (...args) => { const t = performance.now(); try { return rebuild(...args); } finally { m.pending += performance.now() - t; } };
+  const draw = a.drawNow.bind(a);
+  a.drawNow = (...args) => {
+    const t = performance.now();
+    try { return draw(...args); } finally {
+      const d = performance.now() - t + m.pending;
+      m.pending = 0;
+      m.frameLog.push(d);
+      if (m.input >= 0) {
+        if (!m.cur) m.cur = { handler: m.handler, first: d, maxFrame: 0, work: 0, frames: 0 };
+        m.cur.maxFrame = Math.max(m.cur.maxFrame, d);
+        m.cur.work += d;
+        m.cur.frames++;
+        if (!a.catchingUp && !a.frozen) {
+          m.rows.push({ ...m.cur, latency: performance.now() - m.input });
+          m.cur = null;
+          m.input = -1;
+          m.handler = 0;
+        }
+      }
+    }
+  };
   if (a.settle) {
     const settle = a.settle.bind(a);
     a.settle = () => { const t = performance.now(); settle(); m.settle.push(performance.now() - t); };
@@ -62,10 +79,14 @@ function instrument() {
 const browser = await launchBrowser();
 try {
   const stat = (xs) => {
+    if (!xs.length) return "—";
     const s = [...xs].sort((x, y) => x - y);
-    return `median ${s[s.length >> 1].toFixed(1)}, max ${s[s.length - 1].toFixed(1)}`;
+    return `${s[s.length >> 1].toFixed(1)} (max ${s[s.length - 1].toFixed(1)})`;
   };
-  console.log(`drawing walls on a ${SIDE}×${SIDE} map, both panes (A* and improved A*, strict), ${MOVES} pointer moves of one cell each (headless chromium, --disable-gpu); ms per move`);
+  console.log(`drawing walls on a ${SIDE}×${SIDE} map, both panes (A* and improved A*, strict), ${MOVES} pointer moves of one cell each (headless chromium, --disable-gpu); ms, median (max)`);
+  console.log(`  step by step (each move waits for the updated result): per move: "move" = its handler + the next frame, the main thread's cost before it takes the next move;`);
+  console.log(`  "frame" = longest frame until the result shows; "work" = all main-thread time until then; "result" = pointer event to the frame showing the updated panes.`);
+  console.log(`  drag (a move every 16 ms, not waiting): "frame" = main-thread time per frame during the drag; "result" = last move to the updated panes.`);
   for (const [dir, rate] of DIRS.flatMap((d) => [[d, 0.2], [d, 0]])) {
     if (DIRS.length > 1 && rate) console.log(` ${dir}:`);
     const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
@@ -75,33 +96,53 @@ try {
     await page.evaluate(instrument);
     await page.evaluate(() => { document.querySelector('input[name="tool"][value="draw"]').click(); });
     for (const where of ["event 0", "end"]) {
-      await page.evaluate((w) => { if (w === "end") CA.app.timeline.toEnd(); else CA.app.timeline.toStart(); }, where);
-      await page.evaluate(idle);
-      // Cells in a row through the middle of the map, in pane A's canvas.
-      const pts = await page.evaluate(([moves, row]) => {
-        const a = CA.app, r = a.panes[0].renderer, rect = r.canvas.getBoundingClientRect();
-        const k = r.canvas.width / rect.width, out = [];
-        const y = Math.floor(a.model.height * row);
-        for (let x = Math.floor(a.model.width * 0.3); out.length < moves + 1; x++) {
-          const [cx, cy] = r.center(x, y);
-          out.push({ x: rect.left + cx / k, y: rect.top + cy / k });
-        }
-        return out;
-      }, [MOVES, where === "end" ? 0.55 : 0.45]);
-      await page.mouse.move(pts[0].x, pts[0].y);
-      await page.mouse.down();
-      await page.evaluate(idle);
-      await page.evaluate(() => { __drawBench.rows = []; __drawBench.settle = []; });
-      for (let i = 1; i < pts.length; i++) {
-        await page.mouse.move(pts[i].x, pts[i].y);
+      for (const mode of ["step", "drag"]) {
+        await page.evaluate((w) => { if (w === "end") CA.app.timeline.toEnd(); else CA.app.timeline.toStart(); }, where);
         await page.evaluate(idle);
+        // Cells in a row through the map, in pane A's canvas (a fresh row each time).
+        const row = { "event 0 step": 0.4, "event 0 drag": 0.45, "end step": 0.55, "end drag": 0.6 }[`${where} ${mode}`];
+        const pts = await page.evaluate(([moves, row]) => {
+          const a = CA.app, r = a.panes[0].renderer, rect = r.canvas.getBoundingClientRect();
+          const k = r.canvas.width / rect.width, out = [];
+          const y = Math.floor(a.model.height * row);
+          for (let x = Math.floor(a.model.width * 0.3); out.length < moves + 1; x++) {
+            const [cx, cy] = r.center(x, y);
+            out.push({ x: rect.left + cx / k, y: rect.top + cy / k });
+          }
+          return out;
+        }, [MOVES, row]);
+        await page.mouse.move(pts[0].x, pts[0].y);
+        await page.mouse.down();
+        await page.evaluate(idle);
+        await page.evaluate(() => { Object.assign(__drawBench, { rows: [], settle: [], frameLog: [], cur: null, input: -1, handler: 0, pending: 0 }); });
+        let lastMove = 0;
+        for (let i = 1; i < pts.length; i++) {
+          await page.mouse.move(pts[i].x, pts[i].y);
+          if (mode === "step") await page.evaluate(idle);
+          else {
+            lastMove = await page.evaluate(() => performance.now());
+            await page.waitForTimeout(16);
+          }
+        }
+        const resultAt = mode === "drag" ? await page.evaluate(idle) : 0;
+        const frames = await page.evaluate(() => __drawBench.frameLog.splice(0));
+        // Released: 200 ms later the page completes the runs the edits left stale (settle).
+        const upAt = await page.evaluate(() => performance.now());
+        await page.mouse.up();
+        await page.waitForFunction(() => !CA.app.settle || __drawBench.settle.length > 0, null, { timeout: 120000 });
+        const settledAt = await page.evaluate(idle);
+        const after = await page.evaluate(() => __drawBench.frameLog.splice(0));
+        const r = await page.evaluate(() => ({ rows: __drawBench.rows, settle: __drawBench.settle, t: CA.app.timeline.t, total: CA.app.timeline.total }));
+        const released = `released: up to date after ${(settledAt - upAt).toFixed(0)} ms, longest frame ${stat(after).replace(/.*max /, "").replace(")", "")}, settle() ${stat(r.settle)}`;
+        const label = `  ${rate ? "20 % walls" : "no walls  "}, at ${where.padEnd(7)}, ${mode}:`;
+        const tail = `(ends at event ${r.t} of ${r.total})`;
+        if (mode === "step") {
+          const col = (k) => stat(r.rows.map((x) => x[k]));
+          console.log(`${label} move ${col("first")} · frame ${col("maxFrame")} · work ${col("work")} · result ${col("latency")} · frames ${col("frames")} (${r.rows.length} moves) · ${released} ${tail}`);
+        } else {
+          console.log(`${label} frame ${stat(frames)} over ${frames.length} frames · result ${(resultAt - lastMove).toFixed(1)} after the last move · ${released} ${tail}`);
+        }
       }
-      await page.mouse.up();
-      await page.waitForTimeout(400);
-      await page.evaluate(idle);
-      const r = await page.evaluate(() => ({ rows: __drawBench.rows, settle: __drawBench.settle, t: CA.app.timeline.t, total: CA.app.timeline.total }));
-      const work = r.rows.map((x) => x.work), lat = r.rows.map((x) => x.latency);
-      console.log(`  ${rate ? "20 % walls" : "no walls  "}, timeline at ${where.padEnd(7)}: work ${stat(work)} · latency ${stat(lat)} · settle ${r.settle.length ? stat(r.settle) : "—"} (${r.rows.length} moves drawn; ends at event ${r.t} of ${r.total})`);
     }
     await page.close();
   }

@@ -157,3 +157,80 @@ test("the optimum follows the edits: the verdict after drawing equals a fresh pa
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("searches started over by an edit catch up a slice a frame, the wall shown at once, and end as a full rebuild", async () => {
+  const { page, context, errors } = await open("#w=64&h=64&rate=0.15&seed=5&cmp=1");
+  // Slices of at most 40 events: a catch-up on this map takes many frames, as one on a
+  // 1024² map does with the page's time budget.
+  await page.evaluate(() => { CA.app.sliceMax = 40; });
+  const total = await page.evaluate(() => CA.app.timeline.total);
+  const used = [];
+  for (const when of ["end", "middle", "end"]) {
+    const t = await page.evaluate((w) => (w === "end" ? CA.app.timeline.total : Math.floor(CA.app.timeline.total / 2)), when);
+    await page.evaluate((t) => CA.app.timeline.seek(t), t);
+    await settle(page);
+    // The row with the most cells both searches have expanded (a wall there starts them over).
+    const y = await page.evaluate((used) => {
+      let best = -1, bestN = -1;
+      const st = CA.app.panes.map((p) => p.search.states()), w = CA.app.model.width;
+      for (let y = 3; y < CA.app.model.height - 3; y++) {
+        if (used.some((u) => Math.abs(u - y) < 3)) continue;
+        let n = 0;
+        for (let x = 7; x <= 40; x++) n += Math.min(...st.map((s) => (s[y * w + x] === 3 ? 1 : 0)));
+        if (n > bestN) { best = y; bestN = n; }
+      }
+      return best;
+    }, used);
+    used.push(y);
+    await page.evaluate(() => document.querySelector('input[name="tool"][value="draw"]').click());
+    // A drag that does not wait: each move lands on searches part-way through catching up
+    // (taken in place when they have not read the cell yet, else started over again).
+    let p = await cellPoint(page, 0, 6, y);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    const seen = [];
+    for (let x = 7; x <= 40; x++) {
+      p = await cellPoint(page, 0, x, y);
+      await page.mouse.move(p.x, p.y);
+      if (x % 6 === 0) {
+        seen.push(await page.evaluate(([x, y]) => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => {
+          // The colour pane i's canvas shows at the centre of cell (x - 3, y) (x has the
+          // pointer's ring on it), as #rrggbb.
+          const pixelAt = (i) => {
+            const r = CA.app.panes[i].renderer, [px, py] = r.center(x - 3, y);
+            const d = r.ctx.getImageData(Math.floor(px), Math.floor(py), 1, 1).data;
+            return "#" + [d[0], d[1], d[2]].map((v) => v.toString(16).padStart(2, "0")).join("");
+          };
+          ok({ busy: CA.app.catchingUp, frozen: CA.app.frozen, wall: [pixelAt(0), pixelAt(1)], progress: CA.app.panes[0].progress.textContent });
+        }))), [x, y]));
+      }
+    }
+    // While catching up, the panes show the new walls at once and say they are updating.
+    const busy = seen.filter((s) => s.frozen);
+    assert.ok(busy.length > 0, `row ${y} at event ${t}: some frames were drawn while catching up (${JSON.stringify(seen)})`);
+    for (const s of busy) {
+      assert.deepEqual(s.wall, ["#3a3a3a", "#3a3a3a"], `row ${y} at event ${t}: the wall just drawn is on both panes`);
+      assert.match(s.progress, /updating/);
+    }
+    await page.mouse.up();
+    await page.waitForTimeout(300);
+    await settle(page);
+    const inc = await page.evaluate((s) => (0, eval)(`(${s})`)(), snapshot.toString());
+    const full = await rebuiltSnapshot(page);
+    same(inc, full, `walls on row ${y} at event ${t}, caught up in slices`);
+    if (when === "end") assert.equal(inc.t, inc.total, "at the end before, at the (new) end after");
+    else assert.equal(inc.t, t, "the timeline stays where it was");
+  }
+  // Pressing Play (or stepping) while searches catch up finishes them first: exact at once.
+  await page.evaluate(() => CA.app.timeline.seek(100));
+  await settle(page);
+  await drag(page, 3, 50, 20, { release: false });
+  const now = await page.evaluate((s) => { CA.app.timeline.step(1); CA.app.drawNow(); return { busy: CA.app.catchingUp, snap: (0, eval)(`(${s})`)() }; }, snapshot.toString());
+  assert.equal(now.busy, false, "a step brings the searches up to date first");
+  await page.mouse.up();
+  const full = await rebuiltSnapshot(page);
+  assert.equal(now.snap.t, 101);
+  for (const i of [0, 1]) assert.equal(now.snap.panes[i].states, full.panes[i].states, `pane ${i}: states after a step during the catch-up`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

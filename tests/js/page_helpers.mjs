@@ -52,13 +52,16 @@ export async function openPage(browser, url, { context, viewport = { width: 1366
   return { page, context: ctx, errors };
 }
 
-/** Waits until the page has started and has no rebuild or redraw pending. */
+/**
+ * Waits until the page has started, has no rebuild or redraw pending, and no search is
+ * catching up with an edit. (waitForFunction does not wait for a promise the predicate
+ * returns: the catch-up is polled a frame at a time.)
+ */
 export async function settle(page) {
   await page.waitForFunction(() => window.CA && window.CA.app && window.CA.app.model.grid, null, { timeout: 20000 });
-  await page.waitForFunction(
+  await page.waitForFunction(() => !CA.app.catchingUp && !CA.app.frozen, null, { timeout: 60000, polling: "raf" });
+  await page.evaluate(
     () => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok(!CA.app.drawPending && !CA.app.rebuildPending && !CA.app.layoutPending)))),
-    null,
-    { timeout: 20000 },
   );
 }
 

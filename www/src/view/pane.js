@@ -17,6 +17,7 @@ import { Renderer } from "./render.js";
 /** @typedef {import("../core/format.js").XY} XY */
 /** The optimum a pane is compared with (`onPath`: the cells of a shortest path). @typedef {{ found: boolean, length: number | null, name: string, error?: string, onPath?: Set<number> | null }} Reference */
 /** What a pane draws besides its search (`layers`: the Overlays panel's choice for a pane). @typedef {{ model: MapModel, showCone: boolean, hover: XY | null, exact?: ArrayLike<number> | null, layers?: (p: Pane) => import("../workbench/views.js").Layers | null }} View */
+/** A catch-up after an edit (see Pane.job). @typedef {{ phase: "to", t: number } | { phase: "end", back: number | null }} Job */
 
 const LETTERS = ["A", "B"];
 
@@ -36,6 +37,13 @@ export class Pane {
     /** Whether a wall edited in place changed the rest of the run: total, the result and
      * the final counters are those of before until completeRun(). */
     this.runStale = false;
+    /** After an edit that started the search over on a large map: where it must get back to,
+     * done a slice at a time between frames (work) while the pane shows its last picture with
+     * the new walls on it. "to": event t; "end": the end of the run (its length and result),
+     * then back to event `back` when that is before the end. @type {Job | null} */
+    this.job = null;
+    /** Events per ms this search did in its last slice (sizes the next one). */
+    this.rate = 1000;
     /** @type {wasm_bindgen.Difference | null} what "Where A and B differ" drew last */
     this.diffShown = null;
     /** Whether numbers were drawn on the cells last time (they are not on small cells). */
@@ -181,6 +189,7 @@ export class Pane {
     this.total = 0;
     this.final = null;
     this.current = null;
+    this.job = null;
     const problem = checkOptions(this.opts, model);
     try {
       if (problem) throw new Error(problem);
@@ -247,9 +256,81 @@ export class Pane {
     if (r === "restarted") {
       this.last = null;
       this.current = null;
-      this.renderer.painted = null; // the whole picture changes
-    } else this.renderer.invalidateCell(wall.y * s.width + wall.x);
+      this.renderer.painted = null; // the whole picture changes (once the search is back)
+    }
+    this.renderer.invalidateCell(wall.y * s.width + wall.x);
     return r;
+  }
+
+  /**
+   * Brings the search (started over by an edit, or with a stale run) back to event `t`, or
+   * to the end of its run when `t` is null (then back to `back`), in slices (work).
+   * @param {number | null} t
+   * @param {number | null} [back]
+   */
+  catchUp(t, back = null) {
+    this.job = t === null ? { phase: "end", back } : { phase: "to", t };
+  }
+
+  /**
+   * Up to about `n` events of the job (Search.seek in wasm); returns true when it is done,
+   * the search then exactly where the timeline wants it and the pane drawn afresh.
+   * @param {number} n
+   */
+  work(n) {
+    const s = this.search, j = this.job;
+    if (!s || !j) {
+      this.job = null;
+      return true;
+    }
+    const from = s.eventIndex;
+    const want = Math.min(j.phase === "to" ? Math.max(j.t, from) : Infinity, from + Math.max(1, Math.floor(n)), 4294967295);
+    const at = s.seek(want);
+    const ended = at < want; // the run ended before `want`
+    if (ended) {
+      this.finishRun(); // cheap at the end: the length, result and final counters
+      if (j.phase === "end" && j.back !== null && j.back < this.total) {
+        s.reset();
+        this.last = null;
+        this.current = null;
+        this.job = { phase: "to", t: j.back };
+        return false;
+      }
+    } else if (j.phase === "end" || at < j.t) return false;
+    if (!ended) {
+      const r = s.step(0);
+      this.last = r.last;
+      this.current = r.current;
+    }
+    this.job = null;
+    this.renderer.painted = null;
+    return true;
+  }
+
+  /** Does what is left of the job at once. */
+  finishJob() {
+    while (this.job) this.work(Infinity);
+  }
+
+  /**
+   * While the job runs: the last picture with the walls edited since painted on it, the cone
+   * and the endpoints (what depends on the run, the path and the rings, waits for it).
+   * @param {View} view
+   */
+  drawFrozen(view) {
+    const m = view.model, r = this.renderer;
+    if (!this.search || r.w !== m.width || r.h !== m.height) return;
+    r.patch(this.search);
+    r.dirty.length = 0;
+    r.blit(performance.now());
+    if (view.showCone) {
+      if (filters(this.opts)) overlay.cone(r, m.start, m.goal, this.opts.minCos);
+      overlay.vector(r, m.start, m.goal);
+    }
+    if (view.hover) overlay.ring(r, view.hover, "#444", 6);
+    overlay.endpoint(r, m.start, colors().start, "S");
+    overlay.endpoint(r, m.goal, colors().goal, "E");
+    this.progress.textContent = "updating after the edit …";
   }
 
   /**
@@ -259,6 +340,7 @@ export class Pane {
   goTo(t) {
     const s = this.search;
     if (!s) return;
+    this.finishJob();
     const k = Math.max(0, Math.min(t, this.total));
     const cur = s.eventIndex;
     if (k === cur && (k === 0 || this.last)) return;
@@ -286,7 +368,7 @@ export class Pane {
   }
 
   get eventIndex() { return this.search ? this.search.eventIndex : 0; }
-  get finished() { return !!this.search && this.search.eventIndex >= this.total; }
+  get finished() { return !!this.search && !this.job && this.search.eventIndex >= this.total; }
 
   /**
    * The node being expanded at this moment (id): the cell expanded last (an ant's cell for

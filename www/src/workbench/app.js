@@ -31,6 +31,9 @@ import { currentTool, markLesson, persist, restore, setLarge, updateHash, wireSh
 /** @typedef {import("../core/format.js").XY} XY */
 /** @typedef {import("../map/model.js").ChangeKind} ChangeKind */
 
+/** Main-thread time a frame may spend bringing searches up to date after edits (ms). */
+const SLICE_MS = 12;
+
 export class App {
   constructor() {
     this.model = new MapModel();
@@ -52,6 +55,18 @@ export class App {
     this.refStale = {};
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.settleTimer = undefined;
+    /** The timeline was at its end when an edit started a catch-up: it goes to the new end. */
+    this.followEnd = false;
+    /** Runs were completed in slices after a drag (the timeline is clamped to them after). */
+    this.jobsRan = false;
+    /** Whether the last frame showed the panes as they were before edits being caught up with. */
+    this.frozen = false;
+    /** Main-thread ms a frame may spend catching up with edits, and the most events it may
+     * do (tests make it small to watch a catch-up over many frames). */
+    this.sliceMs = SLICE_MS;
+    this.sliceMax = Infinity;
+    /** Events per ms of the optimum's search in its last slice. */
+    this.refRate = 1000;
     this.drawPending = false;
     this.rebuildPending = false;
     this.layoutPending = false;
@@ -128,7 +143,7 @@ export class App {
    */
   editWall(wall) {
     if (this.rebuildPending || this.activePanes().some((p) => !p.search)) return false;
-    const t = this.timeline.t, wasAtEnd = t >= this.timeline.total;
+    const t = this.timeline.t, atEnd = t >= this.timeline.total;
     const results = this.activePanes().map((p) => ({ p, r: p.editWall(wall) }));
     const id = wall.y * this.model.width + wall.x;
     for (const k of Object.keys(this.refSearches)) {
@@ -144,48 +159,106 @@ export class App {
       const ref = this.refs[nb];
       if (!(ref && wall.blocked && ref.onPath && !ref.onPath.has(id))) delete this.refs[nb];
     }
-    let moved = false;
     for (const { p, r } of results) {
-      if (r === "restarted") moved = true;
-      if (r !== false) continue;
-      moved = true;
-      const err = p.build(this.model);
-      if (err) message(`Pane ${p.letter} (${plannerSpec(p.opts.algorithm)?.label ?? p.opts.algorithm}) cannot run: ${err}`, "error", "pane-" + p.index);
-      else clearMessage("pane-" + p.index);
-    }
-    if (moved) {
-      // The end of the timeline is shown: the runs are needed now.
-      if (wasAtEnd) {
-        for (const p of this.activePanes()) if (p.runStale) p.finishRun(); // left at its end
-        this.timeline.t = this.timeline.total;
+      if (r === false) {
+        // ACO is planned anew (and run to its end), then put where the timeline is.
+        const err = p.build(this.model);
+        if (err) message(`Pane ${p.letter} (${plannerSpec(p.opts.algorithm)?.label ?? p.opts.algorithm}) cannot run: ${err}`, "error", "pane-" + p.index);
+        else clearMessage("pane-" + p.index);
+        if (!atEnd) p.goTo(t);
+        this.followEnd = this.followEnd || atEnd;
+      } else if (r === "restarted") {
+        // Back to where the timeline is (the end: the new end) a slice a frame (runJobs).
+        p.catchUp(atEnd ? null : t);
+        this.followEnd = this.followEnd || atEnd;
       }
-      this.timeline.rebuilt();
-    } else this.requestDraw();
+    }
+    this.requestDraw();
     clearTimeout(this.settleTimer);
     this.settleTimer = setTimeout(() => this.settle(), 200);
     return true;
   }
 
-  /** After edits in place: the runs they changed are run to the end again (see Pane.completeRun). */
+  /** Whether searches are being brought up to date after edits (the panes wait, drawn as they were). */
+  get catchingUp() {
+    return this.activePanes().some((p) => p.job) || this.refsToRun().length > 0;
+  }
+
+  /** The optima that a finished pane needs and an edit made stale: run again in slices too. */
+  refsToRun() {
+    if (this.activePanes().some((p) => p.job)) return [];
+    return Object.keys(this.refSearches).map(Number).filter((nb) => !this.refs[nb] && this.activePanes().some((p) => p.finished && Number(p.opts.neighborhood) === nb));
+  }
+
+  /**
+   * Slices of the searches' catch-up after edits, for at most SLICE_MS of this frame (each
+   * slice sized by the events per ms its search did last); when the last one ends, the
+   * timeline is put back (at the new end if it was at the end). Returns whether work is left.
+   */
+  runJobs() {
+    const t0 = performance.now();
+    let events = this.sliceMax;
+    for (let slices = 0; ; slices++) {
+      const left = this.sliceMs - (performance.now() - t0);
+      const pane = this.activePanes().find((p) => p.job);
+      const nb = pane ? null : this.refsToRun()[0];
+      if (!pane && nb === undefined) break;
+      if ((left <= 0.5 || events <= 0) && slices > 0) return true;
+      const s = pane ? pane.search : this.refSearches[Number(nb)];
+      if (!s) break;
+      const rate = pane ? pane.rate : this.refRate;
+      const n = Math.min(events, Math.max(200, Math.floor(rate * left)));
+      const from = s.eventIndex, ts = performance.now();
+      if (pane) pane.work(n);
+      else {
+        const want = from + n;
+        if (s.seek(want) < want) this.refs[Number(nb)] = this.reference(Number(nb));
+      }
+      const dt = performance.now() - ts, did = Math.abs(s.eventIndex - from);
+      events -= Math.max(1, did);
+      if (dt > 0.3 && did > 100) {
+        if (pane) pane.rate = did / dt;
+        else this.refRate = did / dt;
+      }
+    }
+    if (this.followEnd || this.jobsRan) {
+      this.timeline.t = this.followEnd ? this.timeline.total : Math.min(this.timeline.t, this.timeline.total);
+      this.followEnd = false;
+    }
+    // Done: the panes are drawn afresh (two full paints, the lists, the sentences) in the next
+    // frame when this one has spent its share already, so no frame does both.
+    return performance.now() - t0 > this.sliceMs / 3;
+  }
+
+  /** Everything the edits left to do, at once (before the clock moves, an export). */
   completeRuns() {
     let any = false;
     for (const p of this.activePanes()) {
-      if (p.runStale) {
-        p.completeRun();
-        any = true;
-      }
+      if (p.job || p.runStale) any = true;
+      p.finishJob();
+      if (p.runStale) p.completeRun();
+    }
+    if (this.followEnd) {
+      this.timeline.t = this.timeline.total;
+      this.followEnd = false;
     }
     if (any) this.requestDraw();
   }
 
-  /** The edits have stopped (no drag going on): complete the runs, update the link. */
+  /** The edits have stopped (no drag going on): complete the runs in slices, update the link. */
   settle() {
     if (this.editor.drag) {
       this.settleTimer = setTimeout(() => this.settle(), 200);
       return;
     }
-    this.completeRuns();
-    this.timeline.rebuilt();
+    const t = this.timeline.t;
+    for (const p of this.activePanes()) {
+      if (!p.runStale) continue;
+      if (!p.job) p.catchUp(null, t);
+      else if (p.job.phase === "to") p.catchUp(null, p.job.t);
+    }
+    this.jobsRan = true;
+    this.requestDraw();
     updateHash(this);
   }
 
@@ -386,6 +459,18 @@ export class App {
     if (this.rebuildPending) this.rebuildNow();
     if (this.hover && !m.contains(this.hover.x, this.hover.y)) this.hover = null;
     const view = this.currentView();
+    if (this.catchingUp && this.runJobs()) {
+      // Edits are being caught up with: the panes show their last picture with the new walls
+      // (the counters, lists and sentences wait for the searches); again next frame.
+      for (const p of this.activePanes()) p.drawFrozen(view);
+      this.frozen = true;
+      this.placeTips();
+      this.playback.update();
+      this.requestDraw();
+      return;
+    }
+    this.jobsRan = false;
+    this.frozen = false;
     const now = performance.now();
     for (const p of this.activePanes()) {
       p.draw(view);
@@ -503,11 +588,12 @@ export class App {
     this.requestDraw();
   }
 
-  /** The hover card of the pane under the pointer; the other panes show none. */
+  /** The hover card of the pane under the pointer; the other panes show none (nor while edits are caught up with). */
   placeTips() {
+    const busy = this.catchingUp;
     for (const p of this.panes) {
       const t = this.tipAt, hover = this.hover;
-      const on = !!(hover && t && t.pane === p.index && p.search);
+      const on = !!(hover && t && t.pane === p.index && p.search && !busy);
       p.tip.hidden = !on;
       if (!on || !hover || !t) continue;
       p.fillTip(hover, this.model);

@@ -102,6 +102,7 @@ export class Slides {
   /** Draws the current view on this.canvas (the page's own drawing is redone after). */
   compose() {
     const app = this.app, panes = app.activePanes();
+    app.completeRuns(); // searches still catching up with an edit: brought up to date first
     const maps = this.drawPanes();
     const dpr = window.devicePixelRatio || 1, pad = Math.round(16 * dpr), gap = Math.round(24 * dpr);
     /** @param {number} px @param {number} [w] */
