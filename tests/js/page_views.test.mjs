@@ -249,42 +249,81 @@ test("the PNG export holds the panes, counters and legend and decodes", async ()
   await context.close();
 });
 
-test("the WebM export records the animation at the chosen speed and decodes in a <video>", async () => {
+/** In the page: the last video loaded in a <video>, its duration, and the colours of a frame decoded from it. */
+async function decodeLastVideo() {
+  const blob = CA.app.views.slides.lastBlob;
+  const v = document.createElement("video");
+  v.muted = true;
+  v.src = URL.createObjectURL(blob);
+  await new Promise((ok, fail) => { v.onloadedmetadata = ok; v.onerror = () => fail(new Error("the video does not load")); });
+  // MediaRecorder writes no duration: seeking far makes the browser find it.
+  v.currentTime = 1e6;
+  await new Promise((ok) => { v.onseeked = ok; });
+  const duration = v.duration;
+  // A frame in the held end: the finished searches.
+  v.currentTime = Math.max(0, duration - 0.5);
+  await new Promise((ok) => { v.onseeked = ok; });
+  const c = document.createElement("canvas");
+  c.width = v.videoWidth; c.height = v.videoHeight;
+  const ctx = c.getContext("2d");
+  ctx.drawImage(v, 0, 0);
+  const data = ctx.getImageData(0, 0, c.width, c.height).data;
+  // Pixels near the palette's wall, CLOSED and path colours (VP8/VP9 are lossy).
+  const near = (r, g, b) => { let n = 0; for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i] - r) < 24 && Math.abs(data[i + 1] - g) < 24 && Math.abs(data[i + 2] - b) < 24) n++; return n; };
+  let dark = 0;
+  for (let i = 0; i < data.length; i += 4) if (data[i] < 100 && data[i + 1] < 100 && data[i + 2] < 100) dark++;
+  const s = CA.app.views.slides;
+  return { size: blob.size, type: blob.type, w: v.videoWidth, h: v.videoHeight, duration, dark, wall: near(0x3a, 0x3a, 0x3a), closed: near(0xa9, 0xd4, 0xef), path: near(0xe6, 0x9f, 0x00),
+    composed: s.recorded, frames: s.frames, made: s.made, status: s.status.textContent, t: CA.app.timeline.t, total: CA.app.timeline.total };
+}
+
+test("the WebM export encodes every frame at its exact time (WebCodecs): duration and colours of a decoded frame", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#w=16&h=16&rate=0.1&seed=2&cmp=1", { viewport: VIEWPORTS.desktop });
   await showViews(page);
-  assert.ok(await page.evaluate(() => typeof MediaRecorder !== "undefined" && MediaRecorder.isTypeSupported("video/webm")), "this chromium records WebM");
-  await page.selectOption("#video-speed", "500");
+  assert.ok(await page.evaluate(() => typeof VideoEncoder === "function"), "this chromium has WebCodecs");
+  await page.selectOption("#video-speed", "100");
   const download = page.waitForEvent("download", { timeout: 60000 });
   await page.click("#export-video");
   const d = await download;
   assert.match(d.suggestedFilename(), /\.webm$/);
-  const r = await page.evaluate(async () => {
-    const blob = CA.app.views.slides.lastBlob;
-    const v = document.createElement("video");
-    v.muted = true;
-    v.src = URL.createObjectURL(blob);
-    await new Promise((ok, fail) => { v.onloadedmetadata = ok; v.onerror = () => fail(new Error("the video does not load")); });
-    // MediaRecorder writes no duration: seeking far makes the browser find it.
-    v.currentTime = 1e6;
-    await new Promise((ok) => { v.onseeked = ok; });
-    const duration = v.duration;
-    v.currentTime = duration / 2;
-    await new Promise((ok) => { v.onseeked = ok; });
-    const c = document.createElement("canvas");
-    c.width = v.videoWidth; c.height = v.videoHeight;
-    const ctx = c.getContext("2d");
-    ctx.drawImage(v, 0, 0);
-    const data = ctx.getImageData(0, 0, c.width, c.height).data;
-    let dark = 0;
-    for (let i = 0; i < data.length; i += 4) if (data[i] < 100 && data[i + 1] < 100 && data[i + 2] < 100) dark++;
-    return { size: blob.size, type: blob.type, w: v.videoWidth, h: v.videoHeight, duration, dark, composed: CA.app.views.slides.recorded, frames: CA.app.views.slides.frames, t: CA.app.timeline.t, total: CA.app.timeline.total };
-  });
+  const r = await page.evaluate(decodeLastVideo);
   assert.equal(r.type, "video/webm");
   assert.ok(r.size > 1000, `non-empty (${r.size} bytes)`);
   assert.deepEqual([r.w, r.h], r.composed);
+  assert.match(r.made.via, /^webcodecs VP[89]$/);
+  // The duration the speed gives: every event at 100 events/s, then the end held 1.5 s;
+  // within one frame (1/30 s) of it, whatever the machine's load.
+  const expected = r.total / 100 + 1.5;
+  assert.ok(Math.abs(r.duration - expected) <= 1 / 30 + 1e-3, `duration ${r.duration} s, expected ${expected} s (${r.total} events at 100/s + 1.5 s)`);
+  assert.equal(r.frames, r.made.frames, "every planned frame was encoded");
+  assert.equal(r.frames, Math.ceil((r.total * 30) / 100) + 46);
+  assert.match(r.status, /Video saved: .* frames at 30 frames\/s/);
+  // The decoded end frame has the map's colours: walls, CLOSED cells and the path.
+  assert.ok(r.wall > 50 && r.closed > 50 && r.path > 20, `map colours in a decoded frame: wall ${r.wall}, closed ${r.closed}, path ${r.path}`);
+  assert.equal(r.t, r.total, "the video played to the end");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("without WebCodecs the WebM export falls back to MediaRecorder and says so", async () => {
+  const context = await browser.newContext({ viewport: VIEWPORTS.desktop });
+  await context.addInitScript(() => { delete window.VideoEncoder; });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL + "#w=16&h=16&rate=0.1&seed=2&cmp=1", { context });
+  await showViews(page);
+  assert.ok(await page.evaluate(() => typeof VideoEncoder === "undefined" && typeof MediaRecorder !== "undefined" && MediaRecorder.isTypeSupported("video/webm")), "no VideoEncoder, MediaRecorder with WebM");
+  await page.selectOption("#video-speed", "500");
+  const download = page.waitForEvent("download", { timeout: 60000 });
+  await page.click("#export-video");
+  assert.match(await page.textContent("#slides-status"), /no WebCodecs VideoEncoder.*MediaRecorder.*drops frames/);
+  const d = await download;
+  assert.match(d.suggestedFilename(), /\.webm$/);
+  const r = await page.evaluate(decodeLastVideo);
+  assert.equal(r.type, "video/webm");
+  assert.ok(r.size > 1000, `non-empty (${r.size} bytes)`);
+  assert.equal(r.made.via, "mediarecorder");
+  assert.match(r.status, /no WebCodecs VideoEncoder.*Video saved/);
   // MediaRecorder stamps frames in real time, and a software encoder on a busy machine drops
-  // some (on the 2-core test machine often all but the first few): the duration is only
-  // checked to be found; a decoded frame is checked below.
+  // some: the duration is only checked to be found; a decoded frame is checked.
   assert.ok(Number.isFinite(r.duration) && r.duration >= 0, `duration ${r.duration} s for ${r.total} events`);
   assert.ok(r.frames >= 3, `${r.frames} frames handed to the recorder`);
   assert.ok(r.dark > 100, "a decoded frame shows the map and the text");

@@ -1,7 +1,12 @@
-// "For slides": the current view as a PNG, and the animation as a WebM video recorded with
-// MediaRecorder from a canvas, at a chosen speed. Both pictures are composed on a canvas of
-// their own: the panes as drawn, each with its title and counters, the sentence comparing
-// them, the overlays' caption, and the legend.
+// "For slides": the current view as a PNG, and the animation as a WebM video at a chosen
+// speed: each frame composed, encoded with WebCodecs (VideoEncoder, VP8 or VP9) and given
+// its exact timestamp, put into a WebM file by webm-muxer (bundled into the page's script),
+// faster than real time and never dropping a frame; where a browser has no VideoEncoder,
+// recorded with MediaRecorder in real time instead (it drops frames under load, the page
+// says so). Both pictures are composed on a canvas of their own: the panes as drawn, each
+// with its title and counters, the sentence comparing them, the overlays' caption, and the
+// legend.
+import { ArrayBufferTarget, Muxer } from "webm-muxer";
 import { el } from "../core/dom.js";
 import { errText } from "../core/format.js";
 import { message } from "../core/messages.js";
@@ -14,6 +19,50 @@ import { Renderer } from "../view/render.js";
  * for the video (the encoder is software in most browsers without a GPU: smaller frames
  * are dropped less on a busy machine). */
 const MAP_SIDE = { png: 560, video: 360 };
+
+/** Frames a second of an encoded video, and how long its last frame stays (s). */
+export const VIDEO_FPS = 30;
+export const VIDEO_HOLD_S = 1.5;
+
+/** Whether this browser encodes video itself (WebCodecs). */
+export function hasVideoEncoder() {
+  return typeof VideoEncoder === "function" && typeof VideoFrame === "function";
+}
+
+/**
+ * The first of VP8 and VP9 this browser's VideoEncoder takes at this size, with the codec's
+ * WebM name, or null.
+ * @param {number} width
+ * @param {number} height
+ * @returns {Promise<{ config: VideoEncoderConfig, mux: string, name: string } | null>}
+ */
+async function encoderConfig(width, height) {
+  for (const [codec, mux, name] of [["vp8", "V_VP8", "VP8"], ["vp09.00.10.08", "V_VP9", "VP9"]]) {
+    /** @type {VideoEncoderConfig} */
+    const config = { codec, width, height, bitrate: 4_000_000, framerate: VIDEO_FPS, latencyMode: "quality" };
+    try {
+      const s = await VideoEncoder.isConfigSupported(config);
+      if (s.supported) return { config, mux, name };
+    } catch {
+      // not this one
+    }
+  }
+  return null;
+}
+
+/**
+ * The frames of a video of `total` events at `speed` events/s: frame k shows event
+ * min(total, round(k · speed / fps)) at time k / fps; the end stays VIDEO_HOLD_S, and a last
+ * frame at the very end makes the file's duration exactly frames / fps.
+ * @param {number} total
+ * @param {number} speed
+ */
+export function videoPlan(total, speed) {
+  const moving = Math.ceil((total * VIDEO_FPS) / speed); // frames until the end is reached
+  const hold = Math.round(VIDEO_HOLD_S * VIDEO_FPS);
+  const last = moving + hold; // the index of the last frame
+  return { moving, hold, frames: last + 1, duration: last / VIDEO_FPS, eventAt: (/** @type {number} */ k) => Math.min(total, Math.round((k * speed) / VIDEO_FPS)) };
+}
 
 /** Speeds offered for the video, events per second. */
 const SPEEDS = [20, 100, 500, 2000, 10000];
@@ -56,6 +105,10 @@ export class Slides {
     this.lastBlob = null;
     /** @type {MediaRecorder | null} */
     this.recorder = null;
+    /** @type {{ stop: boolean } | null} an encoding under way (WebCodecs) */
+    this.encoding = null;
+    /** What the last video was made with, and what its duration must be. @type {{ via: string, frames: number, duration: number | null } | null} */
+    this.made = null;
     /** @type {[number, number] | null} the picture's size while recording (it cannot change) */
     this.locked = null;
     /** Frames handed to the recorder by the last recording. */
@@ -68,7 +121,7 @@ export class Slides {
     this.speed.value = "500";
     this.status = el("p", { class: "help", id: "slides-status", "aria-live": "polite" });
     this.pngButton = el("button", { type: "button", id: "export-png", text: "PNG of this view", onclick: () => this.png() });
-    this.videoButton = el("button", { type: "button", id: "export-video", text: "Video (WebM)", onclick: () => (this.recorder ? this.stop() : this.video()) });
+    this.videoButton = el("button", { type: "button", id: "export-video", text: "Video (WebM)", onclick: () => (this.recorder || this.encoding ? this.stop() : this.video()) });
     this.root = el("div", { class: "slides" }, [
       el("h3", { text: "For slides" }),
       el("p", { class: "help", text: "The panes as shown, with their titles, counters, the comparison and the legend." }),
@@ -212,27 +265,129 @@ export class Slides {
     setTimeout(() => URL.revokeObjectURL(url), 60000);
   }
 
-  /** Records the animation from event 0 to the end at the chosen speed, as WebM. */
+  /**
+   * The animation from event 0 to the end at the chosen speed, as WebM: encoded frame by
+   * frame with WebCodecs where the browser has it, else recorded with MediaRecorder.
+   */
   video() {
-    const type = webmType();
-    if (!type || typeof this.canvas.captureStream !== "function") {
-      this.status.textContent = "This browser cannot record video (no MediaRecorder with WebM): export PNGs instead.";
-      return;
-    }
+    if (hasVideoEncoder()) {
+      this.encode().catch((e) => {
+        this.status.textContent = "The video could not be made: " + errText(e);
+        this.finishVideo();
+      });
+    } else this.record("This browser has no WebCodecs VideoEncoder: the video is recorded with MediaRecorder in real time, which drops frames when the machine is busy, so its length may not match the speed exactly. ");
+  }
+
+  /**
+   * Puts the picture's size for a video (that of the end's frame, with a line to spare, even
+   * sides for the encoder) and the timeline at event 0.
+   */
+  prepareVideo() {
     const app = this.app, tl = app.timeline;
-    const speed = Number(this.speed.value) || 500;
     tl.pause();
-    // The picture keeps the size of the end's frame (text lines come and go as it plays),
-    // with a line to spare.
     this.locked = null;
     this.mode = "video";
     tl.toEnd();
     app.drawNow();
     this.compose();
-    this.locked = [this.canvas.width, this.canvas.height + Math.round(20 * (window.devicePixelRatio || 1))];
+    const even = (/** @type {number} */ v) => v + (v % 2);
+    this.locked = [even(this.canvas.width), even(this.canvas.height + Math.round(20 * (window.devicePixelRatio || 1)))];
     tl.seek(0);
     app.drawNow();
     this.compose();
+  }
+
+  /** Back to the page after a video (made, stopped or failed). */
+  finishVideo() {
+    this.recorder = null;
+    this.encoding = null;
+    this.recorded = this.locked;
+    this.locked = null;
+    this.mode = "png";
+    this.videoButton.textContent = "Video (WebM)";
+    this.app.requestDraw();
+  }
+
+  /**
+   * WebCodecs: every frame composed at its event (videoPlan), encoded with its exact
+   * timestamp and muxed into WebM; as fast as the encoder goes, a few frames queued at most.
+   */
+  async encode() {
+    const app = this.app, tl = app.timeline;
+    const speed = Number(this.speed.value) || 500;
+    this.prepareVideo();
+    const [W, H] = /** @type {[number, number]} */ (this.locked);
+    const codec = await encoderConfig(W, H);
+    if (!codec) {
+      this.mode = "png";
+      this.locked = null;
+      this.record("This browser's VideoEncoder takes neither VP8 nor VP9 at this size: the video is recorded with MediaRecorder in real time, which drops frames when the machine is busy, so its length may not match the speed exactly. ");
+      return;
+    }
+    const plan = videoPlan(tl.total, speed);
+    const job = { stop: false };
+    this.encoding = job;
+    this.videoButton.textContent = "Stop the video";
+    const muxer = new Muxer({ target: new ArrayBufferTarget(), video: { codec: codec.mux, width: W, height: H, frameRate: VIDEO_FPS }, firstTimestampBehavior: "strict" });
+    /** @type {unknown} */
+    let failed = null;
+    const encoder = new VideoEncoder({ output: (chunk, meta) => muxer.addVideoChunk(chunk, meta), error: (e) => { failed = e; } });
+    encoder.configure(codec.config);
+    const us = (/** @type {number} */ k) => Math.round((k * 1e6) / VIDEO_FPS);
+    let shown = -1;
+    try {
+      for (let k = 0; k < plan.frames; k++) {
+        if (job.stop || failed) break;
+        const t = plan.eventAt(k);
+        if (t !== shown) {
+          tl.moveTo(t);
+          this.compose();
+          shown = t;
+        }
+        const frame = new VideoFrame(this.canvas, { timestamp: us(k), duration: us(k + 1) - us(k) });
+        encoder.encode(frame, { keyFrame: k % (2 * VIDEO_FPS) === 0 });
+        frame.close();
+        this.frames = k + 1;
+        // A few frames in the encoder at most; the page is drawn and says how far it got.
+        while (encoder.encodeQueueSize > 3 && !failed) await new Promise((ok) => setTimeout(ok, 1));
+        if (k % 10 === 0) {
+          this.status.textContent = `Encoding the video… frame ${(k + 1).toLocaleString("en")} of ${plan.frames.toLocaleString("en")} (event ${t.toLocaleString("en")} of ${tl.total.toLocaleString("en")})`;
+          await new Promise((ok) => setTimeout(ok, 0));
+        }
+      }
+      if (!failed) await encoder.flush();
+    } finally {
+      if (encoder.state !== "closed") encoder.close();
+    }
+    if (failed) throw failed;
+    if (job.stop) {
+      this.status.textContent = "Video stopped: nothing saved.";
+      this.finishVideo();
+      return;
+    }
+    muxer.finalize();
+    const blob = new Blob([muxer.target.buffer], { type: "video/webm" });
+    this.lastBlob = blob;
+    this.made = { via: "webcodecs " + codec.name, frames: plan.frames, duration: plan.duration };
+    this.finishVideo();
+    this.save(blob, `cosine-astar-${speed}-events-per-s.webm`);
+    this.status.textContent = `Video saved: ${Math.round(blob.size / 1024)} kB, ${W} × ${H}, ${speed.toLocaleString("en")} events/s: ${plan.frames.toLocaleString("en")} frames at ${VIDEO_FPS} frames/s, ${plan.duration.toFixed(2)} s (the end held ${VIDEO_HOLD_S} s; WebM, ${codec.name}, every frame at its exact time).`;
+  }
+
+  /**
+   * MediaRecorder (where there is no VideoEncoder): the animation played in real time at the
+   * chosen speed, a frame composed at most 20 times a second.
+   * @param {string} why what the page says about this way of recording
+   */
+  record(why) {
+    const type = webmType();
+    if (!type || typeof this.canvas.captureStream !== "function") {
+      this.status.textContent = why + "This browser cannot record video either (no MediaRecorder with WebM): export PNGs instead.";
+      return;
+    }
+    const app = this.app, tl = app.timeline;
+    const speed = Number(this.speed.value) || 500;
+    this.prepareVideo();
     // A frame exactly when one is composed (requestFrame), the held last one included. The
     // canvas is in the document while recording (out of sight): detached, chromium hands
     // the recorder hardly any frames.
@@ -246,29 +401,27 @@ export class Slides {
     try {
       rec = new MediaRecorder(stream, { mimeType: type });
     } catch (e) {
-      this.status.textContent = "Recording failed: " + errText(e);
+      this.status.textContent = why + "Recording failed: " + errText(e);
       this.mode = "png";
       this.locked = null;
       this.canvas.remove();
       return;
     }
     this.recorder = rec;
+    this.status.textContent = why;
     rec.ondataavailable = (e) => { if (e.data.size) chunks.push(e.data); };
     rec.onstop = () => {
-      this.recorder = null;
       this.canvas.remove();
-      this.recorded = this.locked;
-      this.locked = null;
-      this.mode = "png";
-      this.videoButton.textContent = "Video (WebM)";
+      this.finishVideo();
       const blob = new Blob(chunks, { type: "video/webm" });
       this.lastBlob = blob;
+      this.made = { via: "mediarecorder", frames: this.frames, duration: null };
       if (!blob.size) {
-        this.status.textContent = "The recording came out empty.";
+        this.status.textContent = why + "The recording came out empty.";
         return;
       }
       this.save(blob, `cosine-astar-${speed}-events-per-s.webm`);
-      this.status.textContent = `Video saved: ${Math.round(blob.size / 1024)} kB, ${this.canvas.width} × ${this.canvas.height}, ${speed.toLocaleString("en")} events/s (${type}).`;
+      this.status.textContent = why + `Video saved: ${Math.round(blob.size / 1024)} kB, ${this.canvas.width} × ${this.canvas.height}, ${speed.toLocaleString("en")} events/s (${type}, recorded in real time).`;
     };
     rec.start(250);
     this.videoButton.textContent = "Stop recording";
@@ -292,7 +445,7 @@ export class Slides {
         this.frames++;
         app.drawNow();
       }
-      this.status.textContent = `Recording… event ${tl.t.toLocaleString("en")} of ${tl.total.toLocaleString("en")}`;
+      this.status.textContent = why + `Recording… event ${tl.t.toLocaleString("en")} of ${tl.total.toLocaleString("en")}`;
       // The last frame stays a second and a half on screen.
       if (tl.atEnd && !endedAt) endedAt = now;
       if (endedAt && now - endedAt > 1500) rec.stop();
@@ -302,6 +455,7 @@ export class Slides {
   }
 
   stop() {
+    if (this.encoding) this.encoding.stop = true;
     if (this.recorder && this.recorder.state !== "inactive") this.recorder.stop();
   }
 }
