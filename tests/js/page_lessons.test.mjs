@@ -374,3 +374,23 @@ test("a failing map of the Experiment opens in the panes with one click: the sam
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("ACO never appears among the Experiment's failing maps: its ants back up out of dead ends, so on a map BFS solves one always reaches E", () => {
+  // The hardest settings for the colony: one ant, one iteration, 35 % walls, random pairs,
+  // 4- and 8-connected. Every map the experiment draws has a path (BFS found it), and ACO
+  // finds one on each, so there is no ACO run to reproduce from the failure list (the
+  // list names the strict filter's failures).
+  const { Experiment } = wasmInNode();
+  for (const neighborhood of [4, 8]) {
+    const exp = new Experiment({ size: 30, rates: [0.35], maps: 20, seed: 5, pairs: "random", algorithms: ["bfs", "aco", "improved-strict"], minBatchUs: 0, batches: 1,
+      options: { neighborhood, aco: { ants: 1, iterations: 1 } } });
+    while (exp.step());
+    const failures = JSON.parse(JSON.stringify(exp.failures()));
+    const report = JSON.parse(JSON.stringify(exp.report()));
+    exp.free();
+    const aco = report.rows.find((r) => r.algorithm === "aco");
+    assert.equal(aco.success_rate, 1, `${neighborhood}-connected: ACO solved every map`);
+    assert.deepEqual(failures.filter((f) => f.algorithm === "aco"), []);
+    if (neighborhood === 4) assert.ok(failures.some((f) => f.algorithm === "improved-strict"), "the list does name failures (strict's)");
+  }
+});

@@ -317,6 +317,8 @@ export class App {
         "improved-deferred": { algorithm: "improved", filter: "deferred" },
         "improved-off": { algorithm: "improved", filter: "off" },
       };
+      // (ACO is never listed: its ants back up out of dead ends, so on a map where BFS finds a
+      // path some ant always reaches E; tests/js/page_lessons.test.mjs checks it.)
       const b = as[f.algorithm] || { algorithm: f.algorithm };
       const opts = [{ algorithm: "astar" }, b].map((x) => /** @type {PaneOptions} */ ({ ...defaultOptions(String(x.algorithm)), tie: o.tie, omega: o.omega, minCos: o.minCos, ...x }));
       this.compare = true;
@@ -340,7 +342,7 @@ export class App {
     }, "experiment-map");
     if (ok) {
       message(`Experiment map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % obstacles (seed ${config.seed}, ${config.pairs} placement) is in the panes: ` +
-        `pane B is the ${f.algorithm} search that found no path there.` + (f.algorithm === "aco" ? " (The run's ants used a seed mixed from the map's; the page's ant seed may find a path.)" : ""), "info", "experiment-map");
+        `pane B is the ${f.algorithm} search that found no path there.`, "info", "experiment-map");
       byId("playback").scrollIntoView({ block: "start" });
     }
   }
