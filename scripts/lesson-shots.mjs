@@ -31,9 +31,8 @@ const sizes = SIZES.filter((s) => !named.some((n) => SIZES.some((z) => z.name ==
 /** Waits until the page has no rebuild, redraw or layout pending. */
 async function settle(page) {
   await page.waitForFunction(() => window.CA && window.CA.app && window.CA.app.model.grid, null, { timeout: 20000 });
-  await page.waitForFunction(
-    () => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok(!CA.app.drawPending && !CA.app.rebuildPending && !CA.app.layoutPending)))),
-    null, { timeout: 20000 });
+  // (waitForFunction does not wait for a promise its predicate returns: poll a frame at a time.)
+  await page.waitForFunction(() => !CA.app.drawPending && !CA.app.rebuildPending && !CA.app.layoutPending && !CA.app.catchingUp && !CA.app.frozen, null, { timeout: 20000, polling: "raf" });
 }
 
 mkdirSync(OUT, { recursive: true });
