@@ -22,9 +22,7 @@ mod list;
 mod plain;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
-use plain::{
-    plain_loop, plain_loop4, plain_loop8, PlainBuckets, PlainFloors, PlainGroups, PlainLevels,
-};
+use plain::{plain_buckets, plain_levels, plain_loop, plain_loop8, PlainFloors, PlainGroups};
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
 /// values, so the heap compares integers only: this is the hottest comparison of the
@@ -219,6 +217,11 @@ impl BestFirst {
         // closed, filtered or path; the frame reset marks every cell free or blocked),
         // so they keep the previous search's values: no 20 bytes a cell to rewrite.
         let n = grid.len();
+        // The first time, zeroed memory (from the system, not written cell by cell);
+        // the values are never read before the search writes them.
+        if self.g.is_empty() {
+            (self.g, self.h, self.parent) = (vec![0.0; n], vec![0.0; n], vec![0; n]);
+        }
         self.g.resize(n, f64::INFINITY);
         self.h.resize(n, f64::NAN);
         self.parent.resize(n, NO_PARENT);
@@ -226,6 +229,9 @@ impl BestFirst {
             self.open,
             Open::Levels(_) | Open::Buckets { .. } | Open::Groups(_)
         ) {
+            if self.opened.is_empty() {
+                self.opened = vec![0; n];
+            }
             self.opened.resize(n, 0);
         }
         self.open.clear(grid);
@@ -531,39 +537,43 @@ impl BestFirst {
         }
         // Integer F (the level and bucket queues): 4-connected, the Manhattan or zero
         // heuristic, no cross term.
-        macro_rules! run4 {
-            ($queue:expr) => {
-                if heuristic == Heuristic::Manhattan {
-                    plain_loop4::<_, true>($queue, frame, g, h, parent, opened, seq)
-                } else {
-                    debug_assert_eq!(heuristic, Heuristic::Zero);
-                    plain_loop4::<_, false>($queue, frame, g, h, parent, opened, seq)
-                }
-            };
-        }
+        // Integer F (the level and bucket queues): 4-connected, the Manhattan or zero
+        // heuristic, no cross term.
+        let manhattan = heuristic == Heuristic::Manhattan;
+        debug_assert!(
+            manhattan
+                || heuristic == Heuristic::Zero
+                || !matches!(open, Open::Levels(_) | Open::Buckets { .. })
+        );
+        let o = opened;
         *phase = match open {
-            Open::Levels(queue) if queue.lifo => {
-                let (phase, plain) = run4!(PlainLevels::<true>::take(queue));
-                plain.put_back(queue);
-                phase
-            }
-            Open::Levels(queue) => {
-                let (phase, plain) = run4!(PlainLevels::<false>::take(queue));
-                plain.put_back(queue);
-                phase
-            }
+            Open::Levels(queue) => match (queue.lifo, manhattan) {
+                (true, true) => plain_levels::<true, true>(queue, frame, g, h, parent, o, seq),
+                (true, false) => plain_levels::<true, false>(queue, frame, g, h, parent, o, seq),
+                (false, true) => plain_levels::<false, true>(queue, frame, g, h, parent, o, seq),
+                (false, false) => plain_levels::<false, false>(queue, frame, g, h, parent, o, seq),
+            },
             Open::Buckets { queue, top } => {
-                run4!(PlainBuckets {
-                    queue,
-                    top: *top,
-                    tie,
-                })
-                .0
+                let t = *top;
+                match (tie == TieBreak::HighG, manhattan) {
+                    (true, true) => {
+                        plain_buckets::<true, true>(queue, t, frame, g, h, parent, o, seq)
+                    }
+                    (true, false) => {
+                        plain_buckets::<true, false>(queue, t, frame, g, h, parent, o, seq)
+                    }
+                    (false, true) => {
+                        plain_buckets::<false, true>(queue, t, frame, g, h, parent, o, seq)
+                    }
+                    (false, false) => {
+                        plain_buckets::<false, false>(queue, t, frame, g, h, parent, o, seq)
+                    }
+                }
             }
             Open::Groups(queue)
                 if cfg.neighborhood == Neighborhood::Eight && heuristic == Heuristic::Octile =>
             {
-                plain_loop8(queue, tie, frame, g, h, parent, opened, seq)
+                plain_loop8(queue, tie, frame, g, h, parent, o, seq)
             }
             Open::Groups(queue) if cfg.neighborhood == Neighborhood::Eight => {
                 run!(&mut PlainGroups { queue, tie }, Octile, true)

@@ -27,22 +27,22 @@ use std::collections::BinaryHeap;
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct BucketQueue {
-    lifo: bool,
-    buckets: Vec<Bucket>,
+    pub(super) lifo: bool,
+    pub(super) buckets: Vec<Bucket>,
     /// No non-empty bucket lies below this F.
-    cursor: usize,
-    len: usize,
+    pub(super) cursor: usize,
+    pub(super) len: usize,
     /// Sub-bucket arrays of drained buckets, kept for reuse so that memory follows the
     /// number of F values alive at once, not the number seen.
-    pool: Vec<Vec<Sub>>,
+    pub(super) pool: Vec<Vec<Sub>>,
 }
 
 #[derive(Debug, Clone, Default)]
-struct Bucket {
-    subs: Vec<Sub>,
+pub(super) struct Bucket {
+    pub(super) subs: Vec<Sub>,
     /// No non-empty sub-bucket lies below this key.
-    min_sub: usize,
-    len: usize,
+    pub(super) min_sub: usize,
+    pub(super) len: usize,
 }
 
 #[derive(Debug, Clone, Default)]

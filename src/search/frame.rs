@@ -70,8 +70,17 @@ impl Frame {
         self.start = start;
         self.goal = goal;
         let blocked = self.grid.cells();
-        for c in self.touched.drain(..) {
-            self.state[c as usize] = blocked[c as usize] as u8;
+        if self.touched.len() >= self.state.len() / 16 {
+            // Many cells touched: one pass over the grid (vectorised, a few bytes an
+            // instruction) costs less than a read, a look-up and a store per cell.
+            for (s, &b) in self.state.iter_mut().zip(blocked) {
+                *s = b as u8;
+            }
+            self.touched.clear();
+        } else {
+            for c in self.touched.drain(..) {
+                self.state[c as usize] = blocked[c as usize] as u8;
+            }
         }
         self.counters = Counters::default();
         self.path.clear();

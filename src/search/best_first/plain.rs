@@ -2,7 +2,7 @@
 //! end without building events, ending in exactly the state stepping ends in.
 
 use super::*;
-use crate::search::bucket::Sub;
+use crate::search::bucket::{Bucket, Sub};
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
 /// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
@@ -149,27 +149,146 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
     }
 }
 
-pub(super) struct PlainBuckets<'a> {
-    pub(super) queue: &'a mut BucketQueue,
-    pub(super) top: u32,
-    pub(super) tie: TieBreak,
+/// The [`BucketQueue`]'s parts moved out for the loop, as [`PlainLevels`]; `HIGH` is
+/// the tie-break (high-g: the sub-bucket is H; low-g: `top` − H). It pops exactly as
+/// [`BucketQueue::pop`]; a sub-bucket read to its end is emptied when the pops move
+/// past it rather than at once.
+pub(super) struct PlainBuckets<const HIGH: bool> {
+    buckets: Vec<Bucket>,
+    cursor: usize,
+    len: usize,
+    pool: Vec<Vec<Sub>>,
+    top: u32,
 }
 
-impl IntQueue for PlainBuckets<'_> {
+impl<const HIGH: bool> PlainBuckets<HIGH> {
+    pub(super) fn take(queue: &mut BucketQueue, top: u32) -> Self {
+        debug_assert!(!queue.lifo);
+        PlainBuckets {
+            buckets: std::mem::take(&mut queue.buckets),
+            cursor: queue.cursor,
+            len: queue.len,
+            pool: std::mem::take(&mut queue.pool),
+            top,
+        }
+    }
+
+    pub(super) fn put_back(self, queue: &mut BucketQueue) {
+        queue.buckets = self.buckets;
+        queue.cursor = self.cursor;
+        queue.len = self.len;
+        queue.pool = self.pool;
+    }
+
+    /// A push that needs memory or opens a bucket (out of line, by value, as
+    /// [`PlainLevels::push_cold`]); as [`BucketQueue::push`].
+    #[cold]
+    #[inline(never)]
+    fn push_cold(
+        mut buckets: Vec<Bucket>,
+        mut pool: Vec<Vec<Sub>>,
+        f: usize,
+        sub: usize,
+        cell: u32,
+    ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
+        if f >= buckets.len() {
+            buckets.resize_with(f + 1, Bucket::default);
+        }
+        let b = &mut buckets[f];
+        if b.len == 0 {
+            if b.subs.is_empty() {
+                b.subs = pool.pop().unwrap_or_default();
+            }
+            b.min_sub = sub;
+        } else if sub < b.min_sub {
+            b.min_sub = sub;
+        }
+        if sub >= b.subs.len() {
+            b.subs.resize_with(sub + 1, Sub::default);
+        }
+        b.subs[sub].cells.push(cell);
+        b.len += 1;
+        (buckets, pool)
+    }
+
+    /// The bucket at `f` is drained: its sub-buckets are emptied and go back to the
+    /// pool (out of line, by value).
+    #[cold]
+    #[inline(never)]
+    fn drained(
+        mut buckets: Vec<Bucket>,
+        mut pool: Vec<Vec<Sub>>,
+        f: usize,
+    ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
+        let b = &mut buckets[f];
+        for s in &mut b.subs {
+            s.cells.clear();
+            s.head = 0;
+        }
+        pool.push(std::mem::take(&mut b.subs));
+        (buckets, pool)
+    }
+}
+
+impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
     #[inline(always)]
     fn push(&mut self, f: u32, h: f64, cell: u32) {
-        let sub = match self.tie {
-            TieBreak::HighG => h as u32,
-            TieBreak::LowG => self.top - h as u32,
-            TieBreak::Fifo | TieBreak::Lifo => 0,
-        };
-        self.queue.push(f, sub, cell);
+        let sub = if HIGH { h as u32 } else { self.top - h as u32 } as usize;
+        let f = f as usize;
+        match self.buckets.get_mut(f) {
+            Some(b)
+                if b.len > 0 && sub < b.subs.len() && {
+                    let c = &b.subs[sub].cells;
+                    c.len() < c.capacity()
+                } =>
+            {
+                b.subs[sub].cells.push(cell);
+                b.min_sub = b.min_sub.min(sub);
+                b.len += 1;
+            }
+            _ => {
+                let (buckets, pool) = (
+                    std::mem::take(&mut self.buckets),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.buckets, self.pool) = Self::push_cold(buckets, pool, f, sub, cell);
+            }
+        }
+        // No non-empty bucket lies below the cursor, empty queue or not.
+        self.cursor = self.cursor.min(f);
+        self.len += 1;
     }
     #[inline(always)]
     fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)> {
-        while let Some((f, cell)) = self.queue.pop() {
+        while self.len > 0 {
+            let f = self.cursor;
+            let b = &mut self.buckets[f];
+            if b.len == 0 {
+                self.cursor += 1;
+                continue;
+            }
+            let cell = loop {
+                let s = &mut b.subs[b.min_sub];
+                if s.head < s.cells.len() {
+                    let c = s.cells[s.head];
+                    s.head += 1;
+                    break c;
+                }
+                s.cells.clear();
+                s.head = 0;
+                b.min_sub += 1;
+            };
+            b.len -= 1;
+            self.len -= 1;
+            if b.len == 0 {
+                let (buckets, pool) = (
+                    std::mem::take(&mut self.buckets),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.buckets, self.pool) = Self::drained(buckets, pool, f);
+            }
             if state[cell as usize] == OPEN {
-                return Some((f, cell));
+                return Some((f as u32, cell));
             }
         }
         None
@@ -426,9 +545,7 @@ pub(super) fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
 /// of a unit step), so the estimate is not computed; F is formed in integers; and a
 /// neighbour's state is read when it is visited, which gives the value read before the
 /// visits, as a visit changes only its own cell.
-// Out of line: one function per queue and heuristic, whose registers serve this loop
-// alone.
-#[inline(never)]
+#[inline(always)]
 pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
     mut queue: Q,
     frame: &mut Frame,
@@ -550,6 +667,45 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
     // One insertion number per push, as stepping counts them.
     *seq += (opened + updated) as u32;
     (phase, queue)
+}
+
+/// [`plain_loop4`] on the level queue, out of line (one function per direction and
+/// heuristic, whose registers serve this loop alone), with the queue's parts moved into
+/// locals of this function, so that its cursor and length stay in registers.
+#[inline(never)]
+pub(super) fn plain_levels<const LIFO: bool, const MANHATTAN: bool>(
+    queue: &mut LevelQueue,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    let plain = PlainLevels::<LIFO>::take(queue);
+    let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
+    plain.put_back(queue);
+    phase
+}
+
+/// [`plain_loop4`] on the bucket queue, out of line as [`plain_levels`]; `HIGH` is the
+/// tie-break (high-g, else low-g).
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn plain_buckets<const HIGH: bool, const MANHATTAN: bool>(
+    queue: &mut BucketQueue,
+    top: u32,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    let plain = PlainBuckets::<HIGH>::take(queue, top);
+    let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
+    plain.put_back(queue);
+    phase
 }
 
 /// [`plain_loop`] for an 8-connected grid with the octile heuristic, without cross
