@@ -11,7 +11,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::Arc;
 
-use super::bucket::{floor_bucket, BucketQueue, FloorQueue, GroupQueue, LevelQueue};
+use super::bucket::{floor_bucket, group_floor, BucketQueue, FloorQueue, GroupQueue, LevelQueue};
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -386,13 +386,9 @@ impl BestFirst {
             let e = self.entry(cell);
             match &mut self.open {
                 Open::Floors(queue) => queue.push(floor_bucket(from_order_bits(e.f)), e),
-                Open::Groups(queue) => queue.push(
-                    floor_bucket(from_order_bits(e.f)),
-                    e.f,
-                    e.tie,
-                    e.seq,
-                    e.cell,
-                ),
+                Open::Groups(queue) => {
+                    queue.push(group_floor(from_order_bits(e.f)), e.f, e.tie, e.seq, e.cell)
+                }
                 Open::Heap(heap) => heap.push(e),
                 Open::Buckets { .. } | Open::Levels(_) => {}
             }

@@ -525,6 +525,25 @@ mod floor_tests {
     }
 }
 
+/// The number of floors of a [`GroupQueue`] at most: F from 2²⁰ on share the last one
+/// (order is kept, as the floor stays monotone in F).
+pub const GROUP_FLOORS: u32 = 1 << 22;
+
+/// The floor of a [`GroupQueue`] entry of priority `f`: ⌊4·F⌋, so that a floor (a
+/// quarter of a unit of F) holds few distinct F, with negative values in floor 0 and
+/// values past the last floor (and NaN) in the last one; monotone in `f`.
+#[inline]
+pub fn group_floor(f: f64) -> u32 {
+    if f >= 0.0 {
+        // `as` saturates, and the `min` caps it.
+        ((f * 4.0) as u32).min(GROUP_FLOORS - 1)
+    } else if f < 0.0 {
+        0
+    } else {
+        GROUP_FLOORS - 1
+    }
+}
+
 /// A queue for F that repeats exactly (8-connected grids with the octile, Manhattan or
 /// zero heuristic: F is a sum of unit and √2 steps, so many cells share one F): the
 /// entries of one F form a *group*, the groups of one ⌊F⌋ lie in a short array sorted
@@ -770,17 +789,19 @@ mod group_tests {
                         let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
                         assert_eq!(a, b, "lifo {lifo} keyed {keyed}, round {round} step {i}");
                     } else {
-                        // F in [-2, 40) on a grid of 1/8 (many equal), a few huge ones.
+                        // F in [-2, 40) on a grid of 1/8 (many equal), a few huge, NaN
+                        // or negative ones.
                         let fv = match rnd(60) {
                             0 => 1e12,
                             1 => -3.5,
+                            2 => 3e6,
                             _ => (rnd(336) as f64) * 0.125 - 2.0,
                         };
                         let f = crate::search::best_first::order_bits(fv);
                         let tie = if keyed { rnd(3) } else { 0 };
                         seq += 1;
                         let order = if lifo { u32::MAX - seq } else { seq };
-                        q.push(floor_bucket(fv), f, tie, seq, seq);
+                        q.push(group_floor(fv), f, tie, seq, seq);
                         heap.push(Reverse((f, tie, order, seq)));
                     }
                     assert_eq!(q.len(), heap.len());

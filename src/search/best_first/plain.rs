@@ -2,7 +2,7 @@
 //! end without building events, ending in exactly the state stepping ends in.
 
 use super::*;
-use crate::search::bucket::{Bucket, Sub};
+use crate::search::bucket::{group_floor, Bucket, Sub};
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
 /// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
@@ -350,7 +350,7 @@ impl PlainQueue for PlainGroups<'_> {
         };
         let f = g + h;
         self.queue
-            .push(floor_bucket(f), order_bits(f), tie, seq, cell);
+            .push(group_floor(f), order_bits(f), tie, seq, cell);
     }
     #[inline(always)]
     fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
@@ -804,7 +804,7 @@ pub(super) fn plain_loop8(
                     open += 1;
                     let f = ng + hn;
                     s += 1;
-                    queue.push(floor_bucket(f), order_bits(f), tie_key(tie, ng), s, n);
+                    queue.push(group_floor(f), order_bits(f), tie_key(tie, ng), s, n);
                 } else if st == OPEN {
                     let n: u32 = $n;
                     let i = n as usize;
@@ -815,7 +815,7 @@ pub(super) fn plain_loop8(
                         updated += 1;
                         let f = ng + h[i];
                         s += 1;
-                        queue.push(floor_bucket(f), order_bits(f), tie_key(tie, ng), s, n);
+                        queue.push(group_floor(f), order_bits(f), tie_key(tie, ng), s, n);
                     }
                 }
             }};
