@@ -129,18 +129,19 @@ pub fn parse_map(text: &str) -> Result<Grid> {
         }
         // The usual row is ASCII of the right length, all of it known terrain: read as
         // bytes. Anything else takes the path below, which names the fault.
+        // Two passes of comparisons without branches, which the compiler turns into
+        // vector instructions (many bytes an instruction).
         if line.len() == width as usize {
-            let start = blocked.len();
-            let mut known = true;
-            blocked.extend(line.bytes().map(|b| {
-                known &= matches!(b, b'.' | b'G' | b'S' | b'@' | b'O' | b'T' | b'W');
-                matches!(b, b'@' | b'O' | b'T' | b'W')
-            }));
+            let row = line.as_bytes();
+            let wall = |b: u8| (b == b'@') | (b == b'O') | (b == b'T') | (b == b'W');
+            let known = row.iter().fold(true, |k, &b| {
+                k & (wall(b) | (b == b'.') | (b == b'G') | (b == b'S'))
+            });
             if known {
+                blocked.extend(row.iter().map(|&b| wall(b)));
                 rows += 1;
                 continue;
             }
-            blocked.truncate(start);
         }
         let count = line.chars().count();
         if count != width as usize {
