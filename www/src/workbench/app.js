@@ -59,6 +59,8 @@ export class App {
     this.followEnd = false;
     /** Runs were completed in slices after a drag (the timeline is clamped to them after). */
     this.jobsRan = false;
+    /** Main-thread ms spent editing walls since the last frame. */
+    this.editMs = 0;
     /** Whether the last frame showed the panes as they were before edits being caught up with. */
     this.frozen = false;
     /** Main-thread ms a frame may spend catching up with edits, and the most events it may
@@ -135,13 +137,26 @@ export class App {
   /**
    * One wall edited, incrementally: each pane's search takes it in place when it has not
    * looked at that cell yet (Search.setBlocked: the state is then exactly that of a new
-   * search on the edited map), only the other panes are built again; the optimum is kept
-   * when its search never looked at the cell, else found again when next needed. What
-   * only the end of a run gives (the timeline's length, the verdict) is brought up to date
-   * once the edits stop (completeRuns). Returns false when everything must be rebuilt.
+   * search on the edited map); one that has is started over on the edited map and brought
+   * back to the timeline's event (the new end, if it was at the end) in slices between
+   * frames (Pane.catchUp, runJobs), the panes showing their last picture with the new walls
+   * meanwhile; ACO is built again. The optimum is kept when its search never looked at the
+   * cell, else found again (in slices too) when a finished pane needs it. What only the end
+   * of a run gives (the timeline's length, the verdict) is brought up to date once the
+   * edits stop (settle). Returns false when everything must be rebuilt.
    * @param {import("../map/model.js").WallChange} wall
    */
   editWall(wall) {
+    const t0 = performance.now();
+    try {
+      return this.editWallNow(wall);
+    } finally {
+      this.editMs += performance.now() - t0; // taken off the next frame's catch-up slice
+    }
+  }
+
+  /** @param {import("../map/model.js").WallChange} wall */
+  editWallNow(wall) {
     if (this.rebuildPending || this.activePanes().some((p) => !p.search)) return false;
     const t = this.timeline.t, atEnd = t >= this.timeline.total;
     const results = this.activePanes().map((p) => ({ p, r: p.editWall(wall) }));
@@ -196,7 +211,9 @@ export class App {
    * timeline is put back (at the new end if it was at the end). Returns whether work is left.
    */
   runJobs() {
-    const t0 = performance.now();
+    // The edits since the last frame (the pointer handlers) count against this frame's share.
+    const t0 = performance.now() - Math.min(this.editMs, this.sliceMs * 0.75);
+    this.editMs = 0;
     let events = this.sliceMax;
     for (let slices = 0; ; slices++) {
       const left = this.sliceMs - (performance.now() - t0);
