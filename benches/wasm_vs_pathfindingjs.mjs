@@ -154,7 +154,7 @@ maps.forEach((m, k) => {
 const f1 = (x) => x.toFixed(1), f2 = (x) => x.toFixed(2);
 const t = (rs, k) => sum(rs.map((r) => r[k]));
 console.log(`cosine-astar wasm (${wasmBytes.length} B .wasm from www/pkg, wasm-opt) vs PathFinding.js ${require('pathfinding/package.json').version} AStarFinder vs native (cargo --release), node ${process.version}, load average ${loadavg().map(f1).join(' ')}`);
-console.log('µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.5, step/run ≤ 3 are the goals');
+console.log('µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.3, step/run ≤ 3 are the goals');
 console.log(['category', 'ours', 'maps', 'PF µs', 'wasm µs', 'native µs', 'PF exp', 'our exp', 'PF/wasm', 'PF/wasm per exp', 'wasm/native', 'step/run'].join(' | '));
 const groups = [...new Set(rows.map((r) => r.group))];
 const line = (label, variant, rs) => {
@@ -174,46 +174,59 @@ const small = rows.filter((r) => r.small);
 console.log(`inside wasm (run().micros: no JS crossing, no result object) / native on 80×80: ${f2(t(small, 'inside') / t(small, 'native'))}`);
 process.exitCode = mismatches ? 1 : 0;
 
-// ---- many problems on one map, as the issue measured it: an 80×80 35 % map, 2,000 problems
-// between random free cells (the same for everyone), default options. Ours twice: a new Search
-// per problem (new Search + run() + free()) and one Search reused (setEndpoints + run(): a
-// restart that costs what the last search touched). PathFinding.js: grid.clone() + findPath.
-// Each variant runs every problem once per round; the fastest of 3 rounds is kept.
+// ---- many problems on one map, as the issue measured it: 2,000 problems between random free
+// cells of an 80×80 map (the same for everyone), default options, on one map per obstacle
+// rate 10–35 %. Ours twice: a new Search per problem (new Search + run() + free()) and one
+// Search reused (setEndpoints + run(): a restart that costs what the last search touched).
+// PathFinding.js: grid.clone() + findPath. Each variant runs every problem once per round;
+// the fastest of 3 rounds is kept.
 {
   const [W, H, N] = [80, 80, quick ? 300 : 2000];
-  const grid = Grid.random(W, H, 0.35, 1, 0, 0, W - 1, H - 1);
-  const free = [];
-  for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (!grid.isBlocked(x, y)) free.push([x, y]);
-  let seed = 12345;
-  const pick = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return free[seed % free.length]; };
-  const problems = Array.from({ length: N }, () => [pick(), pick()]);
-  const matrix = [];
-  for (let y = 0; y < H; y++) matrix.push(Array.from({ length: W }, (_, x) => (grid.isBlocked(x, y) ? 1 : 0)));
-  const pfGrid = new PF.Grid(W, H, matrix);
-  const finder = new PF.AStarFinder({ heuristic: PF.Heuristic.manhattan });
-  const lengths = { pf: [], fresh: [], reused: [] };
-  const rounds = (f) => { const t = []; for (let r = 0; r < 3; r++) { const t0 = performance.now(); f(); t.push(performance.now() - t0); } return min(t) * 1000 / N; };
-  const pf = rounds(() => {
-    lengths.pf = problems.map(([s, g]) => pfLength(finder.findPath(s[0], s[1], g[0], g[1], pfGrid.clone())));
-  });
-  const fresh = rounds(() => {
-    lengths.fresh = problems.map(([s, g]) => {
-      const search = new Search(grid, s[0], s[1], g[0], g[1]);
-      const r = search.run();
-      search.free();
-      return r.length;
+  console.log(`\none 80×80 map per obstacle rate, ${N} problems between random free cells, default options (µs per problem, fastest of 3 rounds):`);
+  console.log(['map', 'PF µs', 'new Search µs', 'PF/new', 'reused µs', 'PF/reused', 'our exp', 'path lengths'].join(' | '));
+  const totals = { pf: 0, fresh: 0, reused: 0 };
+  for (const rate of rates) {
+    const grid = Grid.random(W, H, rate, 1, 0, 0, W - 1, H - 1);
+    const free = [];
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (!grid.isBlocked(x, y)) free.push([x, y]);
+    let seed = 12345;
+    const pick = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return free[seed % free.length]; };
+    const problems = Array.from({ length: N }, () => [pick(), pick()]);
+    const matrix = [];
+    for (let y = 0; y < H; y++) matrix.push(Array.from({ length: W }, (_, x) => (grid.isBlocked(x, y) ? 1 : 0)));
+    const pfGrid = new PF.Grid(W, H, matrix);
+    const finder = new PF.AStarFinder({ heuristic: PF.Heuristic.manhattan });
+    const lengths = { pf: [], fresh: [], reused: [] };
+    let expanded = 0;
+    const rounds = (f) => { const t = []; for (let r = 0; r < 3; r++) { const t0 = performance.now(); f(); t.push(performance.now() - t0); } return min(t) * 1000 / N; };
+    const pf = rounds(() => {
+      lengths.pf = problems.map(([s, g]) => pfLength(finder.findPath(s[0], s[1], g[0], g[1], pfGrid.clone())));
     });
-  });
-  const one = new Search(grid, 0, 0, W - 1, H - 1);
-  const reused = rounds(() => {
-    lengths.reused = problems.map(([s, g]) => {
-      one.setEndpoints(s[0], s[1], g[0], g[1]);
-      return one.run().length;
+    const fresh = rounds(() => {
+      expanded = 0;
+      lengths.fresh = problems.map(([s, g]) => {
+        const search = new Search(grid, s[0], s[1], g[0], g[1]);
+        const r = search.run();
+        search.free();
+        expanded += r.counters.expanded;
+        return r.length;
+      });
     });
-  });
-  one.free();
-  const bad = problems.filter((_, i) => !close(lengths.pf[i], lengths.fresh[i]) || !close(lengths.pf[i], lengths.reused[i])).length;
-  console.log(`\none 80×80 35 % map, ${N} problems between random free cells, default options (µs per problem, fastest of 3 rounds):`);
-  if (bad) process.exitCode = 1;
-  console.log(`PathFinding.js ${f1(pf)} | ours, new Search per problem ${f1(fresh)} (PF/ours ${f2(pf / fresh)}) | ours, one Search + setEndpoints ${f1(reused)} (PF/ours ${f2(pf / reused)}); path lengths ${bad === 0 ? 'equal' : `${bad} MISMATCHES`}`);
+    const one = new Search(grid, 0, 0, W - 1, H - 1);
+    const reused = rounds(() => {
+      lengths.reused = problems.map(([s, g]) => {
+        one.setEndpoints(s[0], s[1], g[0], g[1]);
+        return one.run().length;
+      });
+    });
+    one.free();
+    grid.free();
+    const bad = problems.filter((_, i) => !close(lengths.pf[i], lengths.fresh[i]) || !close(lengths.pf[i], lengths.reused[i])).length;
+    if (bad) process.exitCode = 1;
+    totals.pf += pf; totals.fresh += fresh; totals.reused += reused;
+    console.log([`${Math.round(rate * 100)} %`, f1(pf), f1(fresh), f2(pf / fresh), f1(reused), f2(pf / reused), Math.round(expanded / N),
+      bad === 0 ? 'equal' : `${bad} MISMATCHES`].join(' | '));
+  }
+  console.log(['all', f1(totals.pf / rates.length), f1(totals.fresh / rates.length), f2(totals.pf / totals.fresh),
+    f1(totals.reused / rates.length), f2(totals.pf / totals.reused), '', ''].join(' | '));
 }

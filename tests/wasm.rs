@@ -965,3 +965,57 @@ fn results_built_in_js_are_the_json_results() {
     .length
     .is_none());
 }
+
+/// A search shares its grid's cells instead of copying them, and still searches the grid as
+/// it was when it was made: an edit of the `Grid` afterwards does not reach the search, nor
+/// an edit of the search (`setBlocked`) the `Grid`; a search made after the edit sees it.
+/// Searches made one after another on one grid (reusing a freed search's planner) give the
+/// events of the first.
+#[wasm_bindgen_test]
+fn a_search_keeps_the_grid_it_was_made_on() {
+    let mut grid = JsGrid::empty(10.0, 10.0).unwrap();
+    let mut before = Search::new(&grid, 0.0, 0.0, 9.0, 0.0, None).unwrap();
+    for y in 0..9 {
+        grid.set_blocked(5.0, f64::from(y), JsValue::TRUE).unwrap();
+    }
+    let mut after = Search::new(&grid, 0.0, 0.0, 9.0, 0.0, None).unwrap();
+    assert_eq!(num(&before.run().unwrap(), "length"), 9.0);
+    assert_eq!(num(&after.run().unwrap(), "length"), 27.0);
+    assert_eq!(
+        before.states().get_index(5),
+        5,
+        "the old search's grid has no wall"
+    );
+    // An edit of a search stays in it.
+    after.set_blocked(1.0, 1.0, JsValue::TRUE).unwrap();
+    assert!(!grid.is_blocked(1.0, 1.0).unwrap());
+    grid.set_blocked(5.0, 0.0, JsValue::FALSE).unwrap();
+    assert_eq!(num(&after.run().unwrap(), "length"), 27.0);
+    drop((before, after));
+    // New searches on the same grid, one after the other, step through the same events.
+    let trace = |grid: &JsGrid| {
+        let mut s = Search::new(
+            grid,
+            0.0,
+            9.0,
+            9.0,
+            0.0,
+            Some(to_arg(js(r#"{"tie":"lifo"}"#))),
+        )
+        .unwrap();
+        let mut events = Vec::new();
+        loop {
+            let c = s.step(Some(1.0)).unwrap();
+            if num(&c, "events") == 0.0 {
+                break events;
+            }
+            events.push(String::from(
+                js_sys::JSON::stringify(&get(&c, "last")).unwrap(),
+            ));
+        }
+    };
+    let first = trace(&grid);
+    assert!(first.len() > 20);
+    assert_eq!(trace(&grid), first);
+    assert_eq!(trace(&grid.duplicate().unwrap()), first);
+}

@@ -1,5 +1,7 @@
 //! JS class `Grid`: a map of free and blocked cells.
 
+use std::sync::Arc;
+
 use wasm_bindgen::prelude::*;
 
 use super::{args, js_err, memory, point_arg};
@@ -11,7 +13,9 @@ use crate::movingai;
 #[wasm_bindgen(js_name = Grid)]
 #[derive(Debug, Clone)]
 pub struct JsGrid {
-    inner: CoreGrid,
+    /// Shared with the searches made on it (`new Search` copies nothing); an edit of
+    /// either side copies it first (`Arc::make_mut`), so each keeps the cells it had.
+    inner: Arc<CoreGrid>,
 }
 
 /// Bytes a grid of `cells` cells takes while it is made (the cells and a copy).
@@ -29,7 +33,7 @@ impl JsGrid {
         );
         memory::reserve(grid_bytes(u64::from(w) * u64::from(h)), "the grid").map_err(js_err)?;
         Ok(JsGrid {
-            inner: CoreGrid::new(w, h).map_err(js_err)?,
+            inner: Arc::new(CoreGrid::new(w, h).map_err(js_err)?),
         })
     }
 
@@ -55,7 +59,9 @@ impl JsGrid {
         // Random maps also keep a list of the cells to block (4 bytes a cell).
         memory::reserve(grid_bytes(u64::from(w) * u64::from(h)) * 3, "the grid").map_err(js_err)?;
         let inner = CoreGrid::random(w, h, rate, seed, &[start, goal]).map_err(js_err)?;
-        Ok(JsGrid { inner })
+        Ok(JsGrid {
+            inner: Arc::new(inner),
+        })
     }
 
     /// Parses Moving AI `.map` text; malformed text throws `"line N: ..."`.
@@ -68,7 +74,7 @@ impl JsGrid {
             .ok_or_else(|| JsError::new("map text must be a string"))?;
         memory::reserve(grid_bytes(text.len() as u64), "the grid").map_err(js_err)?;
         Ok(JsGrid {
-            inner: movingai::parse_map(&text).map_err(js_err)?,
+            inner: Arc::new(movingai::parse_map(&text).map_err(js_err)?),
         })
     }
 
@@ -108,8 +114,12 @@ impl JsGrid {
     ) -> Result<(), JsError> {
         let blocked = blocked_arg(&blocked).map_err(js_err)?;
         let id = self.cell(x, y)?;
-        self.inner
-            .set_blocked(self.inner.point(id), blocked)
+        let p = self.inner.point(id);
+        if self.inner.is_blocked(id) == blocked {
+            return Ok(());
+        }
+        Arc::make_mut(&mut self.inner)
+            .set_blocked(p, blocked)
             .map_err(js_err)
     }
 
@@ -117,7 +127,9 @@ impl JsGrid {
     #[wasm_bindgen(js_name = clone)]
     pub fn duplicate(&self) -> Result<JsGrid, JsError> {
         memory::reserve(grid_bytes(self.inner.len() as u64), "the copy").map_err(js_err)?;
-        Ok(self.clone())
+        Ok(JsGrid {
+            inner: Arc::new(CoreGrid::clone(&self.inner)),
+        })
     }
 
     /// Number of blocked cells.
@@ -130,6 +142,11 @@ impl JsGrid {
 impl JsGrid {
     /// The core grid.
     pub fn core(&self) -> &CoreGrid {
+        &self.inner
+    }
+
+    /// The grid as shared with a search (no copy).
+    pub fn shared(&self) -> &Arc<CoreGrid> {
         &self.inner
     }
 

@@ -60,10 +60,11 @@ fn point_js(p: Point) -> JsValue {
 }
 
 fn point_arg(x: f64, y: f64, role: &str) -> Result<Point, Error> {
-    Ok(Point::new(
-        args::coord(&format!("{role} x"), x)?,
-        args::coord(&format!("{role} y"), y)?,
-    ))
+    // The name is written only for the message (every `new Search` passes here twice).
+    let coord = |v: f64, axis: &str| {
+        args::coord("", v).or_else(|_| args::coord(&format!("{role} {axis}"), v))
+    };
+    Ok(Point::new(coord(x, "x")?, coord(y, "y")?))
 }
 
 /// `performance.now()` in milliseconds, from the global object (a window, a worker or

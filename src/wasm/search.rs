@@ -130,7 +130,7 @@ impl Search {
             convert::options_from_js("search option", &options).map_err(js_err)?;
         let cells = grid.core().len() as u64;
         memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)?;
-        let session = Session::new(grid.core(), start, goal, options).map_err(js_err)?;
+        let session = Session::shared(grid.shared(), start, goal, options).map_err(js_err)?;
         Ok(Search {
             admissibility: admissibility(grid.core(), start, goal, session.options()),
             session,
@@ -144,7 +144,11 @@ impl Search {
     /// changed: this search's `StepChanges` object, refreshed in place.
     #[wasm_bindgen(unchecked_return_type = "StepChanges")]
     pub fn step(&mut self, n: Option<f64>) -> Result<JsValue, JsError> {
-        let n = args::count("step count", n.unwrap_or(1.0)).map_err(js_err)?;
+        let n = match n {
+            None => 1,
+            Some(1.0) => 1,
+            Some(n) => args::count("step count", n).map_err(js_err)?,
+        };
         self.session.step(n, &mut self.record.borrow_mut());
         Ok(self.changes())
     }

@@ -146,18 +146,33 @@ impl Session {
     /// planner is exactly a new one (`StepSearch::restart` and `restart_on` promise it, the
     /// core's tests and `tests/wasm.rs` check it), so this changes the cost only.
     pub fn new(grid: &Grid, start: Point, goal: Point, options: PlannerOptions) -> Result<Self> {
+        // The planner holds the only copy, so an edit in place does not copy the grid.
+        Session::shared(&Arc::new(grid.clone()), start, goal, options)
+    }
+
+    /// [`Session::new`] on a shared grid, which is not copied (an edit in place of either
+    /// side copies it first). A reused planner that last searched this very grid starts
+    /// over in what it touched; on another grid it sets its cell states afresh.
+    pub fn shared(
+        grid: &Arc<Grid>,
+        start: Point,
+        goal: Point,
+        options: PlannerOptions,
+    ) -> Result<Self> {
         // (Pooled options are valid: they were planned with.)
         let search = match take_pooled(&options) {
-            Some(Planned::BestFirst(mut b)) => {
-                b.restart_on(grid, start, goal)?;
-                Planned::BestFirst(b)
-            }
-            Some(Planned::Bfs(mut b)) => {
-                b.restart_on(grid, start, goal)?;
-                Planned::Bfs(b)
-            }
-            // The planner holds the only copy, so an edit in place does not copy the grid.
-            _ => plan_shared(Arc::new(grid.clone()), start, goal, &options)?,
+            // The frame takes the grid (checking the endpoints first, nothing changes on an
+            // error), then the planner restarts its own buffers: together what the planners'
+            // `restart_on` does, without comparing or copying the grid.
+            Some(mut planner) => match planner.frame_mut() {
+                Some(frame) => {
+                    frame.restart_on(grid, start, goal)?;
+                    planner.restart(start, goal)?;
+                    planner
+                }
+                None => plan_shared(Arc::clone(grid), start, goal, &options)?,
+            },
+            None => plan_shared(Arc::clone(grid), start, goal, &options)?,
         };
         Ok(Session {
             end_states: None,
@@ -265,8 +280,14 @@ impl Session {
                 None => break,
             }
         }
-        self.finish_record(rec);
-        self.note_end();
+        // `finish_record` and `note_end` in one look at the planner (a loop of `step(1)`
+        // calls this once an event).
+        let finished = self.search.is_finished();
+        rec.finished = finished;
+        rec.found = finished.then(|| self.search.length().is_some());
+        if finished && self.end_states.is_none() {
+            self.end_states = Some(self.search.states().to_vec());
+        }
     }
 
     /// Runs to the end and returns the result, through the planner's own
@@ -467,7 +488,9 @@ mod tests {
                         "{opts:?}: the last session's planner is kept"
                     );
                     reused += usize::from(pooled);
-                    let mut session = Session::new(grid, *s, *g, opts).unwrap();
+                    // Another grid's planner first; then (below) this grid's own again.
+                    let shared = Arc::new(grid.clone());
+                    let mut session = Session::shared(&shared, *s, *g, opts).unwrap();
                     let mut fresh = plan_shared(Arc::new(grid.clone()), *s, *g, &opts).unwrap();
                     assert_eq!(session.search().states(), fresh.states());
                     let mut rec = StepRecord::default();
@@ -497,7 +520,14 @@ mod tests {
                     );
                     // And a run to the end from a pooled planner.
                     drop(session);
-                    let mut session = Session::new(grid, *s, *g, opts).unwrap();
+                    let mut session = Session::shared(&shared, *s, *g, opts).unwrap();
+                    assert!(Arc::ptr_eq(&session.search().frame().grid, &shared));
+                    assert_eq!(
+                        session.search().states(),
+                        plan_shared(Arc::clone(&shared), *s, *g, &opts)
+                            .unwrap()
+                            .states()
+                    );
                     let outcome = session.run(&mut StepRecord::default());
                     assert_eq!(outcome, fresh.outcome(), "{opts:?} round {round}: run");
                 }
