@@ -499,15 +499,20 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         s.step(Some(10.0)).unwrap();
         s.run().unwrap();
     }
-    let mut after_warm_up = 0.0;
+    // The same 5,000 searches twice: the second pass needs no memory the first did not.
+    // (Freed planners are kept for the next search with the same options,
+    // `session::POOL_CELLS`, each with the buffers of the largest search it ran; the first
+    // pass lets them reach those sizes.)
+    let mut after_first = 0.0;
     let mut found = 0;
     for i in 0..10_000u32 {
-        let rate = 0.10 + 0.05 * f64::from(i % 6);
+        let i_map = i % 5_000;
+        let rate = 0.10 + 0.05 * f64::from(i_map % 6);
         let grid = JsGrid::random(
             80.0,
             80.0,
             rate,
-            JsValue::from(f64::from(i)),
+            JsValue::from(f64::from(i_map)),
             0.0,
             0.0,
             79.0,
@@ -516,7 +521,7 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
         .unwrap();
         let options = format!(
             r#"{{"algorithm":"{}","filter":"deferred"}}"#,
-            algorithms[i as usize % algorithms.len()]
+            algorithms[i_map as usize % algorithms.len()]
         );
         let mut s = Search::new(&grid, 0.0, 0.0, 79.0, 79.0, Some(to_arg(js(&options)))).unwrap();
         // Use the whole API once per search, as the page would.
@@ -527,20 +532,20 @@ fn ten_thousand_searches_do_not_grow_wasm_memory() {
             found += 1;
         }
         let _ = s.path();
-        if i == 99 {
-            after_warm_up = memory_bytes();
+        let _ = s.counters().unwrap();
+        if i == 4_999 {
+            after_first = memory_bytes();
         }
         // `s` and `grid` drop here: the same as calling free() from JS.
     }
     assert!(found > 5_000, "only {found} maps had a path");
     // A leak of even one allocation per search (dlmalloc's smallest chunk is 16 bytes)
-    // would add > 150 KiB over the 9,900 searches after the warm-up. One 64 KiB page is
-    // allowed for a new high-water mark of OPEN: on these maps that happens once, at
-    // search 2,814 (CP-A*, 13,339 events), and memory stays flat after it.
-    let grown = memory_bytes() - after_warm_up;
+    // would add > 78 KiB over the 5,000 searches of the second pass; one 64 KiB page is
+    // allowed for the allocator placing a buffer differently.
+    let grown = memory_bytes() - after_first;
     assert!(
         grown <= 65_536.0,
-        "wasm memory grew by {grown} bytes over 9,900 searches after the first 100"
+        "wasm memory grew by {grown} bytes over the same 5,000 searches run again"
     );
 }
 

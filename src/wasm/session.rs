@@ -385,17 +385,20 @@ impl Session {
 /// Planners of dropped sessions kept for the next [`Session::new`] with the same options
 /// (newest last): a page or a benchmark that makes a new `Search` per problem and frees
 /// the last one then pays neither the allocation of the per-cell arrays nor their filling.
-/// Only best-first and breadth-first planners on grids of at most [`POOL_CELLS`] cells are
-/// kept, at most [`POOL_SIZE`] of them; [`release_pool`] gives their memory back (done
-/// before reporting that wasm memory is exhausted).
+/// Only best-first and breadth-first planners are kept, at most [`POOL_SIZE`] of them and
+/// [`POOL_CELLS`] grid cells in all (the oldest go first), so that a few option sets used
+/// in turn all find theirs (otherwise each would allocate anew while the kept ones pin
+/// memory, and wasm memory would creep up through fragmentation); [`release_pool`] gives
+/// their memory back (done before reporting that wasm memory is exhausted).
 struct Pooled {
     options: PlannerOptions,
     planner: Planned,
 }
 
 /// The most planners kept for reuse (see [`release_pool`]).
-pub const POOL_SIZE: usize = 2;
-/// The largest grid (cells) whose planner is kept for reuse: 512×512, about 6 MB of buffers.
+pub const POOL_SIZE: usize = 16;
+/// The most grid cells of all planners kept for reuse: one 512×512 grid's, about 6 MB of
+/// buffers, or 40 of 80×80.
 pub const POOL_CELLS: usize = 1 << 18;
 
 thread_local! {
@@ -419,15 +422,18 @@ impl Drop for Session {
     fn drop(&mut self) {
         // SAFETY: `search` is not used again: this is the session's last use.
         let planner = unsafe { ManuallyDrop::take(&mut self.search) };
+        let cells = planner.grid().len();
         let keep = matches!(planner, Planned::BestFirst(_) | Planned::Bfs(_))
-            && planner.grid().len() <= POOL_CELLS;
+            && cells <= POOL_CELLS
+            && POOL_SIZE > 0;
         if keep {
             let options = self.options;
             // `try_with`: nothing is kept while the thread's storage is being torn down.
             let _ = POOL.try_with(|p| {
                 let mut pool = p.borrow_mut();
-                if pool.len() == POOL_SIZE {
-                    pool.remove(0);
+                let mut total: usize = pool.iter().map(|k| k.planner.grid().len()).sum();
+                while !pool.is_empty() && (pool.len() == POOL_SIZE || total + cells > POOL_CELLS) {
+                    total -= pool.remove(0).planner.grid().len();
                 }
                 pool.push(Pooled { options, planner });
             });
