@@ -23,11 +23,14 @@ const OPEN: u8 = CellState::Open as u8;
 
 /// OPEN of the 4-connected integer loop ([`plain_loop4`]): F and H are whole numbers.
 pub(super) trait IntQueue {
-    /// Queues `cell`, whose F is `f` and H is `h` (a whole number).
-    fn push(&mut self, f: u32, h: f64, cell: u32);
-    /// The best live cell of OPEN and its F: the first entry out whose cell is still
-    /// open (see [`PlainQueue`] for why the state alone decides).
-    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)>;
+    /// Whether [`pop_live`](Self::pop_live) gives the cell's H.
+    const KNOWS_H: bool;
+    /// Queues `cell`, whose F is `f` and H is `h`.
+    fn push(&mut self, f: u32, h: u32, cell: u32);
+    /// The best live cell of OPEN, its F and its H: the first entry out whose cell is
+    /// still open (see [`PlainQueue`] for why the state alone decides). A queue without
+    /// sub-key does not know H and gives 0 (its `push` ignores H).
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)>;
 }
 
 /// The [`LevelQueue`]'s parts, moved out for the loop so that they stay in registers
@@ -101,8 +104,9 @@ impl<const LIFO: bool> PlainLevels<LIFO> {
 }
 
 impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
+    const KNOWS_H: bool = false;
     #[inline(always)]
-    fn push(&mut self, f: u32, _h: f64, cell: u32) {
+    fn push(&mut self, f: u32, _h: u32, cell: u32) {
         let f = f as usize;
         match self.levels.get_mut(f) {
             Some(l) if l.cells.len() < l.cells.capacity() => l.cells.push(cell),
@@ -119,7 +123,7 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
         self.len += 1;
     }
     #[inline(always)]
-    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)> {
         while self.len > 0 {
             let l = &mut self.levels[self.cursor];
             let cell = if LIFO {
@@ -142,7 +146,7 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
             };
             self.len -= 1;
             if state[cell as usize] == OPEN {
-                return Some((self.cursor as u32, cell));
+                return Some((self.cursor as u32, 0, cell));
             }
         }
         None
@@ -151,8 +155,8 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
 
 /// The [`BucketQueue`]'s parts moved out for the loop, as [`PlainLevels`]; `HIGH` is
 /// the tie-break (high-g: the sub-bucket is H; low-g: `top` − H). It pops exactly as
-/// [`BucketQueue::pop`]; a sub-bucket read to its end is emptied when the pops move
-/// past it rather than at once.
+/// [`BucketQueue::pop`], and as it empties a sub-bucket read to its end at once, so that
+/// a drained bucket's sub-buckets go back to the pool without a pass over them.
 pub(super) struct PlainBuckets<const HIGH: bool> {
     buckets: Vec<Bucket>,
     cursor: usize,
@@ -211,8 +215,8 @@ impl<const HIGH: bool> PlainBuckets<HIGH> {
         (buckets, pool)
     }
 
-    /// The bucket at `f` is drained: its sub-buckets are emptied and go back to the
-    /// pool (out of line, by value).
+    /// The bucket at `f` is drained: its (empty) sub-buckets go back to the pool (out
+    /// of line, by value).
     #[cold]
     #[inline(never)]
     fn drained(
@@ -220,20 +224,20 @@ impl<const HIGH: bool> PlainBuckets<HIGH> {
         mut pool: Vec<Vec<Sub>>,
         f: usize,
     ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
+        // Every sub-bucket is empty and its head 0 (a sub-bucket read to its end is
+        // emptied at once), as `BucketQueue::pop` leaves them.
         let b = &mut buckets[f];
-        for s in &mut b.subs {
-            s.cells.clear();
-            s.head = 0;
-        }
+        debug_assert!(b.subs.iter().all(|s| s.cells.is_empty() && s.head == 0));
         pool.push(std::mem::take(&mut b.subs));
         (buckets, pool)
     }
 }
 
 impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
+    const KNOWS_H: bool = true;
     #[inline(always)]
-    fn push(&mut self, f: u32, h: f64, cell: u32) {
-        let sub = if HIGH { h as u32 } else { self.top - h as u32 } as usize;
+    fn push(&mut self, f: u32, h: u32, cell: u32) {
+        let sub = if HIGH { h } else { self.top - h } as usize;
         let f = f as usize;
         match self.buckets.get_mut(f) {
             Some(b)
@@ -259,7 +263,7 @@ impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
         self.len += 1;
     }
     #[inline(always)]
-    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)> {
         while self.len > 0 {
             let f = self.cursor;
             let b = &mut self.buckets[f];
@@ -267,15 +271,17 @@ impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
                 self.cursor += 1;
                 continue;
             }
-            let cell = loop {
+            let (cell, sub) = loop {
                 let s = &mut b.subs[b.min_sub];
                 if s.head < s.cells.len() {
                     let c = s.cells[s.head];
                     s.head += 1;
-                    break c;
+                    if s.head == s.cells.len() {
+                        s.cells.clear();
+                        s.head = 0;
+                    }
+                    break (c, b.min_sub as u32);
                 }
-                s.cells.clear();
-                s.head = 0;
                 b.min_sub += 1;
             };
             b.len -= 1;
@@ -288,7 +294,8 @@ impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
                 (self.buckets, self.pool) = Self::drained(buckets, pool, f);
             }
             if state[cell as usize] == OPEN {
-                return Some((f as u32, cell));
+                let h = if HIGH { sub } else { self.top - sub };
+                return Some((f as u32, h, cell));
             }
         }
         None
@@ -583,7 +590,7 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
     let (mut updated, mut exhausted) = (0u64, false);
     let phase = loop {
         max_open = max_open.max(open);
-        let Some((fq, q)) = queue.pop_live(state) else {
+        let Some((fq, hq_int, q)) = queue.pop_live(state) else {
             exhausted = true;
             break Phase::Done;
         };
@@ -596,6 +603,7 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
         let ng = g[qi] + 1.0;
         let hq = h[qi];
         debug_assert_eq!(fq as f64, g[qi] + hq);
+        debug_assert!(!Q::KNOWS_H || hq_int as f64 == hq);
         let (x, y) = (q % w, q / w);
         // What `BestFirst::relax` does for neighbour `$n`; `$closer` says whether the
         // step moves towards the goal: its H is then one less and its F the same as
@@ -607,12 +615,14 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
                 let i = n as usize;
                 let st = state[i];
                 if st == FREE || (st == OPEN && ng < g[i]) {
-                    let (hn, fnew) = if !MANHATTAN {
-                        (0.0, fq + 1)
+                    // H also as an integer, for the queue's sub-key (that of
+                    // the cell expanded ± 1; unused by a queue without sub-key).
+                    let (hn, hn_int, fnew) = if !MANHATTAN {
+                        (0.0, 0, fq + 1)
                     } else if $closer {
-                        (hq - 1.0, fq)
+                        (hq - 1.0, hq_int.wrapping_sub(1), fq)
                     } else {
-                        (hq + 1.0, fq + 2)
+                        (hq + 1.0, hq_int.wrapping_add(1), fq + 2)
                     };
                     g[i] = ng;
                     parent[i] = q;
@@ -635,7 +645,7 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
                         debug_assert_eq!(hn, h[i]);
                         updated += 1;
                     }
-                    queue.push(fnew, hn, n);
+                    queue.push(fnew, hn_int, n);
                 }
             }};
         }
