@@ -27,12 +27,13 @@ S512=$DATA/random512-10-equiv
 [[ -f $S80.map.scen ]] || $DATA/bin/make_scenario 80 0.35 1 pairs 5000 "$S80"
 [[ -f $S512.map.scen ]] || $DATA/bin/make_scenario 512 0.1 0 buckets 178 "$S512"
 
-# best_seconds CMD...: the fastest of 3 runs (1 with QUICK=1), user + system time.
+# best_seconds CMD...: the fastest of 3 runs (1 with QUICK=1), user + system time, to the
+# millisecond (bash's `time`; GNU time prints hundredths, too coarse for a 0.1 s run).
 best_seconds() {
-  local best="" t i runs=3
+  local best="" t i runs=3 TIMEFORMAT='%3U %3S'
   [[ $QUICK == 1 ]] && runs=1
   for ((i = 0; i < runs; i++)); do
-    /usr/bin/time -o "$DATA/time.txt" -f '%U %S' "$@" >/dev/null 2>&1
+    { time "$@" >/dev/null 2>&1; } 2>"$DATA/time.txt"
     t=$(tail -1 "$DATA/time.txt" | awk '{print $1 + $2}')
     if [[ -z $best ]] || awk -v a="$t" -v b="$best" 'BEGIN{exit !(a < b)}'; then best=$t; fi
   done
@@ -61,7 +62,7 @@ for w in "80×80 35 %, 4-connected, 5,000 problems|$S80|4" "512×512 10 % (rando
   t_peer=$(best_seconds $PEER "$stem.map" "$stem.map.scen" "$nb")
   awk -v n="$name" -v a="$t_ours" -v h="$t_high" -v p="$t_peer" \
     -v e="$(mean_expanded "$DATA/ours.jsonl") / $(mean_expanded "$DATA/ours-high-g.jsonl") / $(mean_expanded "$DATA/peer.jsonl")" \
-    'BEGIN { printf "| %s | %.2f | %.2f | %.2f | %.2f× | %.2f× | %s |\n", n, a, h, p, p / a, p / h, e }'
+    'BEGIN { printf "| %s | %.3f | %.3f | %.3f | %.2f× | %.2f× | %s |\n", n, a, h, p, p / a, p / h, e }'
 done
 echo
 

@@ -25,7 +25,8 @@ const OPEN: u8 = CellState::Open as u8;
 pub(super) trait IntQueue {
     /// Whether [`pop_live`](Self::pop_live) gives the cell's H.
     const KNOWS_H: bool;
-    /// Queues `cell`, whose F is `f` and H is `h`.
+    /// Queues `cell`, whose F is `f` and H is `h`; `f` is at least the F of the last
+    /// cell popped (the loop pushes only the neighbours of the cell it expands).
     fn push(&mut self, f: u32, h: u32, cell: u32);
     /// The best live cell of OPEN, its F and its H: the first entry out whose cell is
     /// still open (see [`PlainQueue`] for why the state alone decides). A queue without
@@ -118,8 +119,10 @@ impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
                 (self.levels, self.pool) = Self::push_cold(levels, pool, f, cell);
             }
         }
-        // No non-empty level lies below the cursor, empty queue or not.
-        self.cursor = self.cursor.min(f);
+        // No non-empty level lies below the cursor without a test: the loop pushes only
+        // after a pop, which left the cursor at the F of the cell expanded, and a
+        // neighbour's F is no smaller (the heuristic is consistent).
+        debug_assert!(f >= self.cursor);
         self.len += 1;
     }
     #[inline(always)]
@@ -258,8 +261,10 @@ impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
                 (self.buckets, self.pool) = Self::push_cold(buckets, pool, f, sub, cell);
             }
         }
-        // No non-empty bucket lies below the cursor, empty queue or not.
-        self.cursor = self.cursor.min(f);
+        // No non-empty bucket lies below the cursor without a test: the loop pushes only
+        // after a pop, which left the cursor at the F of the cell expanded, and a
+        // neighbour's F is no smaller (the heuristic is consistent).
+        debug_assert!(f >= self.cursor);
         self.len += 1;
     }
     #[inline(always)]
