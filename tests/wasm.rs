@@ -177,6 +177,15 @@ fn grid_map_text_round_trip() {
 }
 
 #[wasm_bindgen_test]
+fn grid_blocked_bits_are_the_cells_row_major_high_bit_first() {
+    // 3×3: blocked (1,0), (0,1), (2,2): cells 1, 3, 8 → 0b0101_0000, 0b1000_0000 (padded).
+    let text = "type octile\nheight 3\nwidth 3\nmap\n.@.\n@..\n..@\n";
+    let g = JsGrid::from_map(JsValue::from_str(text)).unwrap();
+    assert_eq!(g.blocked_bits(), vec![0b0101_0000, 0b1000_0000]);
+    assert_eq!(JsGrid::empty(16.0, 1.0).unwrap().blocked_bits(), vec![0, 0]);
+}
+
+#[wasm_bindgen_test]
 fn grid_errors_are_clear_and_leave_it_usable() {
     let msg = thrown(JsGrid::empty(0.0, 5.0));
     assert!(

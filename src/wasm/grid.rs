@@ -137,6 +137,21 @@ impl JsGrid {
     pub fn blocked_count(&self) -> u32 {
         self.inner.blocked_count() as u32
     }
+
+    /// The cells as bits (1 = blocked), row-major, the first cell in the high bit of the first
+    /// byte: ⌈width·height / 8⌉ bytes, the last one padded with 0 (what the page packs into a
+    /// link, without writing the map as text).
+    #[wasm_bindgen(js_name = blockedBits)]
+    pub fn blocked_bits(&self) -> Vec<u8> {
+        let cells = self.inner.cells();
+        let mut out = vec![0u8; cells.len().div_ceil(8)];
+        for (i, &blocked) in cells.iter().enumerate() {
+            if blocked {
+                out[i >> 3] |= 0x80 >> (i & 7);
+            }
+        }
+        out
+    }
 }
 
 impl JsGrid {

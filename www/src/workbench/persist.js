@@ -339,30 +339,70 @@ function cellsOf(text) {
   return { width, height, cells };
 }
 
+/** Base64url characters for `n` bytes (no padding). @param {number} n */
+const base64urlLength = (n) => Math.ceil((n * 4) / 3);
+
 /**
  * A grid packed for a link: "b" + the cells as bits (1 = wall, row-major, high bit first) or
  * "r" + run lengths (free first, alternating, each a LEB128 varint), whichever is shorter,
- * in base64url. The value is "WxH" + that.
+ * in base64url. The value is "WxH" + that. Read from the grid's bits directly (wasm
+ * `Grid.blockedBits`), never through the map's text: at 1024² the text form alone took
+ * tens of milliseconds on the main thread.
+ * @param {{ width: number, height: number, blockedBits(): Uint8Array }} grid
+ * @param {number} [maxChars] above this length the value is not written (only its length)
+ * @returns {{ value: string | null, length: number }}
+ */
+export function packGrid(grid, maxChars = Infinity) {
+  const width = grid.width, height = grid.height, n = width * height;
+  const bits = grid.blockedBits();
+  if (bits.length !== Math.ceil(n / 8)) throw new Error(`link: the grid gave ${bits.length} bytes of cells for ${width}×${height}`);
+  // The run lengths, given up as soon as they are no shorter than the bits (then "b" wins).
+  const runs = new Uint8Array(bits.length);
+  let len = 0, cur = 0, run = 0, fits = true;
+  /** @param {number} v */
+  const push = (v) => {
+    while (v >= 0x80) {
+      if (len >= runs.length) return false;
+      runs[len++] = (v & 0x7f) | 0x80;
+      v = Math.floor(v / 128);
+    }
+    if (len >= runs.length) return false;
+    runs[len++] = v;
+    return true;
+  };
+  const whole = n >> 3;
+  for (let k = 0; k < whole && fits; k++) {
+    const b = bits[k];
+    if (b === (cur ? 0xff : 0)) { run += 8; continue; }
+    for (let j = 7; j >= 0; j--) {
+      const v = (b >> j) & 1;
+      if (v === cur) run++;
+      else if (!push(run)) { fits = false; break; } else { cur = v; run = 1; }
+    }
+  }
+  for (let i = whole * 8; i < n && fits; i++) {
+    const v = (bits[i >> 3] >> (7 - (i & 7))) & 1;
+    if (v === cur) run++;
+    else if (!push(run)) fits = false;
+    else { cur = v; run = 1; }
+  }
+  if (fits) fits = push(run) && len < bits.length;
+  const head = `${width}x${height}`;
+  const bytes = fits ? runs.subarray(0, len) : bits;
+  const length = head.length + 1 + base64urlLength(bytes.length);
+  if (length > maxChars) return { value: null, length };
+  return { value: head + (fits ? "r" : "b") + toBase64url(bytes), length };
+}
+
+/**
+ * `packGrid` of Moving AI .map text (the page's own toMap() text): the same value.
  * @param {string} text the map's .map text
  */
 export function packMap(text) {
   const { width, height, cells } = cellsOf(text);
   const bits = new Uint8Array(Math.ceil(cells.length / 8));
   for (let i = 0; i < cells.length; i++) if (cells[i]) bits[i >> 3] |= 0x80 >> (i & 7);
-  /** @type {number[]} */
-  const runs = [];
-  let cur = 0, n = 0;
-  const push = (/** @type {number} */ v) => {
-    while (v >= 0x80) { runs.push((v & 0x7f) | 0x80); v >>>= 7; }
-    runs.push(v);
-  };
-  for (let i = 0; i < cells.length; i++) {
-    if (cells[i] === cur) n++;
-    else { push(n); cur = cells[i]; n = 1; }
-  }
-  push(n);
-  const code = runs.length < bits.length ? "r" + toBase64url(Uint8Array.from(runs)) : "b" + toBase64url(bits);
-  return `${width}x${height}${code}`;
+  return /** @type {string} */ (packGrid({ width, height, blockedBits: () => bits }).value);
 }
 
 /**
@@ -431,9 +471,9 @@ export function encodeHash(model, panes, compare) {
     }
     withEndpoints = true;
   } else if (model.grid) {
-    const packed = packMap(model.toText());
-    if (packed.length <= MAX_LINK_MAP_CHARS) {
-      q.set("map", packed);
+    const packed = packGrid(model.grid, MAX_LINK_MAP_CHARS);
+    if (packed.value !== null) {
+      q.set("map", packed.value);
       if (src && src.kind === "file") q.set("name", src.name.slice(0, 100));
       withEndpoints = true;
     } else tooLarge = packed.length;
