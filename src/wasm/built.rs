@@ -8,8 +8,8 @@
 //! writes the numbers into a scratch buffer and calls a small JS function once, which
 //! reads them through a typed-array view of wasm memory and builds the same object with
 //! object and array literals (about 1 µs). The function is made once per thread with
-//! `new Function` (the page has no Content-Security-Policy that forbids it) and re-takes
-//! its views when wasm memory has grown.
+//! `new Function` (the page has no Content-Security-Policy that forbids it; where one does,
+//! the results take the JSON route) and re-takes its views when wasm memory has grown.
 //!
 //! The objects are exactly those of the JSON route: the same keys in the same order, the
 //! same values (a `u64` counter becomes the double `JSON.parse` would read, a missing or
@@ -19,7 +19,7 @@ use std::cell::RefCell;
 
 use wasm_bindgen::prelude::*;
 
-use super::convert::{RunResult, SearchCounters};
+use super::convert::{to_js, RunResult, SearchCounters};
 
 /// The JS side: `new Function("memory", BUILDERS)` gives the two builders. Counters are
 /// 11 doubles (`pathLength` NaN when absent, `found` −1 while running); a run result is 4
@@ -52,10 +52,10 @@ extern "C" {
     /// The global `Function` constructor, to make [`Builders`] once.
     #[wasm_bindgen(js_name = Function)]
     type Maker;
-    #[wasm_bindgen(constructor, js_class = "Function")]
-    fn new(args: &str, body: &str) -> Maker;
-    #[wasm_bindgen(method, js_name = call)]
-    fn make(this: &Maker, this_arg: &JsValue, memory: &JsValue) -> Builders;
+    #[wasm_bindgen(constructor, js_class = "Function", catch)]
+    fn new(args: &str, body: &str) -> Result<Maker, JsValue>;
+    #[wasm_bindgen(method, js_name = call, catch)]
+    fn make(this: &Maker, this_arg: &JsValue, memory: &JsValue) -> Result<Builders, JsValue>;
 
     /// What [`BUILDERS`] returns.
     type Builders;
@@ -66,7 +66,11 @@ extern "C" {
 }
 
 thread_local! {
-    static BUILT: Builders = Maker::new("memory", BUILDERS).make(&JsValue::NULL, &wasm_bindgen::memory());
+    /// None where `new Function` is refused (a Content-Security-Policy without
+    /// `unsafe-eval`): results then take the JSON route.
+    static BUILT: Option<Builders> = Maker::new("memory", BUILDERS)
+        .and_then(|m| m.make(&JsValue::NULL, &wasm_bindgen::memory()))
+        .ok();
     /// The numbers handed over, reused from call to call.
     static SCRATCH: RefCell<(Vec<f64>, Vec<u32>)> = const { RefCell::new((Vec::new(), Vec::new())) };
 }
@@ -92,20 +96,26 @@ fn push_counters(head: &mut Vec<f64>, c: &SearchCounters) {
 }
 
 /// `c` as the plain object `counters()` returns (that of [`SearchCounters`]' JSON).
-pub fn counters(c: &SearchCounters) -> JsValue {
-    SCRATCH.with(|s| {
+pub fn counters(c: &SearchCounters) -> Result<JsValue, JsError> {
+    if !BUILT.with(Option::is_some) {
+        return to_js(c);
+    }
+    Ok(SCRATCH.with(|s| {
         let (head, _) = &mut *s.borrow_mut();
         head.clear();
         push_counters(head, c);
         // No allocation between taking the address and the call, which only reads.
         let at = head.as_ptr() as u32;
-        BUILT.with(|b| b.counters(at))
-    })
+        BUILT.with(|b| b.as_ref().map_or(JsValue::NULL, |b| b.counters(at)))
+    }))
 }
 
 /// `r` as the plain object `run()` returns (that of [`RunResult`]'s JSON).
-pub fn run_result(r: &RunResult) -> JsValue {
-    SCRATCH.with(|s| {
+pub fn run_result(r: &RunResult) -> Result<JsValue, JsError> {
+    if !BUILT.with(Option::is_some) {
+        return to_js(r);
+    }
+    Ok(SCRATCH.with(|s| {
         let (head, xy) = &mut *s.borrow_mut();
         head.clear();
         head.extend_from_slice(&[
@@ -118,6 +128,9 @@ pub fn run_result(r: &RunResult) -> JsValue {
         xy.clear();
         xy.extend(r.path.iter().flatten());
         let (at, pairs) = (head.as_ptr() as u32, xy.as_ptr() as u32);
-        BUILT.with(|b| b.run(at, pairs, r.path.len() as u32))
-    })
+        BUILT.with(|b| {
+            b.as_ref()
+                .map_or(JsValue::NULL, |b| b.run(at, pairs, r.path.len() as u32))
+        })
+    }))
 }

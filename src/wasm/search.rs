@@ -161,12 +161,12 @@ impl Search {
         let outcome = self.session.run(&mut self.record.borrow_mut());
         let micros = (now_ms() - t0) * 1000.0;
         let admissible = self.admissibility.admissible;
-        Ok(built::run_result(&RunResult::of(
+        built::run_result(&RunResult::of(
             &outcome,
             self.session.search(),
             micros,
             admissible,
-        )))
+        ))
     }
 
     /// Whether this planner is guaranteed to return a shortest path (when it finds one)
@@ -206,10 +206,7 @@ impl Search {
     #[wasm_bindgen(unchecked_return_type = "SearchCounters")]
     pub fn counters(&self) -> Result<JsValue, JsError> {
         let search = self.session.search();
-        Ok(built::counters(&SearchCounters::of(
-            &search.counters(),
-            search,
-        )))
+        built::counters(&SearchCounters::of(&search.counters(), search))
     }
 
     /// The path found, as cell ids from start to goal (empty until found).
