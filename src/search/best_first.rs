@@ -533,8 +533,6 @@ impl BestFirst {
         }
         // Integer F (the level and bucket queues): 4-connected, the Manhattan or zero
         // heuristic, no cross term.
-        // Integer F (the level and bucket queues): 4-connected, the Manhattan or zero
-        // heuristic, no cross term.
         let manhattan = heuristic == Heuristic::Manhattan;
         debug_assert!(
             manhattan

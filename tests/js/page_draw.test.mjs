@@ -234,3 +234,27 @@ test("searches started over by an edit catch up a slice a frame, the wall shown 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("an ACO pane at the end stays at the end after an edit: it is planned anew at once, so the timeline is put there without a catch-up", async () => {
+  const { page, context, errors } = await open("#w=40&h=30&rate=0.1&seed=3&a=aco&cmp=0");
+  await page.evaluate(() => CA.app.timeline.seek(CA.app.timeline.total));
+  await settle(page);
+  const before = await page.evaluate(() => ({ t: CA.app.timeline.t, total: CA.app.timeline.total }));
+  assert.equal(before.t, before.total);
+  // A wall across the middle rows, which the ants' path must go round.
+  let changed = false;
+  for (const y of [15, 10, 20]) {
+    await drag(page, 2, 37, y);
+    // Read at once, before the page settles (200 ms after the edits) and rebuilds.
+    const now = await page.evaluate(() => ({ t: CA.app.timeline.t, total: CA.app.timeline.total, catching: CA.app.catchingUp }));
+    assert.equal(now.catching, false, "ACO alone leaves nothing to catch up");
+    assert.equal(now.t, now.total, `row ${y}: the timeline is at the new end (was ${before.total})`);
+    changed = changed || now.total !== before.total;
+  }
+  assert.ok(changed, "the edits changed the colony's run, so the end moved");
+  await settle(page);
+  const after = await page.evaluate(() => ({ t: CA.app.timeline.t, total: CA.app.timeline.total }));
+  assert.equal(after.t, after.total);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

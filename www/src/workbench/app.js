@@ -188,6 +188,12 @@ export class App {
         this.followEnd = this.followEnd || atEnd;
       }
     }
+    // No pane left catching up (an ACO pane is planned anew at once): the timeline goes
+    // where runJobs would put it, or nothing else would (runJobs runs only for a catch-up).
+    if (!this.activePanes().some((p) => p.job)) {
+      this.timeline.t = this.followEnd ? this.timeline.total : Math.min(this.timeline.t, this.timeline.total);
+      this.followEnd = false;
+    }
     this.requestDraw();
     clearTimeout(this.settleTimer);
     this.settleTimer = setTimeout(() => this.settle(), 200);
@@ -398,6 +404,8 @@ export class App {
     if (!this.model.grid) return;
     const t0 = performance.now();
     const wasAtEnd = this.timeline.t >= this.timeline.total;
+    // The rebuild puts the time itself: a catch-up it cuts short must not move it later.
+    this.followEnd = false;
     this.dropRefs();
     for (const p of this.activePanes()) {
       const err = p.build(this.model);

@@ -317,16 +317,23 @@ export class Slides {
     const speed = Number(this.speed.value) || 500;
     this.prepareVideo();
     const [W, H] = /** @type {[number, number]} */ (this.locked);
+    // Marked before the first await, so that a second click meanwhile stops this video
+    // instead of starting another.
+    const job = { stop: false };
+    this.encoding = job;
     const codec = await encoderConfig(W, H);
+    if (job.stop) {
+      this.finishVideo();
+      return;
+    }
     if (!codec) {
+      this.encoding = null;
       this.mode = "png";
       this.locked = null;
       this.record("This browser's VideoEncoder takes neither VP8 nor VP9 at this size: the video is recorded with MediaRecorder in real time, which drops frames when the machine is busy, so its length may not match the speed exactly. ");
       return;
     }
     const plan = videoPlan(tl.total, speed);
-    const job = { stop: false };
-    this.encoding = job;
     this.videoButton.textContent = "Stop the video";
     const muxer = new Muxer({ target: new ArrayBufferTarget(), video: { codec: codec.mux, width: W, height: H, frameRate: VIDEO_FPS }, firstTimestampBehavior: "strict" });
     /** @type {unknown} */
