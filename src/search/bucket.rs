@@ -91,23 +91,7 @@ impl BucketQueue {
     #[inline(always)]
     pub fn push(&mut self, f: u32, sub: u32, cell: u32) {
         let (f, sub) = (f as usize, sub as usize);
-        if f >= self.buckets.len() {
-            self.buckets.resize_with(f + 1, Bucket::default);
-        }
-        let b = &mut self.buckets[f];
-        if b.len == 0 {
-            if b.subs.is_empty() {
-                b.subs = self.pool.pop().unwrap_or_default();
-            }
-            b.min_sub = sub;
-        } else if sub < b.min_sub {
-            b.min_sub = sub;
-        }
-        if sub >= b.subs.len() {
-            b.subs.resize_with(sub + 1, Sub::default);
-        }
-        b.subs[sub].cells.push(cell);
-        b.len += 1;
+        file_cell(&mut self.buckets, &mut self.pool, f, sub, cell);
         // An empty queue may have a stale cursor above `f`, so this also covers it.
         if f < self.cursor || self.len == 0 {
             self.cursor = f;
@@ -151,6 +135,36 @@ impl BucketQueue {
         }
         Some((f as u32, cell))
     }
+}
+
+/// Files `cell` in bucket `f`, sub-bucket `sub`, growing what must grow (a bucket that
+/// opens takes its sub-bucket array from `pool`): the push of [`BucketQueue`] and of the
+/// plain loop's copy of it, without the cursor and length each keeps.
+#[inline(always)]
+pub(super) fn file_cell(
+    buckets: &mut Vec<Bucket>,
+    pool: &mut Vec<Vec<Sub>>,
+    f: usize,
+    sub: usize,
+    cell: u32,
+) {
+    if f >= buckets.len() {
+        buckets.resize_with(f + 1, Bucket::default);
+    }
+    let b = &mut buckets[f];
+    if b.len == 0 {
+        if b.subs.is_empty() {
+            b.subs = pool.pop().unwrap_or_default();
+        }
+        b.min_sub = sub;
+    } else if sub < b.min_sub {
+        b.min_sub = sub;
+    }
+    if sub >= b.subs.len() {
+        b.subs.resize_with(sub + 1, Sub::default);
+    }
+    b.subs[sub].cells.push(cell);
+    b.len += 1;
 }
 
 /// A bucket queue of cell ids keyed by a small non-negative integer `f` alone, ties in

@@ -2,7 +2,8 @@
 //! end without building events, ending in exactly the state stepping ends in.
 
 use super::*;
-use crate::search::bucket::{group_floor, Bucket, Sub};
+use crate::search::bucket::{file_cell, group_floor, Bucket, Sub};
+use crate::search::Counters;
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
 /// same staleness test as [`BestFirst::pop_open`], with the queue's type known.
@@ -198,23 +199,7 @@ impl<const HIGH: bool> PlainBuckets<HIGH> {
         sub: usize,
         cell: u32,
     ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
-        if f >= buckets.len() {
-            buckets.resize_with(f + 1, Bucket::default);
-        }
-        let b = &mut buckets[f];
-        if b.len == 0 {
-            if b.subs.is_empty() {
-                b.subs = pool.pop().unwrap_or_default();
-            }
-            b.min_sub = sub;
-        } else if sub < b.min_sub {
-            b.min_sub = sub;
-        }
-        if sub >= b.subs.len() {
-            b.subs.resize_with(sub + 1, Sub::default);
-        }
-        b.subs[sub].cells.push(cell);
-        b.len += 1;
+        file_cell(&mut buckets, &mut pool, f, sub, cell);
         (buckets, pool)
     }
 
@@ -539,12 +524,7 @@ pub(super) fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
     };
     let opened = (touched.len() - touched_before) as u64;
     *touched_list = touched;
-    c.opened += opened;
-    c.expanded += expanded;
-    c.updated += updated;
-    c.open_size = open;
-    c.max_open = max_open;
-    c.events += expanded + opened + updated + exhausted as u64;
+    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
     *counters = c;
     *seq = s;
     phase
@@ -672,12 +652,7 @@ pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
     let opened = t as u64;
     // Every pop that was not stale closed a cell: OPEN lost them all.
     let expanded = open_before + opened - open;
-    c.opened += opened;
-    c.expanded += expanded;
-    c.updated += updated;
-    c.open_size = open;
-    c.max_open = max_open;
-    c.events += expanded + opened + updated + exhausted as u64;
+    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
     *counters = c;
     // One insertion number per push, as stepping counts them.
     *seq += (opened + updated) as u32;
@@ -881,15 +856,31 @@ pub(super) fn plain_loop8(
     touched_list.extend_from_slice(&opened_cells[..t]);
     let opened = t as u64;
     let expanded = open_before + opened - open;
+    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
+    *counters = c;
+    *seq = s;
+    phase
+}
+
+/// What one run of a plain loop adds to the counters: the cells `opened`, `expanded` and
+/// `updated`, OPEN left at `open` cells with `max_open` its largest, and one event per
+/// pop, cell opened and cell updated (and one for running out of cells, if `exhausted`).
+#[inline(always)]
+fn add_run(
+    c: &mut Counters,
+    opened: u64,
+    expanded: u64,
+    updated: u64,
+    open: u64,
+    max_open: u64,
+    exhausted: bool,
+) {
     c.opened += opened;
     c.expanded += expanded;
     c.updated += updated;
     c.open_size = open;
     c.max_open = max_open;
     c.events += expanded + opened + updated + exhausted as u64;
-    *counters = c;
-    *seq = s;
-    phase
 }
 
 /// The tie key of an entry whose G is `g`, as [`BestFirst::entry`] forms it.
