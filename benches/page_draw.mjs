@@ -15,21 +15,11 @@
 //   ./tasks.sh build && node benches/page_draw.mjs [side] [moves] [www dir, default www/]
 // (another checkout's www/ gives the before/after comparison in one run).
 import { launchBrowser, fileUrl, WWW_DIR } from "../tests/js/helpers/browser.mjs";
+import { idle, rowPoints } from "./lib/page.mjs";
 
 const SIDE = Number(process.argv[2]) || 1024;
 const MOVES = Number(process.argv[3]) || 20;
 const DIRS = process.argv.length > 4 ? process.argv.slice(4) : [WWW_DIR];
-
-/** In the page: until nothing is pending (no rebuild, redraw or catch-up), then one more frame. */
-const idle = () =>
-  new Promise((ok) => {
-    const check = () => {
-      const a = CA.app;
-      if (!a.drawPending && !a.rebuildPending && !a.layoutPending && !a.catchingUp && !a.frozen) ok(performance.now());
-      else requestAnimationFrame(check);
-    };
-    requestAnimationFrame(check);
-  });
 
 /**
  * In the page: hooks that time the main thread. Per pointer move (`rows`, the panes shown
@@ -101,16 +91,7 @@ try {
         await page.evaluate(idle);
         // Cells in a row through the map, in pane A's canvas (a fresh row each time).
         const row = { "event 0 step": 0.4, "event 0 drag": 0.45, "end step": 0.55, "end drag": 0.6 }[`${where} ${mode}`];
-        const pts = await page.evaluate(([moves, row]) => {
-          const a = CA.app, r = a.panes[0].renderer, rect = r.canvas.getBoundingClientRect();
-          const k = r.canvas.width / rect.width, out = [];
-          const y = Math.floor(a.model.height * row);
-          for (let x = Math.floor(a.model.width * 0.3); out.length < moves + 1; x++) {
-            const [cx, cy] = r.center(x, y);
-            out.push({ x: rect.left + cx / k, y: rect.top + cy / k });
-          }
-          return out;
-        }, [MOVES, row]);
+        const pts = await rowPoints(page, MOVES, row);
         await page.mouse.move(pts[0].x, pts[0].y);
         await page.mouse.down();
         await page.evaluate(idle);

@@ -15,22 +15,12 @@
 //   ./tasks.sh build && node benches/page_link.mjs [side] [drags] [www dir...]
 // (another checkout's www/, built, gives the before/after comparison in one run).
 import { launchBrowser, fileUrl, WWW_DIR } from "../tests/js/helpers/browser.mjs";
+import { idle, rowPoints } from "./lib/page.mjs";
 
 const SIDE = Number(process.argv[2]) || 1024;
 const DRAGS = Number(process.argv[3]) || 5;
 const DIRS = process.argv.length > 4 ? process.argv.slice(4) : [WWW_DIR];
 const MOVES = 12;
-
-/** In the page: until nothing is pending (no rebuild, redraw or catch-up), then one more frame. */
-const idle = () =>
-  new Promise((ok) => {
-    const check = () => {
-      const a = CA.app;
-      if (!a.drawPending && !a.rebuildPending && !a.layoutPending && !a.catchingUp && !a.frozen) ok(performance.now());
-      else requestAnimationFrame(check);
-    };
-    requestAnimationFrame(check);
-  });
 
 /** In the page: times every setTimeout callback by its delay, and the Grid calls inside them. */
 function instrument() {
@@ -70,16 +60,7 @@ try {
       const address = [], save = [], inAddress = [], inSave = [];
       let linkLen = "";
       for (let d = 0; d < DRAGS; d++) {
-        const pts = await page.evaluate(([moves, row]) => {
-          const a = CA.app, r = a.panes[0].renderer, rect = r.canvas.getBoundingClientRect();
-          const k = r.canvas.width / rect.width, out = [];
-          const y = Math.floor(a.model.height * row);
-          for (let x = Math.floor(a.model.width * 0.3); out.length < moves + 1; x++) {
-            const [cx, cy] = r.center(x, y);
-            out.push({ x: rect.left + cx / k, y: rect.top + cy / k });
-          }
-          return out;
-        }, [MOVES, 0.3 + 0.05 * d]);
+        const pts = await rowPoints(page, MOVES, 0.3 + 0.05 * d);
         await page.mouse.move(pts[0].x, pts[0].y);
         await page.mouse.down();
         for (let i = 1; i < pts.length; i++) {
