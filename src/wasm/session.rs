@@ -450,6 +450,14 @@ mod tests {
     /// A session made after others were dropped (its planner taken from the pool and
     /// restarted on another grid, size or endpoints) steps through exactly the events of
     /// a planner built afresh, and ends in its states and outcome; its run to the end too.
+    /// Every planner but the MILP, in the CLI's order.
+    fn step_planners() -> impl Iterator<Item = Algorithm> {
+        Algorithm::ALL
+            .iter()
+            .copied()
+            .filter(|&a| a != Algorithm::Milp)
+    }
+
     #[test]
     fn a_pooled_planner_is_a_new_one() {
         use crate::grid::Neighborhood;
@@ -581,14 +589,7 @@ mod tests {
             .map(|c| grid.point(c))
             .find(|&p| grid.is_blocked(grid.id(p)))
             .unwrap();
-        for alg in [
-            Algorithm::Bfs,
-            Algorithm::Dijkstra,
-            Algorithm::Astar,
-            Algorithm::CpAstar,
-            Algorithm::Improved,
-            Algorithm::Aco,
-        ] {
+        for alg in step_planners() {
             let opts = PlannerOptions {
                 filter: FilterMode::Deferred,
                 ..PlannerOptions::new(alg)
@@ -632,14 +633,7 @@ mod tests {
 
     #[test]
     fn stepping_one_at_a_time_matches_run() {
-        for alg in [
-            Algorithm::Bfs,
-            Algorithm::Dijkstra,
-            Algorithm::Astar,
-            Algorithm::CpAstar,
-            Algorithm::Improved,
-            Algorithm::Aco,
-        ] {
+        for alg in step_planners() {
             let mut a = session(alg);
             let mut rec = StepRecord::default();
             let mut steps = 0u64;
