@@ -20,9 +20,11 @@ use crate::heuristic::{cross_product, Cosine, Heuristic};
 mod config;
 mod list;
 mod plain;
+mod plain4;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
-use plain::{plain_buckets, plain_levels, plain_loop, plain_loop8, PlainFloors, PlainGroups};
+use plain::{plain_loop, plain_loop8, PlainFloors, PlainGroups};
+use plain4::{plain_buckets, plain_levels};
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
 /// values, so the heap compares integers only: this is the hottest comparison of the

@@ -1,0 +1,445 @@
+//! The plain loop of a 4-connected grid with integer F (unit steps, the Manhattan or zero
+//! heuristic, no cross term): [`plain_loop4`] on the level queue (fifo, lifo) and the
+//! bucket queue (high-g, low-g), ending in exactly the state stepping ends in.
+
+use super::plain::{add_run, OPEN};
+use super::*;
+use crate::search::bucket::{file_cell, Bucket, Sub};
+
+/// OPEN of the 4-connected integer loop ([`plain_loop4`]): F and H are whole numbers.
+pub(super) trait IntQueue {
+    /// Whether [`pop_live`](Self::pop_live) gives the cell's H.
+    const KNOWS_H: bool;
+    /// Queues `cell`, whose F is `f` and H is `h`; `f` is at least the F of the last
+    /// cell popped (the loop pushes only the neighbours of the cell it expands).
+    fn push(&mut self, f: u32, h: u32, cell: u32);
+    /// The best live cell of OPEN, its F and its H: the first entry out whose cell is
+    /// still open (see [`PlainQueue`](super::plain::PlainQueue) for why the state alone decides). A queue without
+    /// sub-key does not know H and gives 0 (its `push` ignores H).
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)>;
+}
+
+/// The [`LevelQueue`]'s parts, moved out for the loop so that they stay in registers
+/// (the compiler cannot tell the cell arrays' stores from the queue's fields); `LIFO`
+/// is the queue's direction. It pops exactly as [`LevelQueue::pop`]; a drained level
+/// gives its array back when the cursor passes it rather than at once.
+pub(super) struct PlainLevels<const LIFO: bool> {
+    levels: Vec<Sub>,
+    cursor: usize,
+    len: usize,
+    pool: Vec<Vec<u32>>,
+}
+
+impl<const LIFO: bool> PlainLevels<LIFO> {
+    pub(super) fn take(queue: &mut LevelQueue) -> Self {
+        debug_assert_eq!(queue.lifo, LIFO);
+        PlainLevels {
+            levels: std::mem::take(&mut queue.levels),
+            cursor: queue.cursor,
+            len: queue.len,
+            pool: std::mem::take(&mut queue.pool),
+        }
+    }
+
+    /// A push that needs memory: a new level, an array from the pool, or a larger one.
+    /// Out of line, and the vectors go by value, so that no field of the queue has its
+    /// address taken and all stay in registers in the loop.
+    #[cold]
+    #[inline(never)]
+    fn push_cold(
+        mut levels: Vec<Sub>,
+        mut pool: Vec<Vec<u32>>,
+        f: usize,
+        cell: u32,
+    ) -> (Vec<Sub>, Vec<Vec<u32>>) {
+        if f >= levels.len() {
+            levels.resize_with(f + 1, Sub::default);
+        }
+        let l = &mut levels[f];
+        if l.cells.capacity() == 0 {
+            l.cells = pool.pop().unwrap_or_default();
+        }
+        l.cells.push(cell);
+        (levels, pool)
+    }
+
+    /// The level at `cursor` is drained: its array goes back to the pool (out of line,
+    /// by value, as [`push_cold`](Self::push_cold)).
+    #[cold]
+    #[inline(never)]
+    fn drained(
+        mut levels: Vec<Sub>,
+        mut pool: Vec<Vec<u32>>,
+        cursor: usize,
+    ) -> (Vec<Sub>, Vec<Vec<u32>>) {
+        let l = &mut levels[cursor];
+        l.cells.clear();
+        l.head = 0;
+        if l.cells.capacity() > 0 {
+            pool.push(std::mem::take(&mut l.cells));
+        }
+        (levels, pool)
+    }
+
+    pub(super) fn put_back(self, queue: &mut LevelQueue) {
+        queue.levels = self.levels;
+        queue.cursor = self.cursor;
+        queue.len = self.len;
+        queue.pool = self.pool;
+    }
+}
+
+impl<const LIFO: bool> IntQueue for PlainLevels<LIFO> {
+    const KNOWS_H: bool = false;
+    #[inline(always)]
+    fn push(&mut self, f: u32, _h: u32, cell: u32) {
+        let f = f as usize;
+        match self.levels.get_mut(f) {
+            Some(l) if l.cells.len() < l.cells.capacity() => l.cells.push(cell),
+            _ => {
+                let (levels, pool) = (
+                    std::mem::take(&mut self.levels),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.levels, self.pool) = Self::push_cold(levels, pool, f, cell);
+            }
+        }
+        // No non-empty level lies below the cursor without a test: the loop pushes only
+        // after a pop, which left the cursor at the F of the cell expanded, and a
+        // neighbour's F is no smaller (the heuristic is consistent).
+        debug_assert!(f >= self.cursor);
+        self.len += 1;
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)> {
+        while self.len > 0 {
+            let l = &mut self.levels[self.cursor];
+            let cell = if LIFO {
+                l.cells.pop()
+            } else if l.head < l.cells.len() {
+                let c = l.cells[l.head];
+                l.head += 1;
+                Some(c)
+            } else {
+                None
+            };
+            let Some(cell) = cell else {
+                let (levels, pool) = (
+                    std::mem::take(&mut self.levels),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.levels, self.pool) = Self::drained(levels, pool, self.cursor);
+                self.cursor += 1;
+                continue;
+            };
+            self.len -= 1;
+            if state[cell as usize] == OPEN {
+                return Some((self.cursor as u32, 0, cell));
+            }
+        }
+        None
+    }
+}
+
+/// The [`BucketQueue`]'s parts moved out for the loop, as [`PlainLevels`]; `HIGH` is
+/// the tie-break (high-g: the sub-bucket is H; low-g: `top` − H). It pops exactly as
+/// [`BucketQueue::pop`], and as it empties a sub-bucket read to its end at once, so that
+/// a drained bucket's sub-buckets go back to the pool without a pass over them.
+pub(super) struct PlainBuckets<const HIGH: bool> {
+    buckets: Vec<Bucket>,
+    cursor: usize,
+    len: usize,
+    pool: Vec<Vec<Sub>>,
+    top: u32,
+}
+
+impl<const HIGH: bool> PlainBuckets<HIGH> {
+    pub(super) fn take(queue: &mut BucketQueue, top: u32) -> Self {
+        debug_assert!(!queue.lifo);
+        PlainBuckets {
+            buckets: std::mem::take(&mut queue.buckets),
+            cursor: queue.cursor,
+            len: queue.len,
+            pool: std::mem::take(&mut queue.pool),
+            top,
+        }
+    }
+
+    pub(super) fn put_back(self, queue: &mut BucketQueue) {
+        queue.buckets = self.buckets;
+        queue.cursor = self.cursor;
+        queue.len = self.len;
+        queue.pool = self.pool;
+    }
+
+    /// A push that needs memory or opens a bucket (out of line, by value, as
+    /// [`PlainLevels::push_cold`]); as [`BucketQueue::push`].
+    #[cold]
+    #[inline(never)]
+    fn push_cold(
+        mut buckets: Vec<Bucket>,
+        mut pool: Vec<Vec<Sub>>,
+        f: usize,
+        sub: usize,
+        cell: u32,
+    ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
+        file_cell(&mut buckets, &mut pool, f, sub, cell);
+        (buckets, pool)
+    }
+
+    /// The bucket at `f` is drained: its (empty) sub-buckets go back to the pool (out
+    /// of line, by value).
+    #[cold]
+    #[inline(never)]
+    fn drained(
+        mut buckets: Vec<Bucket>,
+        mut pool: Vec<Vec<Sub>>,
+        f: usize,
+    ) -> (Vec<Bucket>, Vec<Vec<Sub>>) {
+        // Every sub-bucket is empty and its head 0 (a sub-bucket read to its end is
+        // emptied at once), as `BucketQueue::pop` leaves them.
+        let b = &mut buckets[f];
+        debug_assert!(b.subs.iter().all(|s| s.cells.is_empty() && s.head == 0));
+        pool.push(std::mem::take(&mut b.subs));
+        (buckets, pool)
+    }
+}
+
+impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
+    const KNOWS_H: bool = true;
+    #[inline(always)]
+    fn push(&mut self, f: u32, h: u32, cell: u32) {
+        let sub = if HIGH { h } else { self.top - h } as usize;
+        let f = f as usize;
+        match self.buckets.get_mut(f) {
+            Some(b)
+                if b.len > 0 && sub < b.subs.len() && {
+                    let c = &b.subs[sub].cells;
+                    c.len() < c.capacity()
+                } =>
+            {
+                b.subs[sub].cells.push(cell);
+                b.min_sub = b.min_sub.min(sub);
+                b.len += 1;
+            }
+            _ => {
+                let (buckets, pool) = (
+                    std::mem::take(&mut self.buckets),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.buckets, self.pool) = Self::push_cold(buckets, pool, f, sub, cell);
+            }
+        }
+        // No non-empty bucket lies below the cursor without a test: the loop pushes only
+        // after a pop, which left the cursor at the F of the cell expanded, and a
+        // neighbour's F is no smaller (the heuristic is consistent).
+        debug_assert!(f >= self.cursor);
+        self.len += 1;
+    }
+    #[inline(always)]
+    fn pop_live(&mut self, state: &[u8]) -> Option<(u32, u32, u32)> {
+        while self.len > 0 {
+            let f = self.cursor;
+            let b = &mut self.buckets[f];
+            if b.len == 0 {
+                self.cursor += 1;
+                continue;
+            }
+            let (cell, sub) = loop {
+                let s = &mut b.subs[b.min_sub];
+                if s.head < s.cells.len() {
+                    let c = s.cells[s.head];
+                    s.head += 1;
+                    if s.head == s.cells.len() {
+                        s.cells.clear();
+                        s.head = 0;
+                    }
+                    break (c, b.min_sub as u32);
+                }
+                b.min_sub += 1;
+            };
+            b.len -= 1;
+            self.len -= 1;
+            if b.len == 0 {
+                let (buckets, pool) = (
+                    std::mem::take(&mut self.buckets),
+                    std::mem::take(&mut self.pool),
+                );
+                (self.buckets, self.pool) = Self::drained(buckets, pool, f);
+            }
+            if state[cell as usize] == OPEN {
+                let h = if HIGH { sub } else { self.top - sub };
+                return Some((f as u32, h, cell));
+            }
+        }
+        None
+    }
+}
+
+/// [`plain_loop`] for a 4-connected grid with unit steps and the Manhattan (`MANHATTAN`)
+/// or zero heuristic, without cross term: F and H are whole numbers (the level and
+/// bucket queues). The same transitions as stepping, with three shortcuts that change
+/// no value: a neighbour's H is its parent's plus or minus one (the Manhattan distance
+/// of a unit step), so the estimate is not computed; F is formed in integers; and a
+/// neighbour's state is read when it is visited, which gives the value read before the
+/// visits, as a visit changes only its own cell.
+#[inline(always)]
+pub(super) fn plain_loop4<Q: IntQueue, const MANHATTAN: bool>(
+    mut queue: Q,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> (Phase, Q) {
+    const FREE: u8 = CellState::Free as u8;
+    const CLOSED: u8 = CellState::Closed as u8;
+    let w = frame.grid.width();
+    let goal_point = frame.goal;
+    let (gx, gy) = (goal_point.x, goal_point.y);
+    let goal = frame.grid.id(goal_point);
+    let Frame {
+        state,
+        touched: touched_list,
+        counters,
+        ..
+    } = frame;
+    let cells = state.len();
+    let (state, g, h, parent) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+    );
+    // The cells opened, in order, for the frame's list of touched cells (appended at
+    // the end): a store and an index in the loop, no growth check.
+    let mut t = 0usize;
+    let mut c = *counters;
+    let open_before = c.open_size;
+    let (mut open, mut max_open) = (open_before, c.max_open);
+    let (mut updated, mut exhausted) = (0u64, false);
+    let phase = loop {
+        max_open = max_open.max(open);
+        let Some((fq, hq_int, q)) = queue.pop_live(state) else {
+            exhausted = true;
+            break Phase::Done;
+        };
+        let qi = q as usize;
+        state[qi] = CLOSED;
+        open -= 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let ng = g[qi] + 1.0;
+        let hq = h[qi];
+        debug_assert_eq!(fq as f64, g[qi] + hq);
+        debug_assert!(!Q::KNOWS_H || hq_int as f64 == hq);
+        let (x, y) = (q % w, q / w);
+        // What `BestFirst::relax` does for neighbour `$n`; `$closer` says whether the
+        // step moves towards the goal: its H is then one less and its F the same as
+        // the cell expanded, otherwise one more and two more (F grows by one with the
+        // zero heuristic).
+        macro_rules! visit {
+            ($n:expr, $closer:expr) => {{
+                let n: u32 = $n;
+                let i = n as usize;
+                let st = state[i];
+                if st == FREE || (st == OPEN && ng < g[i]) {
+                    // H also as an integer, for the queue's sub-key (that of
+                    // the cell expanded ± 1; unused by a queue without sub-key).
+                    let (hn, hn_int, fnew) = if !MANHATTAN {
+                        (0.0, 0, fq + 1)
+                    } else if $closer {
+                        (hq - 1.0, hq_int.wrapping_sub(1), fq)
+                    } else {
+                        (hq + 1.0, hq_int.wrapping_add(1), fq + 2)
+                    };
+                    g[i] = ng;
+                    parent[i] = q;
+                    if st == FREE {
+                        debug_assert_eq!(
+                            hn,
+                            if MANHATTAN {
+                                Heuristic::Manhattan
+                            } else {
+                                Heuristic::Zero
+                            }
+                            .estimate(Point::new(n % w, n / w), goal_point)
+                        );
+                        h[i] = hn;
+                        state[i] = OPEN;
+                        opened_cells[t] = n;
+                        t += 1;
+                        open += 1;
+                    } else {
+                        debug_assert_eq!(hn, h[i]);
+                        updated += 1;
+                    }
+                    queue.push(fnew, hn_int, n);
+                }
+            }};
+        }
+        // Right, down, left, up: the order of `Grid::neighbors`.
+        if x + 1 < w {
+            visit!(q + 1, x < gx);
+        }
+        if qi + (w as usize) < cells {
+            visit!(q + w, y < gy);
+        }
+        if x > 0 {
+            visit!(q - 1, x > gx);
+        }
+        if q >= w {
+            visit!(q - w, y > gy);
+        }
+    };
+    touched_list.extend_from_slice(&opened_cells[..t]);
+    let opened = t as u64;
+    // Every pop that was not stale closed a cell: OPEN lost them all.
+    let expanded = open_before + opened - open;
+    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
+    *counters = c;
+    // One insertion number per push, as stepping counts them.
+    *seq += (opened + updated) as u32;
+    (phase, queue)
+}
+
+/// [`plain_loop4`] on the level queue, out of line (one function per direction and
+/// heuristic, whose registers serve this loop alone), with the queue's parts moved into
+/// locals of this function, so that its cursor and length stay in registers.
+#[inline(never)]
+pub(super) fn plain_levels<const LIFO: bool, const MANHATTAN: bool>(
+    queue: &mut LevelQueue,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    let plain = PlainLevels::<LIFO>::take(queue);
+    let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
+    plain.put_back(queue);
+    phase
+}
+
+/// [`plain_loop4`] on the bucket queue, out of line as [`plain_levels`]; `HIGH` is the
+/// tie-break (high-g, else low-g).
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn plain_buckets<const HIGH: bool, const MANHATTAN: bool>(
+    queue: &mut BucketQueue,
+    top: u32,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    let plain = PlainBuckets::<HIGH>::take(queue, top);
+    let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
+    plain.put_back(queue);
+    phase
+}
