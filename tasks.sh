@@ -6,7 +6,7 @@
 #   ./tasks.sh demo    build + open www/index.html   (demo --serve [PORT]: serve www/ over HTTP)
 #   ./tasks.sh test    every check and test: fmt, clippy, the core without features, cargo test, rustdoc (-D warnings),
 #                      wasm-pack test, build, tsc, JS/browser tests
-#   ./tasks.sh bench   cargo bench, then node benches/*.mjs (if any)
+#   ./tasks.sh bench   setup (+ valgrind), cargo bench, benches/whole_process.sh, then node benches/*.mjs
 #
 # Everything a fresh machine needs is installed by `setup`; CI (.ci/run) calls `./tasks.sh test`.
 set -euo pipefail
@@ -134,6 +134,23 @@ setup_chromium() {
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium
     have chromium || die "chromium still not on PATH after apt-get install"
     setup_item "chromium" "installed (apt-get install chromium)"
+  fi
+}
+
+# valgrind: only `bench` needs it (instruction counts); a missing package is said, not fatal.
+setup_valgrind() {
+  if have valgrind; then
+    setup_item "valgrind" "ok (present: $(command -v valgrind))"
+  else
+    log "bench: installing Debian valgrind for the instruction counts (apt-get install)..."
+    # In a subshell: without root or sudo, as_root's die ends only the attempt.
+    if (as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q valgrind) ||
+      (as_root env DEBIAN_FRONTEND=noninteractive apt-get update -q &&
+        as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q valgrind); then
+      setup_item "valgrind" "installed (apt-get install valgrind)"
+    else
+      log "bench: valgrind could not be installed; the instruction counts will be skipped"
+    fi
   fi
 }
 
@@ -294,6 +311,7 @@ cmd_test() {
 # --- bench ------------------------------------------------------------------------------------
 cmd_bench() {
   cmd_setup
+  setup_valgrind
   cargo bench
   log "bench: benches/whole_process.sh (cosine-astar scen against the pathfinding crate, callgrind, growth)"
   bash benches/whole_process.sh
