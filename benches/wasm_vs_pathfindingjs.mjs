@@ -47,7 +47,9 @@ try {
 vm.runInThisContext(`${glue}\n;globalThis.wasm_bindgen = wasm_bindgen;`, { filename: 'cosine_astar.js' });
 const wasmBytes = readFileSync(join(pkg, 'cosine_astar_bg.wasm'));
 globalThis.wasm_bindgen.initSync({ module: wasmBytes });
-const { Grid, Search } = globalThis.wasm_bindgen;
+const { Grid, Search, EventKind, StepInfo } = globalThis.wasm_bindgen;
+const hasStepOne = typeof Search.prototype.stepOne === 'function';
+let stepSink = 0; // keeps the stepping loops' reads alive
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 const min = (xs) => Math.min(...xs);
@@ -134,10 +136,24 @@ maps.forEach((m, k) => {
     const row = { group: m.group, variant: c.variant, small: m.width === 80, pf, wasm, inside: min(inside),
       native: nat.micros, expanded: ours.counters.expanded, pfExpanded };
     if (row.small) {
-      // The same search driven by step() one event at a time, reading `finished` each time.
+      // The same search driven one event at a time as the page does it (tour/stepper.js,
+      // workbench/guide.js): stepOne() returns the event's kind, the cell of each expansion
+      // is read from the stepInfo() view. A build without stepOne() (an older www/pkg via
+      // COSINE_ASTAR_PKG) is timed as this benchmark did before: step(1) reading `finished`.
       row.step = timeIt(m.reps, () => {
         const s = new Search(grid, c.start[0], c.start[1], c.goal[0], c.goal[1], c.options);
-        while (!s.step(1).finished) { /* one event */ }
+        let cells = 0;
+        if (hasStepOne) {
+          let info = s.stepInfo();
+          for (let kind; (kind = s.stepOne()) !== EventKind.None;) {
+            if (!info.length) info = s.stepInfo();
+            if (kind === EventKind.Expand) cells += info[StepInfo.Cell];
+          }
+        } else {
+          while (!s.step(1).finished) { /* one event */ }
+          cells = 1;
+        }
+        stepSink += cells;
         s.free();
       });
     }
@@ -154,7 +170,7 @@ maps.forEach((m, k) => {
 const f1 = (x) => x.toFixed(1), f2 = (x) => x.toFixed(2);
 const t = (rs, k) => sum(rs.map((r) => r[k]));
 console.log(`cosine-astar wasm (${wasmBytes.length} B .wasm from www/pkg, wasm-opt) vs PathFinding.js ${require('pathfinding/package.json').version} AStarFinder vs native (cargo --release), node ${process.version}, load average ${loadavg().map(f1).join(' ')}`);
-console.log('µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.3, step/run ≤ 3 are the goals');
+console.log(`µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.3, step/run ≤ 3 are the goals; step = one event per call, ${hasStepOne ? 'stepOne() + stepInfo() as the page steps' : 'step(1).finished (this build has no stepOne())'} (${stepSink ? 'read' : 'none'})`);
 console.log(['category', 'ours', 'maps', 'PF µs', 'wasm µs', 'native µs', 'PF exp', 'our exp', 'PF/wasm', 'PF/wasm per exp', 'wasm/native', 'step/run'].join(' | '));
 const groups = [...new Set(rows.map((r) => r.group))];
 const line = (label, variant, rs) => {

@@ -9,7 +9,8 @@
 mod golden;
 
 use cosine_astar::search::Event;
-use cosine_astar::wasm::{version, JsGrid, Search};
+use cosine_astar::wasm::search::{step_info, EventKind, NO_CELL};
+use cosine_astar::wasm::{version, JsGrid, Search, StepInfo};
 use js_sys::{Array, Object, Reflect, Uint32Array, Uint8ClampedArray};
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
@@ -459,6 +460,109 @@ fn wasm_replays_the_native_golden_record() {
             Some(len) => assert!((num(&c, "pathLength") - len).abs() < 1e-9),
             None => assert!(get(&c, "pathLength").is_null()),
         }
+    }
+}
+
+/// The step-info view of `s` as read from JS, checked to have its length.
+fn info(s: &Search) -> Vec<u32> {
+    let v = s.step_info().to_vec();
+    assert_eq!(v.len(), StepInfo::Len as usize);
+    v
+}
+
+/// What a `StepChanges` object says, as the numbers of the step-info view.
+fn info_of_changes(c: &JsValue) -> Vec<u32> {
+    let last = get(c, "last");
+    let (kind, cell) = if last.is_null() {
+        (EventKind::None as u32, NO_CELL)
+    } else {
+        let e = event_from_js(&last);
+        (EventKind::of(&e) as u32, e.cell().unwrap_or(NO_CELL))
+    };
+    let found = match get(c, "found").as_bool() {
+        None => 0,
+        Some(false) => 1,
+        Some(true) => 2,
+    };
+    vec![
+        num(c, "events") as u32,
+        kind,
+        cell,
+        opt_num(c, "current").map_or(NO_CELL, |x| x as u32),
+        u32::from(get(c, "finished") == JsValue::TRUE),
+        found,
+    ]
+}
+
+#[wasm_bindgen_test]
+fn step_one_gives_the_events_of_step_and_the_view_what_step_changes_says() {
+    let rec = record();
+    let grid = grid16();
+    for run in rec["runs"].as_array().unwrap() {
+        let options = run["options"].to_string();
+        let mut stepped = search(&grid, &options);
+        let mut one = search(&grid, &options);
+        // Before the first event: nothing done, nothing known.
+        assert_eq!(
+            info(&one),
+            step_info(&Default::default()).to_vec(),
+            "{options}"
+        );
+        let events = run["events"].as_array().unwrap();
+        for (i, want) in events.iter().enumerate() {
+            let c = stepped.step(Some(1.0)).unwrap();
+            let kind = one.step_one();
+            let view = info(&one);
+            // The golden event's kind and cell, through the number and the view.
+            let e = event_from_js(&get(&c, "last"));
+            assert_eq!(
+                golden::event_line(&e),
+                want.as_str().unwrap(),
+                "{options}: {i}"
+            );
+            assert_eq!(kind, EventKind::of(&e), "{options}: event {i}");
+            assert_eq!(view, info_of_changes(&c), "{options}: event {i}");
+            // The StepChanges object of the one search says the same as step(1)'s.
+            let c2 = one.step(Some(0.0)).unwrap();
+            let mut after = info_of_changes(&c);
+            after[StepInfo::Events as usize] = 0;
+            assert_eq!(info_of_changes(&c2), after, "{options}: event {i}");
+            assert_eq!(
+                u32s(&get(&c2, "opened")),
+                Vec::<u32>::new(),
+                "step(0) clears the lists"
+            );
+            assert_eq!(info(&one), after, "step(0) refreshes the view");
+        }
+        // At the end: nothing more, the view says so.
+        assert_eq!(one.step_one(), EventKind::None, "{options}");
+        let end = info(&one);
+        assert_eq!(end[StepInfo::Events as usize], 0);
+        assert_eq!(end[StepInfo::Finished as usize], 1);
+        assert_eq!(
+            end[StepInfo::Found as usize],
+            if run["found"].as_bool() == Some(true) {
+                2
+            } else {
+                1
+            },
+            "{options}"
+        );
+        assert_eq!(one.path().to_vec(), stepped.path().to_vec());
+        assert_eq!(one.states().to_vec(), stepped.states().to_vec());
+        // Every other call that moves the search refreshes the view from its record.
+        let changes = |s: &mut Search| info_of_changes(&s.step(Some(0.0)).unwrap());
+        one.seek(3.0).unwrap();
+        let v = info(&one);
+        assert_eq!(v, changes(&mut one), "{options}: seek");
+        one.reset().unwrap();
+        let v = info(&one);
+        assert_eq!(v, changes(&mut one), "{options}: reset");
+        assert_eq!(v[StepInfo::Kind as usize], EventKind::None as u32);
+        one.run().unwrap();
+        let v = info(&one);
+        assert_eq!(v, changes(&mut one), "{options}: run");
+        assert_eq!(v[StepInfo::Finished as usize], 1);
     }
 }
 

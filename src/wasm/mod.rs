@@ -32,7 +32,7 @@ use crate::error::Error;
 use crate::grid::Point;
 
 pub use grid::JsGrid;
-pub use search::{OptionsArg, Search, StepChanges};
+pub use search::{EventKind, OptionsArg, Search, StepChanges, StepInfo};
 
 /// Installs the panic hook once, when the module is instantiated.
 #[cfg(target_arch = "wasm32")]

@@ -99,6 +99,98 @@ impl StepChanges {
     }
 }
 
+/// The fields of [`Search::step_info`]'s view (JS enum `StepInfo`): indices into its
+/// `Uint32Array`.
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepInfo {
+    /// Events done by the last `stepOne`/`step` (0 after any other call).
+    Events = 0,
+    /// The kind of the last event of the search so far, an [`EventKind`].
+    Kind = 1,
+    /// The cell that event is about (`NO_CELL` when none).
+    Cell = 2,
+    /// The cell expanded most recently (an ant's cell for ACO; `NO_CELL` before the first).
+    Current = 3,
+    /// 1 once the search has ended, else 0.
+    Finished = 4,
+    /// 0 while running, 1 ended without a path, 2 ended with one.
+    Found = 5,
+    /// The number of fields.
+    Len = 6,
+}
+
+/// The kind of an event as [`StepInfo::Kind`] gives it (JS enum `EventKind`); `None`
+/// before the first event. The names are those of `SearchEvent.kind`.
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// No event yet.
+    None = 0,
+    /// `"open"`.
+    Open = 1,
+    /// `"expand"`.
+    Expand = 2,
+    /// `"update"`.
+    Update = 3,
+    /// `"filter"`.
+    Filter = 4,
+    /// `"release"`.
+    Release = 5,
+    /// `"found"`.
+    Found = 6,
+    /// `"exhausted"`.
+    Exhausted = 7,
+    /// `"ant-move"`.
+    AntMove = 8,
+    /// `"ant-done"`.
+    AntDone = 9,
+    /// `"iteration"`.
+    Iteration = 10,
+}
+
+impl EventKind {
+    /// The kind of `event`.
+    pub fn of(event: &crate::search::Event) -> EventKind {
+        use crate::search::Event as E;
+        match event {
+            E::Open { .. } => EventKind::Open,
+            E::Expand { .. } => EventKind::Expand,
+            E::Update { .. } => EventKind::Update,
+            E::Filter { .. } => EventKind::Filter,
+            E::Release { .. } => EventKind::Release,
+            E::Found { .. } => EventKind::Found,
+            E::Exhausted => EventKind::Exhausted,
+            E::AntMove { .. } => EventKind::AntMove,
+            E::AntDone { .. } => EventKind::AntDone,
+            E::Iteration { .. } => EventKind::Iteration,
+        }
+    }
+}
+
+/// [`StepInfo::Cell`] and [`StepInfo::Current`] when there is no cell (`0xFFFFFFFF`).
+pub const NO_CELL: u32 = u32::MAX;
+
+/// The numbers of [`StepInfo`] for the record `rec`.
+pub fn step_info(rec: &StepRecord) -> [u32; StepInfo::Len as usize] {
+    let (kind, cell) = match &rec.last {
+        Some(e) => (EventKind::of(e), e.cell().unwrap_or(NO_CELL)),
+        None => (EventKind::None, NO_CELL),
+    };
+    [
+        rec.events,
+        kind as u32,
+        cell,
+        rec.current.unwrap_or(NO_CELL),
+        u32::from(rec.finished),
+        match rec.found {
+            None => 0,
+            Some(false) => 1,
+            Some(true) => 2,
+        },
+    ]
+}
+
 /// A step-wise search over a copy of a grid (JS class `Search`).
 #[wasm_bindgen]
 pub struct Search {
@@ -106,6 +198,8 @@ pub struct Search {
     admissibility: Admissibility,
     record: Rc<RefCell<StepRecord>>,
     changes: Option<JsValue>,
+    /// What [`Search::step_info`] shows, boxed so that its view keeps its address.
+    info: Box<[u32; StepInfo::Len as usize]>,
     rgba: Vec<u8>,
 }
 
@@ -136,6 +230,7 @@ impl Search {
             session,
             record: Rc::default(),
             changes: None,
+            info: Box::new(step_info(&StepRecord::default())),
             rgba: Vec::new(),
         })
     }
@@ -150,7 +245,44 @@ impl Search {
             Some(n) => args::count("step count", n).map_err(js_err)?,
         };
         self.session.step(n, &mut self.record.borrow_mut());
+        self.sync_info();
         Ok(self.changes())
+    }
+
+    /// Does one event and returns its kind (`EventKind.None`, 0, once the search has
+    /// ended): `step(1)` without handing an object back, for loops over many events. It
+    /// takes no argument, so it cannot fail. Everything else `step(1)` tells is refreshed
+    /// as well: [`stepInfo()`](Search::step_info)'s view (the event's cell, the current
+    /// node, the end) and this search's `StepChanges` object.
+    #[wasm_bindgen(js_name = stepOne)]
+    pub fn step_one(&mut self) -> EventKind {
+        let rec = &mut *self.record.borrow_mut();
+        self.session.step(1, rec);
+        *self.info = step_info(rec);
+        match &rec.last {
+            Some(e) if rec.events > 0 => EventKind::of(e),
+            _ => EventKind::None,
+        }
+    }
+
+    /// A zero-copy view (`Uint32Array`, indexed by `StepInfo`) of what the last call
+    /// left: `info[StepInfo.Events]` events done by the last `stepOne`/`step` (0 after
+    /// any other call), `info[StepInfo.Kind]` the last event's `EventKind`,
+    /// `info[StepInfo.Cell]` its cell, `info[StepInfo.Current]` the current node
+    /// (`0xFFFFFFFF` for none), `info[StepInfo.Finished]` 1 at the end,
+    /// `info[StepInfo.Found]` 0 running, 1 no path, 2 found. Every call that moves the
+    /// search (`stepOne`, `step`, `run`, `seek`, `reset`, `setEndpoints`, `setBlocked`)
+    /// refreshes it in place. It lives as long as this search, but wasm memory growth
+    /// detaches it (its length becomes 0): take it again then, e.g.
+    /// `if (!info.length) info = s.stepInfo()`. Treat it as read-only.
+    #[wasm_bindgen(js_name = stepInfo)]
+    pub fn step_info(&self) -> Uint32Array {
+        // SAFETY: the view aliases `self.info`, a box that lives (at one address) as long
+        // as this search. Creating it allocates nothing in wasm, so the slice is valid
+        // when the view is made; JS only reads it between calls, while Rust writes it
+        // only inside them. Memory growth detaches the view (length 0); freeing the search
+        // leaves a view of freed memory, which the docs tell callers not to read.
+        unsafe { Uint32Array::view(&self.info[..]) }
     }
 
     /// Runs to the end and returns the result; `micros` is the time this call took
@@ -160,6 +292,7 @@ impl Search {
         let t0 = now_ms();
         let outcome = self.session.run(&mut self.record.borrow_mut());
         let micros = (now_ms() - t0) * 1000.0;
+        self.sync_info();
         let admissible = self.admissibility.admissible;
         built::run_result(&RunResult::of(
             &outcome,
@@ -237,6 +370,7 @@ impl Search {
             .session
             .set_blocked(p, blocked, &mut self.record.borrow_mut())
             .map_err(js_err)?;
+        self.sync_info();
         Ok(edit.word().to_string())
     }
 
@@ -267,7 +401,9 @@ impl Search {
     pub fn reset(&mut self) -> Result<(), JsError> {
         self.session
             .reset(&mut self.record.borrow_mut())
-            .map_err(js_err)
+            .map_err(js_err)?;
+        self.sync_info();
+        Ok(())
     }
 
     /// A new problem from (sx, sy) to (gx, gy) on the same grid with the same options,
@@ -283,6 +419,7 @@ impl Search {
             .map_err(js_err)?;
         self.admissibility =
             admissibility(self.session.grid(), start, goal, self.session.options());
+        self.sync_info();
         Ok(())
     }
 
@@ -294,6 +431,7 @@ impl Search {
             .session
             .seek(u64::from(k), &mut self.record.borrow_mut())
             .map_err(js_err)?;
+        self.sync_info();
         Ok(at as f64)
     }
 
@@ -421,6 +559,11 @@ pub(super) fn image_data(
 }
 
 impl Search {
+    /// Refreshes what [`Search::step_info`] shows from the record.
+    fn sync_info(&mut self) {
+        *self.info = step_info(&self.record.borrow());
+    }
+
     fn changes(&mut self) -> JsValue {
         let record = &self.record;
         self.changes

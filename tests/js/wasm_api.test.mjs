@@ -112,6 +112,50 @@ test("the states view is live, and must be re-taken after memory growth and rese
   s.free();
 });
 
+test("stepOne() returns the event's kind as a number; the stepInfo view is live and re-taken after memory growth", () => {
+  const { EventKind, StepInfo } = w;
+  assert.equal(EventKind.Expand, 2);
+  assert.equal(EventKind[EventKind.Expand], "Expand");
+  const grid = Grid.empty(6, 6);
+  const s = new Search(grid, 0, 0, 5, 5, { algorithm: "astar", tie: "lifo" });
+  const t = new Search(grid, 0, 0, 5, 5, { algorithm: "astar", tie: "lifo" });
+  const info = s.stepInfo();
+  assert.equal(info.length, StepInfo.Len);
+  assert.deepEqual([...info], [0, EventKind.None, 0xFFFFFFFF, 0xFFFFFFFF, 0, 0]);
+  // The same events as step(1), told through the number and the view.
+  const names = Object.fromEntries(Object.entries(EventKind).filter(([, v]) => typeof v === "number")
+    .map(([k, v]) => [v, k.replace(/[A-Z]/g, (c, i) => (i ? "-" : "") + c.toLowerCase())]));
+  for (;;) {
+    const ch = t.step(1);
+    const kind = s.stepOne();
+    if (!ch.events) { assert.equal(kind, EventKind.None); break; }
+    assert.equal(names[kind], ch.last.kind);
+    assert.equal(info[StepInfo.Kind], kind, "the view is live");
+    assert.equal(info[StepInfo.Events], 1);
+    assert.equal(info[StepInfo.Cell], ch.last.cell ?? 0xFFFFFFFF);
+    assert.equal(info[StepInfo.Current], ch.current ?? 0xFFFFFFFF);
+    assert.equal(info[StepInfo.Finished], ch.finished ? 1 : 0);
+  }
+  assert.equal(info[StepInfo.Finished], 1);
+  assert.equal(info[StepInfo.Found], 2);
+  assert.equal(info[StepInfo.Events], 0, "a call past the end does nothing");
+  assert.deepEqual([...s.path()], [...t.path()]);
+  // Extra arguments are ignored: stepOne() always does one event.
+  s.reset();
+  assert.equal(info[StepInfo.Kind], EventKind.None);
+  assert.equal(s.stepOne(5), EventKind.Open);
+  assert.equal(s.eventIndex, 1);
+  // Allocating 16 MB grids in wasm grows its memory (once those freed by earlier tests are
+  // used up): the old view is detached (length 0), a new one reads the same numbers.
+  const bigs = [];
+  while (info.length && bigs.length < 8) bigs.push(Grid.empty(4096, 4096));
+  assert.equal(info.length, 0);
+  assert.equal(s.stepInfo()[StepInfo.Kind], EventKind.Open);
+  for (const b of bigs) b.free();
+  s.free();
+  t.free();
+});
+
 test("a freed object throws instead of crashing", () => {
   const grid = Grid.empty(4, 4);
   const s = new Search(grid, 0, 0, 3, 3);

@@ -24,15 +24,16 @@ export class Stepper {
     /** @type {Expansion[]} */
     this.expansions = [];
     const s = this.search;
-    let ch;
-    do {
-      const at = s.eventIndex;
-      ch = s.step(1);
-      const e = ch.last;
-      if (ch.events && e && e.kind === "expand" && e.cell !== undefined) this.expansions.push({ at, cell: e.cell });
-    } while (!ch.finished);
+    // One event per call, read from the search's step-info view (no object per event).
+    const { EventKind, StepInfo } = wasm;
+    let info = s.stepInfo();
+    for (let at = s.eventIndex, kind; (kind = s.stepOne()) !== EventKind.None; at++) {
+      if (!info.length) info = s.stepInfo(); // wasm memory grew
+      if (kind === EventKind.Expand) this.expansions.push({ at, cell: info[StepInfo.Cell] });
+    }
+    if (!info.length) info = s.stepInfo();
     this.total = s.eventIndex;
-    this.found = !!ch.found;
+    this.found = info[StepInfo.Found] === 2;
     /** The counters at the end. */
     this.final = s.counters();
     this.length = this.final.pathLength;

@@ -5,6 +5,7 @@
 // on screen; they hold while the panes are as the lesson put them (any change turns them off,
 // and the sentence says so).
 import { byId, el } from "../core/dom.js";
+import { wasm } from "../core/wasm.js";
 import { LESSONS } from "./lessons.js";
 
 /** @typedef {import("./lessons.js").Lesson} Lesson */
@@ -24,12 +25,14 @@ export function scanPane(pane) {
   const s = pane.search;
   if (!s) return scan;
   s.reset();
+  const { EventKind } = wasm;
   for (let k = 1; k <= pane.total; k++) {
-    const e = s.step(1).last;
-    if (!e) continue;
-    if (e.kind === "expand") scan.expansions.push(k);
-    else if (e.kind === "filter" && scan.firstFilter === null) scan.firstFilter = k;
-    else if (e.kind === "release" && scan.firstRelease === null) scan.firstRelease = k;
+    // One event per call, its kind returned as a number (no object per event).
+    const kind = s.stepOne();
+    if (kind === EventKind.None) break;
+    if (kind === EventKind.Expand) scan.expansions.push(k);
+    else if (kind === EventKind.Filter && scan.firstFilter === null) scan.firstFilter = k;
+    else if (kind === EventKind.Release && scan.firstRelease === null) scan.firstRelease = k;
   }
   s.reset();
   pane.last = null;
