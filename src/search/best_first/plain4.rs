@@ -418,6 +418,11 @@ pub(super) fn plain_levels<const LIFO: bool, const MANHATTAN: bool>(
     opened_cells: &mut [u32],
     seq: &mut u32,
 ) -> Phase {
+    if let Some(phase) =
+        pair_levels::<LIFO, MANHATTAN>(queue, frame, g, h, parent, opened_cells, seq)
+    {
+        return phase;
+    }
     let plain = PlainLevels::<LIFO>::take(queue);
     let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
     plain.put_back(queue);
@@ -438,8 +443,470 @@ pub(super) fn plain_buckets<const HIGH: bool, const MANHATTAN: bool>(
     opened_cells: &mut [u32],
     seq: &mut u32,
 ) -> Phase {
+    if let Some(phase) =
+        pair_buckets::<HIGH, MANHATTAN>(queue, top, frame, g, h, parent, opened_cells, seq)
+    {
+        return phase;
+    }
     let plain = PlainBuckets::<HIGH>::take(queue, top);
     let (phase, plain) = plain_loop4::<_, MANHATTAN>(plain, frame, g, h, parent, opened_cells, seq);
     plain.put_back(queue);
     phase
+}
+
+/// OPEN reduced to the two values of F that can hold cells, for [`pair_loop`]: with
+/// integer F on a 4-connected grid, a cell expanded at F pushes its neighbours at F (a
+/// step towards the goal, Manhattan heuristic) or at F + `step` (a step away: 2 with the
+/// Manhattan heuristic, whose F keeps its parity; 1 with the zero heuristic). So if
+/// every queued cell is at the F of the last pop or at F + `step` before a pop, the
+/// same holds after it and its pushes (the pop takes the smaller F; if that is
+/// F + `step`, F is empty), and it holds at the start (one cell). The `take` of each
+/// queue checks it from the counts (every cell queued is in the two levels) rather than
+/// trusting it, and leaves the queue as it was when it fails.
+trait PairQueue {
+    /// Whether [`pop`](Self::pop) gives the cell's H (the sub-bucket queues).
+    const KNOWS_H: bool;
+    /// The first entry out whose cell is open, and its H if known (else 0).
+    fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)>;
+    /// The F of the cells at the front (that of the last pop).
+    fn f(&self) -> usize;
+    /// Queues `cell`, whose H is `h`, at F (`closer`: one step towards the goal from the
+    /// cell just popped, whose H was `h` + 1) or at F + `step`.
+    fn push(&mut self, closer: bool, h: u32, cell: u32);
+}
+
+/// The level queue's two levels (fifo, lifo): see [`PairQueue`].
+struct PairLevels<const LIFO: bool> {
+    /// The cells at F, read from `head` (fifo) or from the end (lifo).
+    cur: Vec<u32>,
+    head: usize,
+    /// The cells at F + `step`, in insertion order.
+    next: Vec<u32>,
+    f: usize,
+    step: usize,
+}
+
+impl<const LIFO: bool> PairLevels<LIFO> {
+    /// The two levels of `queue` from its first non-empty one, if they hold every cell
+    /// queued (else `None`, and the queue is untouched).
+    fn take(queue: &mut LevelQueue, step: usize) -> Option<Self> {
+        debug_assert_eq!(queue.lifo, LIFO);
+        let live = |l: &Sub| l.cells.len().saturating_sub(l.head);
+        let f = (queue.cursor..queue.levels.len()).find(|&f| live(&queue.levels[f]) > 0)?;
+        let after = queue.levels.get(f + step);
+        if after.is_some_and(|l| l.head != 0)
+            || live(&queue.levels[f]) + after.map_or(0, live) != queue.len
+        {
+            return None;
+        }
+        let cur = std::mem::take(&mut queue.levels[f]);
+        let mut next = queue
+            .levels
+            .get_mut(f + step)
+            .map(|l| std::mem::take(&mut l.cells))
+            .unwrap_or_default();
+        // An empty level has no array (see `LevelQueue::pop`): one from the pool, as
+        // `LevelQueue::push` takes it, so that the arrays in use stay two.
+        if next.capacity() == 0 {
+            next = queue.pool.pop().unwrap_or_default();
+        }
+        Some(PairLevels {
+            cur: cur.cells,
+            head: cur.head,
+            next,
+            f,
+            step,
+        })
+    }
+
+    /// Back into `queue` as [`LevelQueue::pop`] would leave it: the cells at F and
+    /// F + `step`, the cursor at F, an emptied array in the pool.
+    fn put_back(self, queue: &mut LevelQueue) {
+        let PairLevels {
+            mut cur,
+            mut head,
+            next,
+            f,
+            step,
+        } = self;
+        let live = cur.len() - if LIFO { 0 } else { head };
+        queue.len = live + next.len();
+        if live == 0 {
+            cur.clear();
+            head = 0;
+        }
+        if queue.levels.len() <= f + step {
+            queue.levels.resize_with(f + step + 1, Sub::default);
+        }
+        for (i, cells, head) in [(f, cur, head), (f + step, next, 0)] {
+            if cells.is_empty() {
+                if cells.capacity() > 0 {
+                    queue.pool.push(cells);
+                }
+                continue;
+            }
+            let old = std::mem::replace(&mut queue.levels[i], Sub { cells, head });
+            if old.cells.capacity() > 0 {
+                queue.pool.push(old.cells);
+            }
+        }
+        queue.cursor = f;
+    }
+}
+
+impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
+    const KNOWS_H: bool = false;
+    #[inline(always)]
+    fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+        loop {
+            let cell = if LIFO {
+                self.cur.pop()
+            } else if self.head < self.cur.len() {
+                self.head += 1;
+                Some(self.cur[self.head - 1])
+            } else {
+                None
+            };
+            match cell {
+                Some(q) if state[q as usize] == OPEN => return Some((q, 0)),
+                Some(_) => {}
+                None if self.next.is_empty() => return None,
+                None => {
+                    // F is drained: F + `step` is next, and its array the new (empty)
+                    // level after it.
+                    self.cur.clear();
+                    self.head = 0;
+                    std::mem::swap(&mut self.cur, &mut self.next);
+                    self.f += self.step;
+                }
+            }
+        }
+    }
+    #[inline(always)]
+    fn f(&self) -> usize {
+        self.f
+    }
+    #[inline(always)]
+    fn push(&mut self, closer: bool, _h: u32, cell: u32) {
+        if closer {
+            self.cur.push(cell);
+        } else {
+            self.next.push(cell);
+        }
+    }
+}
+
+/// The bucket queue's two buckets (high-g: the sub-bucket is H; low-g: `top` − H):
+/// see [`PairQueue`]. Pops exactly as [`BucketQueue::pop`], which empties a sub-bucket
+/// read to its end at once.
+struct PairBuckets<const HIGH: bool> {
+    cur: Bucket,
+    next: Bucket,
+    f: usize,
+    step: usize,
+    top: u32,
+}
+
+impl<const HIGH: bool> PairBuckets<HIGH> {
+    /// The two buckets of `queue` from its first non-empty one, if they hold every cell
+    /// queued (else `None`, and the queue is untouched).
+    fn take(queue: &mut BucketQueue, step: usize, top: u32) -> Option<Self> {
+        debug_assert!(!queue.lifo);
+        let f = (queue.cursor..queue.buckets.len()).find(|&f| queue.buckets[f].len > 0)?;
+        let after = queue.buckets.get(f + step).map_or(0, |b| b.len);
+        if queue.buckets[f].len + after != queue.len {
+            return None;
+        }
+        let cur = std::mem::take(&mut queue.buckets[f]);
+        let mut next = queue
+            .buckets
+            .get_mut(f + step)
+            .map(std::mem::take)
+            .unwrap_or_default();
+        // A drained bucket gave its sub-buckets to the pool (see `BucketQueue::pop`).
+        if next.len == 0 && next.subs.is_empty() {
+            next.subs = queue.pool.pop().unwrap_or_default();
+        }
+        Some(PairBuckets {
+            cur,
+            next,
+            f,
+            step,
+            top,
+        })
+    }
+
+    /// Back into `queue` as [`BucketQueue::pop`] would leave it.
+    fn put_back(self, queue: &mut BucketQueue) {
+        let PairBuckets {
+            cur, next, f, step, ..
+        } = self;
+        queue.len = cur.len + next.len;
+        if queue.buckets.len() <= f + step {
+            queue.buckets.resize_with(f + step + 1, Bucket::default);
+        }
+        for (i, b) in [(f, cur), (f + step, next)] {
+            if b.len == 0 {
+                debug_assert!(b.subs.iter().all(|s| s.cells.is_empty() && s.head == 0));
+                if !b.subs.is_empty() {
+                    queue.pool.push(b.subs);
+                }
+                continue;
+            }
+            let old = std::mem::replace(&mut queue.buckets[i], b);
+            if !old.subs.is_empty() {
+                queue.pool.push(old.subs);
+            }
+        }
+        queue.cursor = f;
+    }
+
+    /// Files `cell` in sub-bucket `sub` of `b` (as `file_cell`), out of line when the
+    /// sub-bucket array must grow.
+    #[inline(always)]
+    fn file(b: &mut Bucket, sub: usize, cell: u32) {
+        if sub >= b.subs.len() {
+            Self::grow(b, sub);
+        }
+        b.subs[sub].cells.push(cell);
+        b.min_sub = if b.len == 0 { sub } else { b.min_sub.min(sub) };
+        b.len += 1;
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn grow(b: &mut Bucket, sub: usize) {
+        b.subs.resize_with(sub + 1, Sub::default);
+    }
+}
+
+impl<const HIGH: bool> PairQueue for PairBuckets<HIGH> {
+    const KNOWS_H: bool = true;
+    #[inline(always)]
+    fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+        loop {
+            if self.cur.len == 0 {
+                if self.next.len == 0 {
+                    return None;
+                }
+                // F is drained (every sub-bucket emptied): F + `step` is next, and its
+                // sub-bucket array serves the new (empty) bucket after it.
+                std::mem::swap(&mut self.cur, &mut self.next);
+                self.f += self.step;
+                continue;
+            }
+            let b = &mut self.cur;
+            let (cell, sub) = loop {
+                let s = &mut b.subs[b.min_sub];
+                if s.head < s.cells.len() {
+                    let c = s.cells[s.head];
+                    s.head += 1;
+                    if s.head == s.cells.len() {
+                        s.cells.clear();
+                        s.head = 0;
+                    }
+                    break (c, b.min_sub as u32);
+                }
+                b.min_sub += 1;
+            };
+            b.len -= 1;
+            if state[cell as usize] == OPEN {
+                return Some((cell, if HIGH { sub } else { self.top - sub }));
+            }
+        }
+    }
+    #[inline(always)]
+    fn f(&self) -> usize {
+        self.f
+    }
+    #[inline(always)]
+    fn push(&mut self, closer: bool, h: u32, cell: u32) {
+        let sub = if HIGH { h } else { self.top - h } as usize;
+        if closer {
+            Self::file(&mut self.cur, sub, cell);
+        } else {
+            Self::file(&mut self.next, sub, cell);
+        }
+    }
+}
+
+/// [`plain_loop4`] on a [`PairQueue`]: the same pops and pushes as [`plain_levels`] and
+/// [`plain_buckets`], with the two levels in locals (no level to index, no count of
+/// cells queued: the run ends when both are empty), the neighbours' indices unchecked
+/// where the grid's bounds prove them, and the cells opened written straight into the
+/// frame's list of touched cells.
+#[inline(always)]
+fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
+    queue: &mut P,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    const FREE: u8 = CellState::Free as u8;
+    const CLOSED: u8 = CellState::Closed as u8;
+    let (w, height) = (frame.grid.width(), frame.grid.height());
+    let goal_point = frame.goal;
+    let gx = goal_point.x;
+    let goal = frame.grid.id(goal_point);
+    // The first cell of the goal's row and of the row below: a cell's row is above
+    // the goal's (a step down moves towards it) when its id is below `row`, below the
+    // goal's when its id is `row_below` or more.
+    let row = goal - gx;
+    let row_below = row + w;
+    let Frame {
+        state,
+        touched: touched_list,
+        counters,
+        ..
+    } = frame;
+    // Every per-cell slice exactly `cells` long (the grid's cells), which the unchecked
+    // reads below rely on.
+    let cells = w as usize * height as usize;
+    let (state, g, h, parent, opened_cells) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+        &mut opened_cells[..cells],
+    );
+    let mut t = 0usize;
+    let mut c = *counters;
+    let open_before = c.open_size;
+    let (mut open, mut max_open) = (open_before, c.max_open);
+    let (mut updated, mut exhausted) = (0u64, false);
+    let phase = loop {
+        max_open = max_open.max(open);
+        // The pop reads the cell's state checked: `q < cells` is what makes the
+        // neighbours' reads safe.
+        let Some((q, hq_int)) = queue.pop(state) else {
+            exhausted = true;
+            break Phase::Done;
+        };
+        let qi = q as usize;
+        state[qi] = CLOSED;
+        open -= 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let ng = g[qi] + 1.0;
+        let hq = h[qi];
+        debug_assert_eq!(queue.f() as f64, g[qi] + hq);
+        debug_assert!(!P::KNOWS_H || hq_int as f64 == hq);
+        let x = q % w;
+        // What `BestFirst::relax` does for neighbour `$n`, as in `plain_loop4`;
+        // `$closer` says whether the step moves towards the goal (always false with
+        // the zero heuristic, whose F grows by one a step).
+        macro_rules! visit {
+            ($n:expr, $closer:expr) => {{
+                let n: u32 = $n;
+                let i = n as usize;
+                // SAFETY: `i < cells`, the length of every slice indexed by `i` here:
+                // `q < cells` (its state was read checked), so `y = q / w < height`
+                // with `cells = w · height`, and each call site tests the bound of its
+                // step (right: `x + 1 < w`, so `q + 1 ≤ y·w + w − 1 < cells`; down:
+                // `q + w < cells`; left: `x > 0`, so `q ≥ 1`; up: `q ≥ w`).
+                let st = unsafe { *state.get_unchecked(i) };
+                if st == FREE || (st == OPEN && ng < unsafe { *g.get_unchecked(i) }) {
+                    let closer = MANHATTAN && $closer;
+                    let (hn, hn_int) = if !MANHATTAN {
+                        (0.0, 0)
+                    } else if closer {
+                        (hq - 1.0, hq_int.wrapping_sub(1))
+                    } else {
+                        (hq + 1.0, hq_int.wrapping_add(1))
+                    };
+                    // SAFETY: as above.
+                    unsafe {
+                        *g.get_unchecked_mut(i) = ng;
+                        *parent.get_unchecked_mut(i) = q;
+                    }
+                    if st == FREE {
+                        debug_assert_eq!(
+                            hn,
+                            if MANHATTAN {
+                                Heuristic::Manhattan
+                            } else {
+                                Heuristic::Zero
+                            }
+                            .estimate(Point::new(n % w, n / w), goal_point)
+                        );
+                        // SAFETY: as above.
+                        unsafe {
+                            *h.get_unchecked_mut(i) = hn;
+                            *state.get_unchecked_mut(i) = OPEN;
+                        }
+                        // A cell is opened once (from free), so `t < cells`.
+                        opened_cells[t] = n;
+                        t += 1;
+                        open += 1;
+                    } else {
+                        debug_assert_eq!(hn, h[i]);
+                        updated += 1;
+                    }
+                    queue.push(closer, hn_int, n);
+                }
+            }};
+        }
+        // Right, down, left, up: the order of `Grid::neighbors`.
+        if x + 1 < w {
+            visit!(q + 1, x < gx);
+        }
+        if qi + (w as usize) < cells {
+            visit!(q + w, q < row);
+        }
+        if x > 0 {
+            visit!(q - 1, x > gx);
+        }
+        if q >= w {
+            visit!(q - w, q >= row_below);
+        }
+    };
+    touched_list.extend_from_slice(&opened_cells[..t]);
+    let opened = t as u64;
+    let expanded = open_before + opened - open;
+    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
+    *counters = c;
+    *seq += (opened + updated) as u32;
+    phase
+}
+
+/// [`pair_loop`] on the level queue, out of line; `None` (nothing done) when the cells
+/// queued are not in two levels of a [`PairQueue`].
+#[inline(never)]
+fn pair_levels<const LIFO: bool, const MANHATTAN: bool>(
+    queue: &mut LevelQueue,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Option<Phase> {
+    let mut pair = PairLevels::<LIFO>::take(queue, if MANHATTAN { 2 } else { 1 })?;
+    let phase = pair_loop::<_, MANHATTAN>(&mut pair, frame, g, h, parent, opened_cells, seq);
+    pair.put_back(queue);
+    Some(phase)
+}
+
+/// [`pair_loop`] on the bucket queue, out of line; `None` (nothing done) when the cells
+/// queued are not in two buckets of a [`PairQueue`].
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn pair_buckets<const HIGH: bool, const MANHATTAN: bool>(
+    queue: &mut BucketQueue,
+    top: u32,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Option<Phase> {
+    let mut pair = PairBuckets::<HIGH>::take(queue, if MANHATTAN { 2 } else { 1 }, top)?;
+    let phase = pair_loop::<_, MANHATTAN>(&mut pair, frame, g, h, parent, opened_cells, seq);
+    pair.put_back(queue);
+    Some(phase)
 }

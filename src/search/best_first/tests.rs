@@ -130,6 +130,8 @@ fn run_plain_ends_where_stepping_ends() {
                             let outcome = fast.run_to_end();
                             assert_eq!(outcome, stepped.outcome(), "seed {seed}, {cfg:?}");
                             assert_eq!(fast.states(), stepped.states(), "{cfg:?}");
+                            // OPEN left as stepping leaves it (the page lists it).
+                            assert_eq!(fast.open_list(usize::MAX), stepped.open_list(usize::MAX));
                             for c in 0..grid.len() as u32 {
                                 assert_eq!(fast.cell_info(c), stepped.cell_info(c), "{cfg:?}");
                             }
@@ -228,5 +230,135 @@ fn bucket_open_survives_restarts() {
             let b: Vec<Event> = heap.collect();
             assert_eq!(a, b, "{tie:?}");
         }
+    }
+}
+
+/// The two-level loops of the 4-connected integer queues (`plain4::pair_loop`) against
+/// stepping, on the edge cases: walls along the border and next to the endpoints, the
+/// start on the goal, endpoints in corners and on the border, a goal walled in (the
+/// search is exhausted), for every tie-break, the Manhattan and zero heuristics, from
+/// the start and mid-search: same outcome, counters, states, cell information and OPEN.
+#[test]
+fn pair_loops_end_where_stepping_ends() {
+    let mut served = 0;
+    let (w, h) = (17, 13);
+    let bordered = |rate: f64, seed: u64, keep: &[Point]| {
+        let mut grid = Grid::random(w, h, rate, seed, keep).unwrap();
+        for x in 0..w {
+            for y in [0, h - 1] {
+                let p = Point::new(x, y);
+                if !keep.contains(&p) && x % 5 != 2 {
+                    grid.set_blocked(p, true).unwrap();
+                }
+            }
+        }
+        for y in 0..h {
+            let p = Point::new(0, y);
+            if !keep.contains(&p) {
+                grid.set_blocked(p, true).unwrap();
+            }
+        }
+        grid
+    };
+    let cases: Vec<(Point, Point)> = vec![
+        (Point::new(0, 0), Point::new(w - 1, h - 1)),
+        (Point::new(w - 1, 0), Point::new(0, h - 1)),
+        (Point::new(5, 6), Point::new(5, 6)),
+        (Point::new(8, 0), Point::new(8, h - 1)),
+        (Point::new(w - 1, 6), Point::new(1, 6)),
+        (Point::new(3, 3), Point::new(12, 9)),
+    ];
+    for (k, &(s, g)) in cases.iter().enumerate() {
+        for seed in 0..4u64 {
+            let mut grid = bordered(0.1 * seed as f64, seed + 10 * k as u64, &[s, g]);
+            if seed == 3 && s != g {
+                // The goal walled in: every neighbour blocked.
+                for n in grid
+                    .neighbors(grid.id(g), Neighborhood::Four)
+                    .collect::<Vec<_>>()
+                {
+                    grid.set_blocked(grid.point(n.0), true).unwrap();
+                }
+            }
+            for &tie in TieBreak::ALL {
+                for heuristic in [Heuristic::Manhattan, Heuristic::Zero] {
+                    let cfg = BestFirstConfig {
+                        heuristic,
+                        tie,
+                        ..BestFirstConfig::astar(Neighborhood::Four)
+                    };
+                    for steps_first in [0, 1, 3, 20] {
+                        let mut fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+                        assert!(matches!(fast.open, Open::Levels(_) | Open::Buckets { .. }));
+                        for _ in 0..steps_first {
+                            fast.next();
+                        }
+                        let mut stepped = fast.clone();
+                        while stepped.next().is_some() {}
+                        let outcome = fast.run_to_end();
+                        let at = format!("case {k}, seed {seed}, {cfg:?}, {steps_first} steps");
+                        assert_eq!(outcome, stepped.outcome(), "{at}");
+                        assert_eq!(fast.states(), stepped.states(), "{at}");
+                        assert_eq!(
+                            fast.open_list(usize::MAX),
+                            stepped.open_list(usize::MAX),
+                            "{at}"
+                        );
+                        for c in 0..grid.len() as u32 {
+                            assert_eq!(fast.cell_info(c), stepped.cell_info(c), "{at}");
+                        }
+                        if seed == 3 && s != g {
+                            assert!(!outcome.found, "{at}");
+                        }
+                        if s == g {
+                            assert_eq!(outcome.path.len(), 1, "{at}");
+                        }
+                        // A restart reuses the queue the loop put back.
+                        fast.restart(s, g).unwrap();
+                        let mut fresh = BestFirst::new(&grid, s, g, cfg).unwrap();
+                        assert_eq!(fast.run_to_end(), fresh.run_to_end(), "{at}");
+                        served += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(served, 6 * 4 * 4 * 2 * 4);
+}
+
+/// When OPEN holds cells at more than two values of F (never the case in a search, but
+/// the pair loops check it rather than trust it), the general loop runs instead and
+/// still pops every cell in the heap's order.
+#[test]
+fn pair_loops_fall_back_when_open_spans_more_levels() {
+    let grid = Grid::new(9, 7).unwrap();
+    let (s, g) = (Point::new(0, 0), Point::new(8, 6));
+    for &tie in TieBreak::ALL {
+        let cfg = BestFirstConfig {
+            tie,
+            ..BestFirstConfig::astar(Neighborhood::Four)
+        };
+        let mut fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+        fast.next(); // the start opens
+                     // Three more cells open at F = 14, 16 and 18 with parent the start, as if
+                     // reached by longer paths; stepping and the fast loop must agree from here.
+        for (p, extra) in [
+            (Point::new(3, 3), 0.0),
+            (Point::new(5, 1), 2.0),
+            (Point::new(1, 6), 4.0),
+        ] {
+            let c = grid.id(p);
+            let hh = Heuristic::Manhattan.estimate(p, g);
+            fast.g[c as usize] = 14.0 - hh + extra;
+            fast.h[c as usize] = hh;
+            fast.parent[c as usize] = grid.id(s);
+            fast.enter_open(c);
+        }
+        let mut stepped = fast.clone();
+        while stepped.next().is_some() {}
+        let outcome = fast.run_to_end();
+        assert_eq!(outcome, stepped.outcome(), "{tie:?}");
+        assert_eq!(fast.states(), stepped.states(), "{tie:?}");
+        assert_eq!(fast.counters(), stepped.counters(), "{tie:?}");
     }
 }
