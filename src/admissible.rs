@@ -230,10 +230,13 @@ pub fn admissibility(
         );
     }
     let gap = min_cost_gap(grid, nb);
-    let gap_text = if gap >= 0.01 {
-        format!("{gap}")
-    } else {
-        format!("{gap:.2e}")
+    // Written only into the reasons that name it (a `format!` per call otherwise).
+    let gap_text = || {
+        if gap >= 0.01 {
+            format!("{gap}")
+        } else {
+            format!("{gap:.2e}")
+        }
     };
     let grid_kind = if eight {
         "on this 8-connected grid two path costs to one cell can differ by as little as"
@@ -242,6 +245,7 @@ pub fn admissibility(
     };
     match options.algorithm {
         Algorithm::CpAstar => {
+            let gap_text = gap_text();
             let w = options.cross_weight;
             let cross = max_cross(grid, start, goal);
             let spread = w * cross;
@@ -264,6 +268,7 @@ pub fn admissibility(
             )
         }
         Algorithm::Improved => {
+            let gap_text = gap_text();
             let least = min_cos(grid, start, goal);
             let filter = options.filter;
             let omega = if options.cosine { options.omega } else { 0.0 };

@@ -227,6 +227,17 @@ impl Problem {
     }
 }
 
+/// `str::trim`, with a shortcut for a field that starts and ends with a visible ASCII
+/// character (never white space, so `trim` would return it whole): the usual case.
+#[inline]
+fn trim(s: &str) -> &str {
+    match s.as_bytes() {
+        [first, .., last] if first.is_ascii_graphic() && last.is_ascii_graphic() => s,
+        [only] if only.is_ascii_graphic() => s,
+        _ => s.trim(),
+    }
+}
+
 /// Parses the text of a Moving AI `.scen` file (a leading byte-order mark is skipped).
 ///
 /// ```
@@ -256,18 +267,25 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
         if line.trim().is_empty() {
             continue;
         }
-        let fields: Vec<&str> = line.split('\t').collect();
-        if fields.len() != 9 {
+        // The nine fields, in place (no vector per line); `count` counts them all.
+        let mut fields = [""; 9];
+        let mut count = 0;
+        for (k, field) in line.split('\t').enumerate() {
+            if let Some(slot) = fields.get_mut(k) {
+                *slot = field;
+            }
+            count += 1;
+        }
+        if count != 9 {
             return Err(Error::Parse {
                 line: n,
                 message: format!(
-                    "expected 9 tab-separated fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal length), got {}",
-                    fields.len()
+                    "expected 9 tab-separated fields (bucket, map, width, height, start x, start y, goal x, goal y, optimal length), got {count}"
                 ),
             });
         }
         let int = |i: usize, what: &str| -> Result<u32> {
-            fields[i].trim().parse().map_err(|_| Error::Parse {
+            trim(fields[i]).parse().map_err(|_| Error::Parse {
                 line: n,
                 message: format!(
                     "expected a whole number for {what}, got `{}`",
@@ -277,12 +295,12 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
         };
         let problem = Problem {
             bucket: int(0, "the bucket")?,
-            map: fields[1].trim().to_string(),
+            map: trim(fields[1]).to_string(),
             width: int(2, "the width")?,
             height: int(3, "the height")?,
             start: Point::new(int(4, "start x")?, int(5, "start y")?),
             goal: Point::new(int(6, "goal x")?, int(7, "goal y")?),
-            optimal: match fields[8].trim().parse::<f64>() {
+            optimal: match trim(fields[8]).parse::<f64>() {
                 Ok(v) if v.is_finite() && v >= 0.0 => v,
                 _ => {
                     return Err(Error::Parse {

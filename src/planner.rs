@@ -375,6 +375,9 @@ impl StepSearch for Planned {
     fn run_to_end(&mut self) -> Outcome {
         each!(self, s => StepSearch::run_to_end(s))
     }
+    fn finish(&mut self) {
+        each!(self, s => StepSearch::finish(s))
+    }
 }
 
 /// Plans and runs to the end in one call.

@@ -1,5 +1,6 @@
 //! `cosine-astar scen`: every problem of a Moving AI scenario file.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -34,6 +35,48 @@ struct Record {
     problem: usize,
     reference: f64,
     start: [u32; 2],
+}
+
+impl Record {
+    /// The record as one JSON line (with its newline) in `out`, replacing what was there:
+    /// exactly the text `serde_json::to_string` gives (tests compare them), written
+    /// without serialising the keys each time. The numbers go through serde_json's own
+    /// writers, so they are formatted as it formats them.
+    fn write_line(&self, out: &mut Vec<u8>) {
+        fn number(out: &mut Vec<u8>, value: &impl Serialize) {
+            // A number (or `null`) written into memory: serde_json fails only on I/O
+            // errors and on map keys, neither possible here.
+            let _ = serde_json::to_writer(&mut *out, value);
+        }
+        out.clear();
+        out.extend_from_slice(if self.admissible {
+            b"{\"admissible\":true,\"expanded\":"
+        } else {
+            b"{\"admissible\":false,\"expanded\":"
+        });
+        number(out, &self.expanded);
+        out.extend_from_slice(if self.found {
+            b",\"found\":true,\"goal\":["
+        } else {
+            b",\"found\":false,\"goal\":["
+        });
+        number(out, &self.goal[0]);
+        out.push(b',');
+        number(out, &self.goal[1]);
+        out.extend_from_slice(b"],\"length\":");
+        number(out, &self.length);
+        out.extend_from_slice(b",\"micros\":");
+        number(out, &self.micros);
+        out.extend_from_slice(b",\"problem\":");
+        number(out, &self.problem);
+        out.extend_from_slice(b",\"reference\":");
+        number(out, &self.reference);
+        out.extend_from_slice(b",\"start\":[");
+        number(out, &self.start[0]);
+        out.push(b',');
+        number(out, &self.start[1]);
+        out.extend_from_slice(b"]}\n");
+    }
 }
 
 /// Arguments of `scen`.
@@ -82,6 +125,8 @@ pub fn run(args: ScenArgs) -> Result<()> {
     let (mut found, mut matched, mut expanded, mut total_micros) = (0usize, 0usize, 0u64, 0.0);
     let (mut unsure, mut first_reason) = (0usize, None);
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    // One line's text, reused from problem to problem.
+    let mut line = Vec::new();
     for (index, problem) in problems.iter().enumerate() {
         problem
             .check_map(&grid)
@@ -101,15 +146,14 @@ pub fn run(args: ScenArgs) -> Result<()> {
         let Some((_, search)) = planned.as_mut() else {
             unreachable!("planned above")
         };
-        let outcome = search.run_to_end();
+        // The length and counters are all a line needs: no path as points.
+        search.finish();
+        let (length, counters) = (search.length(), search.counters());
         let micros = clock.elapsed().as_secs_f64() * 1e6;
         total_micros += micros;
-        found += outcome.found as usize;
-        expanded += outcome.counters.expanded;
-        if outcome
-            .length
-            .is_some_and(|l| (l - problem.optimal).abs() <= 1e-4 * problem.optimal.max(1.0))
-        {
+        found += length.is_some() as usize;
+        expanded += counters.expanded;
+        if length.is_some_and(|l| (l - problem.optimal).abs() <= 1e-4 * problem.optimal.max(1.0)) {
             matched += 1;
         }
         let verdict = admissibility(&grid, problem.start, problem.goal, &options);
@@ -121,19 +165,19 @@ pub fn run(args: ScenArgs) -> Result<()> {
             Format::Jsonl => {
                 let record = Record {
                     admissible: verdict.admissible,
-                    expanded: outcome.counters.expanded,
-                    found: outcome.found,
+                    expanded: counters.expanded,
+                    found: length.is_some(),
                     goal: [g.x, g.y],
-                    length: outcome.length,
+                    length,
                     micros,
                     problem: index,
                     reference: problem.optimal,
                     start: [s.x, s.y],
                 };
-                let mut text = serde_json::to_string(&record)
+                record.write_line(&mut line);
+                out.write_all(&line)
                     .map_err(|e| Error::Io(format!("cannot write to stdout: {e}")))?;
-                text.push('\n');
-                text
+                continue;
             }
             Format::Text => format!(
                 "{index:>6}  ({},{}) -> ({},{})  {}  reference {:.4}  expanded {}  {micros:.1} µs{}\n",
@@ -141,11 +185,9 @@ pub fn run(args: ScenArgs) -> Result<()> {
                 s.y,
                 g.x,
                 g.y,
-                outcome
-                    .length
-                    .map_or("no path".to_string(), |l| format!("length {l:.4}")),
+                length.map_or("no path".to_string(), |l| format!("length {l:.4}")),
                 problem.optimal,
-                outcome.counters.expanded,
+                counters.expanded,
                 if verdict.admissible {
                     ""
                 } else {
@@ -199,4 +241,41 @@ fn locate_map(scen: &Path, name: &str) -> Result<PathBuf> {
                 candidates[0].display()
             ))
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The hand-written line is serde_json's text of the record, for found and
+    /// unfound problems, both verdicts, and numbers of every shape.
+    #[test]
+    fn a_record_line_is_serde_jsons_text() {
+        let mut line = Vec::new();
+        for (i, (length, micros, reference)) in [
+            (Some(40.0), 86.154, 37.07106781),
+            (None, 0.912, 0.0),
+            (Some(1e21), 12.558000000000002, 5.0),
+            (Some(0.1 + 0.2), 1e-7, 1234567.5),
+            (Some(f64::NAN), f64::INFINITY, 3.0),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let record = Record {
+                admissible: i % 2 == 0,
+                expanded: [0, 75, u64::MAX, 1055, 8][i],
+                found: length.is_some(),
+                goal: [i as u32, u32::MAX],
+                length,
+                micros,
+                problem: i * 1000,
+                reference,
+                start: [0, 7 * i as u32],
+            };
+            record.write_line(&mut line);
+            let expected = serde_json::to_string(&record).unwrap() + "\n";
+            assert_eq!(String::from_utf8(line.clone()).unwrap(), expected);
+        }
+    }
 }

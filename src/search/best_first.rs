@@ -654,8 +654,13 @@ impl BestFirst {
 super::iterate_by_step!(BestFirst);
 
 impl StepSearch for BestFirst {
-    /// The same transitions as stepping, in a loop that skips handing each event out.
     fn run_to_end(&mut self) -> Outcome {
+        self.finish();
+        self.outcome()
+    }
+
+    /// The same transitions as stepping, in a loop that skips handing each event out.
+    fn finish(&mut self) {
         loop {
             match self.phase {
                 Phase::Done => break,
@@ -675,7 +680,6 @@ impl StepSearch for BestFirst {
                 }
             }
         }
-        self.outcome()
     }
 
     fn frame(&self) -> &Frame {

@@ -73,9 +73,17 @@ impl BucketQueue {
 
     /// Empties the queue, keeping its memory.
     pub fn clear(&mut self) {
+        // Up to the last cell queued, not to the end of the array (a search leaves its
+        // cells in the few buckets above the cursor); in a bucket, from its smallest
+        // sub-bucket (none below holds a cell: see `Bucket::min_sub`).
+        let mut left = self.len;
         for b in &mut self.buckets[self.cursor..] {
+            if left == 0 {
+                break;
+            }
             if b.len > 0 {
-                for s in &mut b.subs {
+                left = left.saturating_sub(b.len);
+                for s in b.subs.iter_mut().skip(b.min_sub) {
                     s.cells.clear();
                     s.head = 0;
                 }
@@ -216,13 +224,18 @@ impl LevelQueue {
 
     /// Empties the queue, keeping its memory.
     pub fn clear(&mut self) {
-        if self.len > 0 {
-            for l in &mut self.levels[self.cursor..] {
-                if l.cells.capacity() > 0 {
-                    l.cells.clear();
-                    l.head = 0;
-                    self.pool.push(std::mem::take(&mut l.cells));
-                }
+        // Up to the last cell queued, not to the end of the array (a search leaves its
+        // cells in the few levels above the cursor).
+        let mut left = self.len;
+        for l in &mut self.levels[self.cursor..] {
+            if left == 0 {
+                break;
+            }
+            if l.cells.capacity() > 0 {
+                left = left.saturating_sub(l.cells.len().saturating_sub(l.head));
+                l.cells.clear();
+                l.head = 0;
+                self.pool.push(std::mem::take(&mut l.cells));
             }
         }
         self.cursor = 0;

@@ -313,8 +313,15 @@ pub trait StepSearch: Iterator<Item = Event> {
 
     /// Runs to the end and returns the result.
     fn run_to_end(&mut self) -> Outcome {
-        while self.next().is_some() {}
+        self.finish();
         self.outcome()
+    }
+
+    /// Runs to the end, as [`run_to_end`](Self::run_to_end), without building the
+    /// result (its path as points): read [`length`](Self::length) and
+    /// [`counters`](Self::counters) after it.
+    fn finish(&mut self) {
+        while self.next().is_some() {}
     }
 
     /// The result as it stands (final once [`is_finished`](Self::is_finished)).

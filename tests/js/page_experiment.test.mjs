@@ -138,8 +138,9 @@ test("the page keeps painting while an experiment runs, and cancel keeps the par
 test("a 1024 × 1024 map runs in a background worker: the page paints and handles clicks, and Cancel stops it", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
   // BFS alone does one 1024² map in about 2 s here, too short to look at the running panel and
-  // then cancel: so 4 maps, with the A* variants too.
-  await fill(page, "corners", { size: 1024, rates: [0.2], maps: 4, algos: ["bfs", "astar", "cp-astar", "improved-strict", "improved-deferred"] });
+  // then cancel: so 12 maps, with the A* variants too (4 were done before the cancel once the
+  // 4-connected searches got faster).
+  await fill(page, "corners", { size: 1024, rates: [0.2], maps: 12, algos: ["bfs", "astar", "cp-astar", "improved-strict", "improved-deferred"] });
   await page.click("#exp-run");
   // One map of 1024² takes seconds in wasm; on the page's thread it would hold it that long
   // (no frame painted). Here it runs in the worker, the page paints and handles a click.
@@ -170,7 +171,7 @@ test("a 1024 × 1024 map runs in a background worker: the page paints and handle
   const st = await page.evaluate(() => ({ status: CA.app.experiment.status, worker: CA.app.experiment.worker, text: document.getElementById("exp-progress-text").textContent, run: document.getElementById("exp-run").disabled }));
   assert.equal(st.status, "cancelled");
   assert.equal(st.worker, null, "the worker is stopped");
-  assert.match(st.text, /Cancelled after [0-3] of 4 maps/);
+  assert.match(st.text, /Cancelled after (?:[0-9]|1[01]) of 12 maps/);
   assert.equal(st.run, false, "Run is enabled again");
   const shown = await page.$$eval("#exp-table tbody tr", (trs) => trs.length);
   assert.equal(shown, st.text.startsWith("Cancelled after 0 ") ? 0 : 5, "the maps done before the cancel are kept as rows");

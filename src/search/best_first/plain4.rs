@@ -796,9 +796,59 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
         debug_assert_eq!(queue.f() as f64, g[qi] + hq);
         debug_assert!(!P::KNOWS_H || hq_int as f64 == hq);
         let x = q % w;
-        // What `BestFirst::relax` does for neighbour `$n`, as in `plain_loop4`;
-        // `$closer` says whether the step moves towards the goal (always false with
-        // the zero heuristic, whose F grows by one a step).
+        // The H of a neighbour a step towards the goal and a step away (as integers
+        // too, for a queue's sub-key), and their queue: F, or F + `step`.
+        let (h_in, h_out) = if MANHATTAN {
+            (hq - 1.0, hq + 1.0)
+        } else {
+            (0.0, 0.0)
+        };
+        let (hi_in, hi_out) = if MANHATTAN {
+            (hq_int.wrapping_sub(1), hq_int.wrapping_add(1))
+        } else {
+            (0, 0)
+        };
+        // What `BestFirst::relax` does for neighbour `$n` once it is free, or open with
+        // a larger G: `$hn` is its H (`$hi` as an integer), `$closer` whether the step
+        // moves towards the goal.
+        macro_rules! relax {
+            ($n:expr, $st:expr, $hn:expr, $hi:expr, $closer:expr) => {{
+                let (n, st, hn): (u32, u8, f64) = ($n, $st, $hn);
+                let i = n as usize;
+                // SAFETY: `i < cells` (see `visit!`).
+                unsafe {
+                    *g.get_unchecked_mut(i) = ng;
+                    *parent.get_unchecked_mut(i) = q;
+                }
+                if st == FREE {
+                    debug_assert_eq!(
+                        hn,
+                        if MANHATTAN {
+                            Heuristic::Manhattan
+                        } else {
+                            Heuristic::Zero
+                        }
+                        .estimate(Point::new(n % w, n / w), goal_point)
+                    );
+                    // SAFETY: `i < cells` (see `visit!`); `t < cells`: `t` counts the
+                    // cells this run turned from free to open, each once at most (no
+                    // cell goes back to free), and `opened_cells` is `cells` long.
+                    unsafe {
+                        *h.get_unchecked_mut(i) = hn;
+                        *state.get_unchecked_mut(i) = OPEN;
+                        *opened_cells.get_unchecked_mut(t) = n;
+                    }
+                    t += 1;
+                    open += 1;
+                } else {
+                    debug_assert_eq!(hn, h[i]);
+                    updated += 1;
+                }
+                queue.push($closer, $hi, n);
+            }};
+        }
+        // Neighbour `$n`; `$closer` says whether the step moves towards the goal
+        // (always false with the zero heuristic, whose F grows by one a step).
         macro_rules! visit {
             ($n:expr, $closer:expr) => {{
                 let n: u32 = $n;
@@ -809,44 +859,14 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
                 // step (right: `x + 1 < w`, so `q + 1 ≤ y·w + w − 1 < cells`; down:
                 // `q + w < cells`; left: `x > 0`, so `q ≥ 1`; up: `q ≥ w`).
                 let st = unsafe { *state.get_unchecked(i) };
-                if st == FREE || (st == OPEN && ng < unsafe { *g.get_unchecked(i) }) {
-                    let closer = MANHATTAN && $closer;
-                    let (hn, hn_int) = if !MANHATTAN {
-                        (0.0, 0)
-                    } else if closer {
-                        (hq - 1.0, hq_int.wrapping_sub(1))
+                // Free (0) or open (2) in one test: blocked (1) and closed (3) are
+                // the usual states and leave at once.
+                if st | OPEN == OPEN && (st == FREE || ng < unsafe { *g.get_unchecked(i) }) {
+                    if MANHATTAN && $closer {
+                        relax!(n, st, h_in, hi_in, true);
                     } else {
-                        (hq + 1.0, hq_int.wrapping_add(1))
-                    };
-                    // SAFETY: as above.
-                    unsafe {
-                        *g.get_unchecked_mut(i) = ng;
-                        *parent.get_unchecked_mut(i) = q;
+                        relax!(n, st, h_out, hi_out, false);
                     }
-                    if st == FREE {
-                        debug_assert_eq!(
-                            hn,
-                            if MANHATTAN {
-                                Heuristic::Manhattan
-                            } else {
-                                Heuristic::Zero
-                            }
-                            .estimate(Point::new(n % w, n / w), goal_point)
-                        );
-                        // SAFETY: as above.
-                        unsafe {
-                            *h.get_unchecked_mut(i) = hn;
-                            *state.get_unchecked_mut(i) = OPEN;
-                        }
-                        // A cell is opened once (from free), so `t < cells`.
-                        opened_cells[t] = n;
-                        t += 1;
-                        open += 1;
-                    } else {
-                        debug_assert_eq!(hn, h[i]);
-                        updated += 1;
-                    }
-                    queue.push(closer, hn_int, n);
                 }
             }};
         }
