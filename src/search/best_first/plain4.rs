@@ -588,12 +588,33 @@ impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
     }
     #[inline(always)]
     fn push(&mut self, closer: bool, _h: u32, cell: u32) {
-        if closer {
-            self.cur.push(cell);
-        } else {
-            self.next.push(cell);
-        }
+        append(
+            if closer {
+                &mut self.cur
+            } else {
+                &mut self.next
+            },
+            cell,
+        );
     }
+}
+
+/// `cells.push(cell)`, with the growth out of line and by value, so that no array's
+/// address is taken in the loop and its pointer and length can stay in registers.
+#[inline(always)]
+fn append(cells: &mut Vec<u32>, cell: u32) {
+    if cells.len() < cells.capacity() {
+        cells.push(cell);
+    } else {
+        *cells = grown(std::mem::take(cells), cell);
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn grown(mut cells: Vec<u32>, cell: u32) -> Vec<u32> {
+    cells.push(cell);
+    cells
 }
 
 /// The bucket queue's two buckets (high-g: the sub-bucket is H; low-g: `top` − H):
@@ -666,17 +687,19 @@ impl<const HIGH: bool> PairBuckets<HIGH> {
     #[inline(always)]
     fn file(b: &mut Bucket, sub: usize, cell: u32) {
         if sub >= b.subs.len() {
-            Self::grow(b, sub);
+            b.subs = Self::grown(std::mem::take(&mut b.subs), sub);
         }
         b.subs[sub].cells.push(cell);
         b.min_sub = if b.len == 0 { sub } else { b.min_sub.min(sub) };
         b.len += 1;
     }
 
+    /// `subs` with a sub-bucket `sub` (out of line and by value, as [`grown`]).
     #[cold]
     #[inline(never)]
-    fn grow(b: &mut Bucket, sub: usize) {
-        b.subs.resize_with(sub + 1, Sub::default);
+    fn grown(mut subs: Vec<Sub>, sub: usize) -> Vec<Sub> {
+        subs.resize_with(sub + 1, Sub::default);
+        subs
     }
 }
 
