@@ -267,14 +267,22 @@ pub fn parse_scen(text: &str) -> Result<Vec<Problem>> {
         if line.trim().is_empty() {
             continue;
         }
-        // The nine fields, in place (no vector per line); `count` counts them all.
+        // The nine fields, in place (no vector per line); `count` counts them all. The
+        // tabs are found by one pass over the bytes (as `line.split('\t')`, whose search
+        // per field costs more than these short fields' bytes); a tab is ASCII, so each
+        // piece starts and ends on a character boundary.
         let mut fields = [""; 9];
         let mut count = 0;
-        for (k, field) in line.split('\t').enumerate() {
-            if let Some(slot) = fields.get_mut(k) {
-                *slot = field;
+        let bytes = line.as_bytes();
+        let mut start = 0;
+        for i in 0..=bytes.len() {
+            if bytes.get(i).is_none_or(|&b| b == b'\t') {
+                if let Some(slot) = fields.get_mut(count) {
+                    *slot = &line[start..i];
+                }
+                count += 1;
+                start = i + 1;
             }
-            count += 1;
         }
         if count != 9 {
             return Err(Error::Parse {

@@ -136,6 +136,75 @@ proptest! {
     }
 }
 
+/// The fields of a scenario line as `parse_scen` read them before it split them in place:
+/// `split('\t')` into a vector, each field `trim`med (the reference for the property below).
+fn reference_fields(text: &str) -> Vec<Option<Vec<String>>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    text.lines()
+        .skip(1)
+        .map(str::trim_end)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let fields: Vec<&str> = l.split('\t').collect();
+            (fields.len() == 9).then(|| fields.iter().map(|f| f.trim().to_string()).collect())
+        })
+        .collect()
+}
+
+proptest! {
+    /// `parse_scen` reads the fields exactly as the reference does: a file parses when
+    /// every line has nine fields that are numbers where numbers belong, and then to the
+    /// reference's values; a line of another field count is an error naming that count.
+    #[test]
+    fn scenario_fields_are_split_and_trimmed_as_before(text in near_scen(), pad in "[ \t\u{a0}\u{3000}]{0,2}") {
+        let text = text.replace("\t1\t", &format!("\t{pad}1{pad}\t"));
+        let expected = reference_fields(&text);
+        match parse_scen(&text) {
+            Ok(problems) => {
+                prop_assert_eq!(problems.len(), expected.len());
+                for (p, f) in problems.iter().zip(&expected) {
+                    let f = f.as_ref().expect("a line of 9 fields");
+                    prop_assert_eq!(&p.map, &f[1]);
+                    prop_assert_eq!(p.bucket, f[0].parse::<u32>().unwrap());
+                    prop_assert_eq!(p.start.x, f[4].parse::<u32>().unwrap());
+                    prop_assert_eq!(p.goal.y, f[7].parse::<u32>().unwrap());
+                    prop_assert_eq!(p.optimal, f[8].parse::<f64>().unwrap());
+                }
+            }
+            Err(e) => {
+                let m = e.to_string();
+                if let Some(bad) = expected.iter().position(Option::is_none) {
+                    if m.contains("tab-separated fields") {
+                        let line = text.strip_prefix('\u{feff}').unwrap_or(&text).lines().skip(1)
+                            .map(str::trim_end).filter(|l| !l.trim().is_empty()).nth(bad).unwrap();
+                        let count = line.split('\t').count();
+                        prop_assert!(m.ends_with(&format!("got {count}")), "{m}");
+                    }
+                }
+                check_error(&e)?;
+            }
+        }
+    }
+}
+
+/// Fields padded with white space, ASCII or not, are trimmed as `str::trim` does.
+#[test]
+fn padded_scenario_fields_are_trimmed() {
+    let text = "version 1\n 7 \t m.map\u{3000}\t4\t4\t\u{a0}0\t0\t3\t1\t3.5 \n\n2\tb.map\t4\t4\t1\t2\t3\t0\t1e0\r\n";
+    let p = parse_scen(text).unwrap();
+    assert_eq!(p.len(), 2);
+    assert_eq!(
+        (p[0].bucket, p[0].map.as_str(), p[0].start.x, p[0].optimal),
+        (7, "m.map", 0, 3.5)
+    );
+    assert_eq!(
+        (p[1].map.as_str(), p[1].start.y, p[1].optimal),
+        ("b.map", 2, 1.0)
+    );
+    let e = parse_scen("version 1\n0\tm\t4\t4\t0\t0\t3\t1\t3\tx\ty\n").unwrap_err();
+    assert!(e.to_string().ends_with("got 11"), "{e}");
+}
+
 #[test]
 fn a_byte_order_mark_is_skipped() {
     let grid = parse_map("\u{feff}type octile\nheight 1\nwidth 2\nmap\n.@\n").unwrap();
