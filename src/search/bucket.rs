@@ -35,6 +35,8 @@ pub struct BucketQueue {
     /// Sub-bucket arrays of drained buckets, kept for reuse so that memory follows the
     /// number of F values alive at once, not the number seen.
     pub(super) pool: Vec<Vec<Sub>>,
+    /// An empty array the plain loop's high-g dive borrows (kept for its memory).
+    pub(crate) dive: Vec<(u32, u32)>,
 }
 
 #[derive(Debug, Clone, Default)]

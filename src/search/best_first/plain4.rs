@@ -602,7 +602,7 @@ impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
 /// `cells.push(cell)`, with the growth out of line and by value, so that no array's
 /// address is taken in the loop and its pointer and length can stay in registers.
 #[inline(always)]
-fn append(cells: &mut Vec<u32>, cell: u32) {
+fn append<T>(cells: &mut Vec<T>, cell: T) {
     if cells.len() < cells.capacity() {
         cells.push(cell);
     } else {
@@ -612,7 +612,7 @@ fn append(cells: &mut Vec<u32>, cell: u32) {
 
 #[cold]
 #[inline(never)]
-fn grown(mut cells: Vec<u32>, cell: u32) -> Vec<u32> {
+fn grown<T>(mut cells: Vec<T>, cell: T) -> Vec<T> {
     cells.push(cell);
     cells
 }
@@ -749,6 +749,80 @@ impl<const HIGH: bool> PairQueue for PairBuckets<HIGH> {
             Self::file(&mut self.cur, sub, cell);
         } else {
             Self::file(&mut self.next, sub, cell);
+        }
+    }
+}
+
+/// High-g's two buckets ([`PairBuckets`]) with the current bucket's *dive* on a stack.
+/// Popping the smallest H at F, a step towards the goal files its cell at H − 1, below
+/// every cell left at F: so the search dives towards the goal, and with a sub-bucket
+/// per H (as [`BucketQueue`] files them) most sub-buckets hold one cell and most pops
+/// pass an emptied one. Here those cells go on a stack instead, which is kept in pop
+/// order: its cells, from the end, ascend in (H, insertion) and all lie below the
+/// current bucket's smallest sub-bucket. A pop takes the stack's end (that order's
+/// first) before the sub-buckets; a cell a step towards the goal from it goes below
+/// the cells its pop already put there (`mark`: at H − 1, like them, but later in), and
+/// above every other (a larger H). `put_back` files the stack's cells in their
+/// sub-buckets, where [`BucketQueue`] would have them.
+struct PairDive {
+    buckets: PairBuckets<true>,
+    /// The dive's cells and their H, the next to pop at the end.
+    stack: Vec<(u32, u32)>,
+    /// The stack's length after the last pop.
+    mark: usize,
+}
+
+impl PairDive {
+    fn put_back(self, queue: &mut BucketQueue) {
+        let PairDive {
+            mut buckets,
+            mut stack,
+            ..
+        } = self;
+        for &(cell, h) in stack.iter().rev() {
+            PairBuckets::<true>::file(&mut buckets.cur, h as usize, cell);
+        }
+        stack.clear();
+        queue.dive = stack;
+        buckets.put_back(queue);
+    }
+}
+
+impl PairQueue for PairDive {
+    const KNOWS_H: bool = true;
+    #[inline(always)]
+    fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)> {
+        while let Some((cell, h)) = self.stack.pop() {
+            if state[cell as usize] == OPEN {
+                self.mark = self.stack.len();
+                return Some((cell, h));
+            }
+        }
+        // The dive is over: the stack is empty until the next step towards the goal.
+        self.mark = 0;
+        self.buckets.pop(state)
+    }
+    #[inline(always)]
+    fn f(&self) -> usize {
+        self.buckets.f
+    }
+    #[inline(always)]
+    fn push(&mut self, closer: bool, h: u32, cell: u32) {
+        if !closer {
+            PairBuckets::<true>::file(&mut self.buckets.next, h as usize, cell);
+            return;
+        }
+        let (stack, mark) = (&mut self.stack, self.mark);
+        match stack.len() - mark {
+            0 => append(stack, (cell, h)),
+            // The one cell this pop filed before stays the next out.
+            1 => {
+                let first = stack[mark];
+                stack[mark] = (cell, h);
+                append(stack, first);
+            }
+            // Not on a grid (two steps at most lead towards the goal), but exact.
+            _ => stack.insert(mark, (cell, h)),
         }
     }
 }
@@ -948,7 +1022,20 @@ fn pair_buckets<const HIGH: bool, const MANHATTAN: bool>(
     opened_cells: &mut [u32],
     seq: &mut u32,
 ) -> Option<Phase> {
-    let mut pair = PairBuckets::<HIGH>::take(queue, if MANHATTAN { 2 } else { 1 }, top)?;
+    let step = if MANHATTAN { 2 } else { 1 };
+    if HIGH {
+        let buckets = PairBuckets::<true>::take(queue, step, top)?;
+        let stack = std::mem::take(&mut queue.dive);
+        let mut dive = PairDive {
+            buckets,
+            stack,
+            mark: 0,
+        };
+        let phase = pair_loop::<_, MANHATTAN>(&mut dive, frame, g, h, parent, opened_cells, seq);
+        dive.put_back(queue);
+        return Some(phase);
+    }
+    let mut pair = PairBuckets::<HIGH>::take(queue, step, top)?;
     let phase = pair_loop::<_, MANHATTAN>(&mut pair, frame, g, h, parent, opened_cells, seq);
     pair.put_back(queue);
     Some(phase)
