@@ -11,7 +11,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::Arc;
 
-use super::bucket::{floor_bucket, group_floor, BucketQueue, FloorQueue, GroupQueue, LevelQueue};
+use super::bucket::{floor_bucket, BucketQueue, FloorQueue, GroupQueue, LevelQueue};
 use super::{CellInfo, CellState, Event, Frame, Outcome, StepSearch, NO_PARENT};
 use crate::error::Result;
 use crate::grid::{Grid, Neighborhood, Neighbors, Point};
@@ -21,10 +21,12 @@ mod config;
 mod list;
 mod plain;
 mod plain4;
+mod plain8;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
-use plain::{plain_loop, plain_loop8, PlainFloors, PlainGroups};
+use plain::{plain_loop, PlainFloors, PlainGroups};
 use plain4::{plain_buckets, plain_levels};
+use plain8::plain_loop8;
 
 /// An OPEN entry. Priorities are kept as order-preserving integer images of the f64
 /// values, so the heap compares integers only: this is the hottest comparison of the
@@ -63,7 +65,7 @@ pub(crate) fn order_bits(x: f64) -> u64 {
 
 /// The inverse of [`order_bits`].
 #[inline]
-fn from_order_bits(b: u64) -> f64 {
+pub(crate) fn from_order_bits(b: u64) -> f64 {
     f64::from_bits(if b >> 63 == 1 { b & !(1 << 63) } else { !b })
 }
 
@@ -388,9 +390,7 @@ impl BestFirst {
             let e = self.entry(cell);
             match &mut self.open {
                 Open::Floors(queue) => queue.push(floor_bucket(from_order_bits(e.f)), e),
-                Open::Groups(queue) => {
-                    queue.push(group_floor(from_order_bits(e.f)), e.f, e.tie, e.seq, e.cell)
-                }
+                Open::Groups(queue) => queue.push(e.f, e.tie, e.seq, e.cell),
                 Open::Heap(heap) => heap.push(e),
                 Open::Buckets { .. } | Open::Levels(_) => {}
             }
@@ -727,3 +727,5 @@ impl StepSearch for BestFirst {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests8;

@@ -9,6 +9,7 @@ pub mod best_first;
 pub mod bfs;
 pub mod bucket;
 mod frame;
+mod group_queue;
 pub mod open_list;
 
 use serde::Serialize;

@@ -2,7 +2,6 @@
 //! end without building events, ending in exactly the state stepping ends in.
 
 use super::*;
-use crate::search::bucket::group_floor;
 use crate::search::Counters;
 
 /// OPEN as the plain loop drives it: the same keys as [`BestFirst::push_open`] and the
@@ -76,8 +75,7 @@ impl PlainQueue for PlainGroups<'_> {
             TieBreak::Fifo | TieBreak::Lifo => 0,
         };
         let f = g + h;
-        self.queue
-            .push(group_floor(f), order_bits(f), tie, seq, cell);
+        self.queue.push(order_bits(f), tie, seq, cell);
     }
     #[inline(always)]
     fn pop_live(&mut self, state: &[u8], g: &[f64], h: &[f64]) -> Option<u32> {
@@ -260,170 +258,6 @@ pub(super) fn plain_loop<Q: PlainQueue, E: Fn(Point) -> f64, const EIGHT: bool>(
     phase
 }
 
-/// [`plain_loop`] for an 8-connected grid with the octile heuristic, without cross
-/// term, on the [`GroupQueue`]: the same transitions as stepping, with the shortcuts of
-/// [`plain_loop4`](super::plain4::plain_loop4) that hold here (a neighbour's state read when it is visited; a
-/// diagonal's corner rule uses the orthogonal states read by their visits, which no
-/// visit turns blocked or free; the cells opened into a scratch array), out of line so
-/// that its registers serve this loop alone.
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
-pub(super) fn plain_loop8(
-    queue: &mut GroupQueue,
-    tie: TieBreak,
-    frame: &mut Frame,
-    g: &mut [f64],
-    h: &mut [f64],
-    parent: &mut [u32],
-    opened_cells: &mut [u32],
-    seq: &mut u32,
-) -> Phase {
-    const D: f64 = std::f64::consts::SQRT_2;
-    const FREE: u8 = CellState::Free as u8;
-    const CLOSED: u8 = CellState::Closed as u8;
-    const BLOCKED: u8 = CellState::Blocked as u8;
-    let (w, height) = (frame.grid.width(), frame.grid.height());
-    let goal_point = frame.goal;
-    let (gx, gy) = (goal_point.x, goal_point.y);
-    let goal = frame.grid.id(goal_point);
-    let Frame {
-        state,
-        touched: touched_list,
-        counters,
-        ..
-    } = frame;
-    let cells = state.len();
-    let (state, g, h, parent) = (
-        &mut state[..cells],
-        &mut g[..cells],
-        &mut h[..cells],
-        &mut parent[..cells],
-    );
-    let mut t = 0usize;
-    let mut s = *seq;
-    let mut c = *counters;
-    let open_before = c.open_size;
-    let (mut open, mut max_open) = (open_before, c.max_open);
-    let (mut updated, mut exhausted) = (0u64, false);
-    let phase = loop {
-        max_open = max_open.max(open);
-        let q = loop {
-            match queue.pop() {
-                Some((f, _, cell)) => {
-                    let i = cell as usize;
-                    if state[i] == OPEN {
-                        debug_assert_eq!(f, order_bits(g[i] + h[i]));
-                        break Some(cell);
-                    }
-                }
-                None => break None,
-            }
-        };
-        let Some(q) = q else {
-            exhausted = true;
-            break Phase::Done;
-        };
-        let qi = q as usize;
-        state[qi] = CLOSED;
-        open -= 1;
-        if q == goal {
-            break Phase::Found;
-        }
-        let gq = g[qi];
-        let (x, y) = (q % w, q / w);
-        // What `BestFirst::relax` does for neighbour `$n` at (`$x`, `$y`), a step of
-        // `$cost` away, whose state is `$st`.
-        macro_rules! visit {
-            ($st:expr, $n:expr, $cost:expr, $x:expr, $y:expr) => {{
-                let st: u8 = $st;
-                if st == FREE {
-                    let n: u32 = $n;
-                    let i = n as usize;
-                    let ng = gq + $cost;
-                    // `Heuristic::Octile.estimate`, the same operations.
-                    let (dx, dy) = ($x.abs_diff(gx) as f64, $y.abs_diff(gy) as f64);
-                    let hn = dx.max(dy) + (D - 1.0) * dx.min(dy);
-                    debug_assert_eq!(
-                        hn,
-                        Heuristic::Octile.estimate(Point::new($x, $y), goal_point)
-                    );
-                    g[i] = ng;
-                    parent[i] = q;
-                    h[i] = hn;
-                    state[i] = OPEN;
-                    opened_cells[t] = n;
-                    t += 1;
-                    open += 1;
-                    let f = ng + hn;
-                    s += 1;
-                    queue.push(group_floor(f), order_bits(f), tie_key(tie, ng), s, n);
-                } else if st == OPEN {
-                    let n: u32 = $n;
-                    let i = n as usize;
-                    let ng = gq + $cost;
-                    if ng < g[i] {
-                        g[i] = ng;
-                        parent[i] = q;
-                        updated += 1;
-                        let f = ng + h[i];
-                        s += 1;
-                        queue.push(group_floor(f), order_bits(f), tie_key(tie, ng), s, n);
-                    }
-                }
-            }};
-        }
-        // Right, down, left, up, then the diagonals: the order of `Grid::neighbors`.
-        // Outside the grid counts as blocked.
-        let right = if x + 1 < w { state[qi + 1] } else { BLOCKED };
-        visit!(right, q + 1, 1.0, x + 1, y);
-        let down = if y + 1 < height {
-            state[qi + w as usize]
-        } else {
-            BLOCKED
-        };
-        visit!(down, q + w, 1.0, x, y + 1);
-        let left = if x > 0 { state[qi - 1] } else { BLOCKED };
-        visit!(left, q - 1, 1.0, x - 1, y);
-        let up = if y > 0 {
-            state[qi - w as usize]
-        } else {
-            BLOCKED
-        };
-        visit!(up, q - w, 1.0, x, y - 1);
-        // A diagonal needs both orthogonal cells it passes not blocked (a visit above
-        // only turned a free cell open).
-        let (right, down, left, up) = (
-            right != BLOCKED,
-            down != BLOCKED,
-            left != BLOCKED,
-            up != BLOCKED,
-        );
-        if down && right {
-            let n = q + w + 1;
-            visit!(state[n as usize], n, D, x + 1, y + 1);
-        }
-        if down && left {
-            let n = q + w - 1;
-            visit!(state[n as usize], n, D, x - 1, y + 1);
-        }
-        if up && left {
-            let n = q - w - 1;
-            visit!(state[n as usize], n, D, x - 1, y - 1);
-        }
-        if up && right {
-            let n = q - w + 1;
-            visit!(state[n as usize], n, D, x + 1, y - 1);
-        }
-    };
-    touched_list.extend_from_slice(&opened_cells[..t]);
-    let opened = t as u64;
-    let expanded = open_before + opened - open;
-    add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
-    *counters = c;
-    *seq = s;
-    phase
-}
-
 /// What one run of a plain loop adds to the counters: the cells `opened`, `expanded` and
 /// `updated`, OPEN left at `open` cells with `max_open` its largest, and one event per
 /// pop, cell opened and cell updated (and one for running out of cells, if `exhausted`).
@@ -443,14 +277,4 @@ pub(super) fn add_run(
     c.open_size = open;
     c.max_open = max_open;
     c.events += expanded + opened + updated + exhausted as u64;
-}
-
-/// The tie key of an entry whose G is `g`, as [`BestFirst::entry`] forms it.
-#[inline(always)]
-fn tie_key(tie: TieBreak, g: f64) -> u64 {
-    match tie {
-        TieBreak::HighG => order_bits(-g),
-        TieBreak::LowG => order_bits(g),
-        TieBreak::Fifo | TieBreak::Lifo => 0,
-    }
 }

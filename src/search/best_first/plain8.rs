@@ -1,0 +1,231 @@
+//! The plain loop of an 8-connected grid with the octile heuristic and no cross term, on
+//! the [`GroupQueue`] (see [`plain_loop8`]).
+
+use super::*;
+use crate::search::group_queue::{
+    group_floor_bits, keyed_entry, linear_floor, FIFO, KEYED, LIFO, LINEAR_TOP,
+};
+
+/// [`plain_loop`](super::plain::plain_loop) for an 8-connected grid with the octile
+/// heuristic, without cross term, on the [`GroupQueue`]: the same transitions as
+/// stepping. `MODE` is the queue's ([`FIFO`], [`LIFO`], [`KEYED`]) and `HIGH` the tie
+/// key of a keyed queue (high-g: the order bits of −G; low-g: of G), constants of each
+/// copy. The shortcuts, none of which changes a value:
+///
+/// - the queue's parts are moved into a local ([`GroupCore`](crate::search::group_queue::GroupCore), its out-of-line paths take
+///   the arrays by value), so that its cursor, length and arrays stay in registers;
+/// - a neighbour's state is read when it is visited, which gives the value read before
+///   the visits, as a visit changes only its own cell, and a diagonal's corner rule uses
+///   the orthogonal states read by their visits (a visit only turns a free cell open,
+///   never blocked or free);
+/// - H is computed with the same operations as [`Heuristic::Octile`], and the cells
+///   opened go to a scratch array (no growth check).
+///
+/// Out of line, so that its registers serve this loop alone.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn loop8<const MODE: u8, const HIGH: bool>(
+    queue: &mut GroupQueue,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    const D: f64 = std::f64::consts::SQRT_2;
+    const FREE: u8 = CellState::Free as u8;
+    const OPEN: u8 = CellState::Open as u8;
+    const CLOSED: u8 = CellState::Closed as u8;
+    const BLOCKED: u8 = CellState::Blocked as u8;
+    debug_assert_eq!(queue.mode, MODE);
+    let (w, height) = (frame.grid.width(), frame.grid.height());
+    let goal_point = frame.goal;
+    let (gx, gy) = (goal_point.x, goal_point.y);
+    let goal = frame.grid.id(goal_point);
+    let Frame {
+        state,
+        touched: touched_list,
+        counters,
+        ..
+    } = frame;
+    let cells = state.len();
+    let (state, g, h, parent, opened_cells) = (
+        &mut state[..cells],
+        &mut g[..cells],
+        &mut h[..cells],
+        &mut parent[..cells],
+        &mut opened_cells[..cells],
+    );
+    let mut core = std::mem::take(&mut queue.core);
+    let mut t = 0usize;
+    let seq_before = *seq;
+    let mut s = seq_before;
+    let mut c = *counters;
+    let open_before = c.open_size;
+    let (mut open, mut max_open) = (open_before, c.max_open);
+    let mut exhausted = false;
+    let phase = loop {
+        max_open = max_open.max(open);
+        // The first entry out whose cell is still open (see `PlainQueue` for why the
+        // state alone decides).
+        let q = loop {
+            match core.pop::<MODE>() {
+                Some((f, _, cell)) => {
+                    let i = cell as usize;
+                    if state[i] == OPEN {
+                        debug_assert_eq!(f, order_bits(g[i] + h[i]));
+                        break Some(cell);
+                    }
+                }
+                None => break None,
+            }
+        };
+        let Some(q) = q else {
+            exhausted = true;
+            break Phase::Done;
+        };
+        let qi = q as usize;
+        state[qi] = CLOSED;
+        open -= 1;
+        if q == goal {
+            break Phase::Found;
+        }
+        let gq = g[qi];
+        let (x, y) = (q % w, q / w);
+        // Queues cell `n` with G `ng` and F `f` (≥ 0: G and H are), as
+        // `BestFirst::push_open` does after `BestFirst::entry`.
+        macro_rules! push {
+            ($n:expr, $ng:expr, $f:expr) => {{
+                let (ng, f): (f64, f64) = ($ng, $f);
+                s += 1;
+                let key = if MODE == KEYED {
+                    let tie = if HIGH {
+                        order_bits(-ng)
+                    } else {
+                        order_bits(ng)
+                    };
+                    keyed_entry(tie, s, $n)
+                } else {
+                    0
+                };
+                // F ≥ 0 (G and H are): below 65,536 its floor straight from F.
+                let bits = order_bits(f);
+                let fl = if f < LINEAR_TOP {
+                    linear_floor(f)
+                } else {
+                    group_floor_bits(bits)
+                };
+                core.push::<MODE>(fl, bits, key, $n);
+            }};
+        }
+        // What `BestFirst::relax` does for neighbour `$n` at (`$x`, `$y`), a step of
+        // `$cost` away, whose state is `$st`.
+        macro_rules! visit {
+            ($st:expr, $n:expr, $cost:expr, $x:expr, $y:expr) => {{
+                let st: u8 = $st;
+                if st == FREE {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    // `Heuristic::Octile.estimate`, the same operations.
+                    let (dx, dy) = ($x.abs_diff(gx) as f64, $y.abs_diff(gy) as f64);
+                    let hn = dx.max(dy) + (D - 1.0) * dx.min(dy);
+                    debug_assert_eq!(
+                        hn,
+                        Heuristic::Octile.estimate(Point::new($x, $y), goal_point)
+                    );
+                    g[i] = ng;
+                    parent[i] = q;
+                    h[i] = hn;
+                    state[i] = OPEN;
+                    opened_cells[t] = n;
+                    t += 1;
+                    open += 1;
+                    push!(n, ng, ng + hn);
+                } else if st == OPEN {
+                    let n: u32 = $n;
+                    let i = n as usize;
+                    let ng = gq + $cost;
+                    if ng < g[i] {
+                        g[i] = ng;
+                        parent[i] = q;
+                        push!(n, ng, ng + h[i]);
+                    }
+                }
+            }};
+        }
+        // Right, down, left, up, then the diagonals: the order of `Grid::neighbors`.
+        // Outside the grid counts as blocked.
+        let right = if x + 1 < w { state[qi + 1] } else { BLOCKED };
+        visit!(right, q + 1, 1.0, x + 1, y);
+        let down = if y + 1 < height {
+            state[qi + w as usize]
+        } else {
+            BLOCKED
+        };
+        visit!(down, q + w, 1.0, x, y + 1);
+        let left = if x > 0 { state[qi - 1] } else { BLOCKED };
+        visit!(left, q - 1, 1.0, x - 1, y);
+        let up = if y > 0 {
+            state[qi - w as usize]
+        } else {
+            BLOCKED
+        };
+        visit!(up, q - w, 1.0, x, y - 1);
+        // A diagonal needs both orthogonal cells it passes not blocked.
+        let (right, down, left, up) = (
+            right != BLOCKED,
+            down != BLOCKED,
+            left != BLOCKED,
+            up != BLOCKED,
+        );
+        if down && right {
+            let n = q + w + 1;
+            visit!(state[n as usize], n, D, x + 1, y + 1);
+        }
+        if down && left {
+            let n = q + w - 1;
+            visit!(state[n as usize], n, D, x - 1, y + 1);
+        }
+        if up && left {
+            let n = q - w - 1;
+            visit!(state[n as usize], n, D, x - 1, y - 1);
+        }
+        if up && right {
+            let n = q - w + 1;
+            visit!(state[n as usize], n, D, x + 1, y - 1);
+        }
+    };
+    queue.core = core;
+    touched_list.extend_from_slice(&opened_cells[..t]);
+    let opened = t as u64;
+    let expanded = open_before + opened - open;
+    // One insertion number per push: a cell opened or improved.
+    let updated = (s - seq_before) as u64 - opened;
+    super::plain::add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
+    *counters = c;
+    *seq = s;
+    phase
+}
+
+/// [`loop8`] with the queue's mode and the tie-break as constants.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn plain_loop8(
+    queue: &mut GroupQueue,
+    tie: TieBreak,
+    frame: &mut Frame,
+    g: &mut [f64],
+    h: &mut [f64],
+    parent: &mut [u32],
+    opened_cells: &mut [u32],
+    seq: &mut u32,
+) -> Phase {
+    let o = opened_cells;
+    match (queue.mode, tie) {
+        (KEYED, TieBreak::HighG) => loop8::<KEYED, true>(queue, frame, g, h, parent, o, seq),
+        (KEYED, _) => loop8::<KEYED, false>(queue, frame, g, h, parent, o, seq),
+        (LIFO, _) => loop8::<LIFO, false>(queue, frame, g, h, parent, o, seq),
+        _ => loop8::<FIFO, false>(queue, frame, g, h, parent, o, seq),
+    }
+}

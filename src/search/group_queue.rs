@@ -1,0 +1,552 @@
+//! The group queue: OPEN when F repeats exactly (8-connected grids with the octile,
+//! Manhattan or zero heuristic, no cross or cosine term).
+//!
+//! F is a sum of unit and √2 steps, so many cells share one F: the entries of one F form
+//! a *group*, and the groups of one *floor* (a quarter of a unit of F) a short array of
+//! (F, slot) sorted by F, one array a floor. The groups themselves lie in a slab whose
+//! slots keep their arrays when a group is dropped, so that a new group costs no
+//! allocation, and the floor's array moves 12-byte entries only. Inside a group, without a tie key (fifo, lifo) the cells
+//! keep their insertion order: a push is an append and a pop a read. With a tie key
+//! (high-g, low-g) a group is an array of (tie key, insertion number, cell) appended to as
+//! long as nothing was popped from it, sorted once on its first pop, and kept sorted after
+//! (a push that comes first — with high-g, every push into the group being popped: its G
+//! is the largest — is an append; another one an insertion).
+//!
+//! Keys are order-preserving integer images (`f`, `tie`), so the pops come in exactly the
+//! order of one binary heap on `(f, tie, insertion number)` (fifo, keyed) or
+//! `(f, −insertion number)` (lifo).
+//!
+//! Memory: the floor array grows to the largest floor pushed, 24 bytes a floor (an array
+//! header): four floors a unit of F up to 65,536, then wider ones (see
+//! [`group_floor_bits`]), so that it never exceeds 9.4 MB whatever F (96 kB for F up to
+//! 1,000; before, 24 bytes a quarter unit of F up to 2²⁰, 100 MB); the floors' arrays
+//! hold an entry per group alive, the slab the most groups alive at once, and their
+//! arrays the entries queued.
+
+/// F below this has floors of a quarter of a unit; above it a floor is 2⁻⁷ of F's
+/// binade (see [`group_floor_bits`]).
+pub(crate) const LINEAR_TOP: f64 = 65536.0;
+
+/// Floors a unit of F below [`LINEAR_TOP`]. (Measured on the 512² scenario, 4 took the
+/// fewest instructions on short searches, 8 or 16 fewer on long ones, all about the
+/// same time; 2⁻⁵ to 2⁻⁹ of F's binade for every F, instead of fixed quarter units,
+/// made the floors too wide for long searches.)
+const SCALE: f64 = 4.0;
+
+/// The quarter-unit floors: those of F in [0, [`LINEAR_TOP`]).
+const LINEAR_FLOORS: u32 = SCALE as u32 * LINEAR_TOP as u32 + 1;
+
+/// The bits below a floor above [`LINEAR_TOP`].
+const FLOOR_BITS: u32 = 52 - 7;
+
+/// 2⁵², whose unit in the last place is 1: adding it to a value in [0, 2⁵¹) rounds that
+/// value to an integer, left in the low bits.
+const ROUNDER: f64 = (1u64 << 52) as f64;
+
+/// The order bits of 0.0 and of [`LINEAR_TOP`].
+const ZERO_BITS: u64 = 1 << 63;
+const TOP_BITS: u64 = (1 << 63) | ((1023 + 16) << 52);
+
+/// One more than the largest floor of a [`GroupQueue`] entry, whatever its F (+∞ and NaN
+/// included): under 400,000 floors, however large F is.
+pub const GROUP_FLOORS: u32 = LINEAR_FLOORS + ((u64::MAX - TOP_BITS) >> FLOOR_BITS) as u32 + 1;
+
+/// The floor of an F in [0, [`LINEAR_TOP`]): 4·F rounded to an integer (by the rounding
+/// of an addition: four instructions, monotone in F).
+#[inline(always)]
+pub(crate) fn linear_floor(f: f64) -> u32 {
+    debug_assert!((0.0..LINEAR_TOP).contains(&f));
+    ((f * SCALE + ROUNDER).to_bits() - ROUNDER.to_bits()) as u32
+}
+
+/// The floor of a [`GroupQueue`] entry whose F has the order bits `f` (see
+/// [`order_bits`](crate::search::best_first::order_bits)): 4·F rounded to an integer
+/// for F in [0, 65536) (a quarter of a unit of F: few distinct F a floor), the leading
+/// bits of F's exponent and mantissa past that (the floors widen with F, so that there
+/// are few of them whatever F), and 0 for F below 0. Monotone in `f`, and below
+/// [`GROUP_FLOORS`].
+#[inline(always)]
+pub fn group_floor_bits(f: u64) -> u32 {
+    if f < ZERO_BITS {
+        0
+    } else if f < TOP_BITS {
+        linear_floor(crate::search::best_first::from_order_bits(f))
+    } else {
+        LINEAR_FLOORS + ((f - TOP_BITS) >> FLOOR_BITS) as u32
+    }
+}
+
+/// The floor of a [`GroupQueue`] entry of priority `f`: [`group_floor_bits`] of its
+/// order bits.
+#[inline]
+pub fn group_floor(f: f64) -> u32 {
+    group_floor_bits(crate::search::best_first::order_bits(f))
+}
+
+/// No slot (the end of the free list).
+pub(crate) const NIL: u32 = u32::MAX;
+
+/// An entry of a keyed group as one integer: (tie key, insertion number, cell), in that
+/// order of significance, so that integer order is the heap's order.
+#[inline(always)]
+pub(crate) fn keyed_entry(tie: u64, seq: u32, cell: u32) -> u128 {
+    ((tie as u128) << 64) | ((seq as u128) << 32) | cell as u128
+}
+
+/// One F's entries.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Group {
+    /// A free slot: the next free one, or [`NIL`].
+    pub(crate) next: u32,
+    /// Next cell to pop (first in first out); unused otherwise.
+    pub(crate) head: u32,
+    /// Keyed: whether `keyed` is sorted (from the largest key to the smallest, so that
+    /// the next to pop is the last); set by the first pop.
+    pub(crate) sorted: bool,
+    /// The cells, without tie key.
+    pub(crate) cells: Vec<u32>,
+    /// The entries, with a tie key ([`keyed_entry`]).
+    pub(crate) keyed: Vec<u128>,
+}
+
+impl Group {
+    /// Queues a keyed entry, keeping the order once the group is sorted.
+    #[inline(always)]
+    pub(crate) fn add_keyed(&mut self, key: u128) {
+        if self.sorted {
+            match self.keyed.last() {
+                Some(&last) if key > last => {
+                    // Not first: its place in the descending array.
+                    let at = self.keyed.partition_point(|&x| x > key);
+                    self.keyed.insert(at, key);
+                }
+                _ => self.keyed.push(key),
+            }
+        } else {
+            self.keyed.push(key);
+        }
+    }
+
+    /// Takes the next keyed entry (sorting the group first if nothing was popped from it
+    /// yet); returns it and whether the group is now empty. The group must not be empty.
+    #[inline(always)]
+    pub(crate) fn take_keyed(&mut self) -> (u128, bool) {
+        if !self.sorted {
+            self.sort();
+        }
+        let e = self.keyed.pop().unwrap_or_default();
+        (e, self.keyed.is_empty())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn sort(&mut self) {
+        self.keyed.sort_unstable_by(|a, b| b.cmp(a));
+        self.sorted = true;
+    }
+
+    /// Empties the group, keeping its arrays.
+    #[inline(always)]
+    pub(crate) fn reset(&mut self) {
+        self.cells.clear();
+        self.keyed.clear();
+        self.head = 0;
+        self.sorted = false;
+    }
+}
+
+/// Tie-break modes of a [`GroupCore`]: insertion order (first in first out, last in
+/// first out), or a tie key (the order bits of −G for high-g, of G for low-g).
+pub(crate) const FIFO: u8 = 0;
+pub(crate) const LIFO: u8 = 1;
+pub(crate) const KEYED: u8 = 2;
+
+/// The parts of a [`GroupQueue`] but its mode, which the plain loop moves into a local
+/// (so that its fields stay in registers: every call out of line takes the arrays by
+/// value) and drives with the mode as a constant.
+#[derive(Debug, Clone)]
+pub(crate) struct GroupCore {
+    /// Per floor: its groups' F (order bits) and slots, sorted from the largest F to the
+    /// smallest (the next to pop is the last), contiguous so that a search of the floor
+    /// reads one short array.
+    pub(crate) floors: Vec<Vec<(u64, u32)>>,
+    /// Every group, alive or free; a free slot keeps its arrays (empty).
+    pub(crate) slots: Vec<Group>,
+    /// The first free slot (the free slots are linked through `next`), or [`NIL`].
+    pub(crate) free: u32,
+    /// No non-empty floor lies below this index.
+    pub(crate) cursor: usize,
+    pub(crate) len: usize,
+    /// Groups alive (for `clear`).
+    pub(crate) live: usize,
+}
+
+impl Default for GroupCore {
+    fn default() -> Self {
+        GroupCore {
+            floors: Vec::new(),
+            slots: Vec::new(),
+            free: NIL,
+            cursor: 0,
+            len: 0,
+            live: 0,
+        }
+    }
+}
+
+impl GroupCore {
+    /// Queues `cell` with F `f` (order bits) in floor `fl` ([`group_floor_bits`] of
+    /// `f`); `key` is the keyed entry ([`keyed_entry`]) for [`KEYED`], unused otherwise.
+    #[inline(always)]
+    pub(crate) fn push<const MODE: u8>(&mut self, fl: u32, f: u64, key: u128, cell: u32) {
+        debug_assert_eq!(fl, group_floor_bits(f));
+        let fl = fl as usize;
+        if fl >= self.floors.len() {
+            self.floors = grow_floors(std::mem::take(&mut self.floors), fl);
+        }
+        // The floor's groups from the smallest F: find `f` or where it goes.
+        let groups = &self.floors[fl];
+        let mut i = groups.len();
+        let found = loop {
+            if i == 0 {
+                break None;
+            }
+            let (gf, gi) = groups[i - 1];
+            if gf == f {
+                break Some(gi);
+            }
+            if gf > f {
+                break None;
+            }
+            i -= 1;
+        };
+        let gi = match found {
+            Some(gi) => gi,
+            None => {
+                // A new group at `i`, in the first free slot (or a new one).
+                let gi = if self.free != NIL {
+                    let gi = self.free;
+                    self.free = self.slots[gi as usize].next;
+                    gi
+                } else {
+                    self.slots = new_slot(std::mem::take(&mut self.slots));
+                    (self.slots.len() - 1) as u32
+                };
+                self.floors[fl].insert(i, (f, gi));
+                self.live += 1;
+                gi
+            }
+        };
+        let g = &mut self.slots[gi as usize];
+        if MODE == KEYED {
+            g.add_keyed(key);
+        } else {
+            g.cells.push(cell);
+        }
+        self.cursor = self.cursor.min(fl);
+        self.len += 1;
+    }
+
+    /// Removes the entry that comes next; returns its F, the keyed entry ([`KEYED`];
+    /// 0 otherwise) and the cell.
+    #[inline(always)]
+    pub(crate) fn pop<const MODE: u8>(&mut self) -> Option<(u64, u128, u32)> {
+        if self.len == 0 {
+            return None;
+        }
+        let mut cur = self.cursor;
+        let (f, gi) = loop {
+            if let Some(&last) = self.floors[cur].last() {
+                break last;
+            }
+            cur += 1;
+        };
+        self.cursor = cur;
+        let g = &mut self.slots[gi as usize];
+        let (key, cell, drained) = if MODE == KEYED {
+            let (e, drained) = g.take_keyed();
+            (e, e as u32, drained)
+        } else if MODE == LIFO {
+            let cell = g.cells.pop().unwrap_or_default();
+            (0, cell, g.cells.is_empty())
+        } else {
+            let c = g.cells[g.head as usize];
+            g.head += 1;
+            (0, c, g.head as usize == g.cells.len())
+        };
+        if drained {
+            self.floors[cur].pop();
+            g.reset();
+            g.next = self.free;
+            self.free = gi;
+            self.live -= 1;
+        }
+        self.len -= 1;
+        Some((f, key, cell))
+    }
+
+    /// Empties the queue, keeping its memory; costs the range of floors used.
+    pub(crate) fn clear(&mut self) {
+        let mut fl = self.cursor;
+        while self.live > 0 && fl < self.floors.len() {
+            for (_, gi) in self.floors[fl].drain(..) {
+                let g = &mut self.slots[gi as usize];
+                g.reset();
+                g.next = self.free;
+                self.free = gi;
+                self.live -= 1;
+            }
+            fl += 1;
+        }
+        debug_assert_eq!(self.live, 0);
+        self.live = 0;
+        self.cursor = 0;
+        self.len = 0;
+    }
+}
+
+/// The floor array grown to hold floor `fl` (out of line, by value: see [`GroupCore`]).
+#[cold]
+#[inline(never)]
+fn grow_floors(mut floors: Vec<Vec<(u64, u32)>>, fl: usize) -> Vec<Vec<(u64, u32)>> {
+    floors.resize_with(fl + 1, Vec::new);
+    floors
+}
+
+/// The slab with one slot more (out of line, by value: see [`GroupCore`]).
+#[cold]
+#[inline(never)]
+fn new_slot(mut slots: Vec<Group>) -> Vec<Group> {
+    slots.push(Group::default());
+    slots
+}
+
+/// A queue of cells keyed by an F that repeats exactly, ties by a tie key and the
+/// insertion number, or by insertion order (see the module).
+///
+/// ```
+/// use cosine_astar::search::bucket::GroupQueue;
+/// let mut q = GroupQueue::new(false, true);
+/// q.push(17, 0, 1, 10);
+/// q.push(12, 5, 2, 11);
+/// q.push(12, 0, 3, 12);
+/// q.push(12, 0, 4, 13);
+/// let order: Vec<u32> = std::iter::from_fn(|| q.pop()).map(|(_, _, c)| c).collect();
+/// assert_eq!(order, [12, 13, 11, 10]);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct GroupQueue {
+    /// [`FIFO`], [`LIFO`] or [`KEYED`].
+    pub(crate) mode: u8,
+    pub(crate) core: GroupCore,
+}
+
+impl GroupQueue {
+    /// An empty queue; `lifo` makes equal F pop newest first (without tie key), `keyed`
+    /// orders equal F by the tie key, then the insertion number.
+    pub fn new(lifo: bool, keyed: bool) -> Self {
+        let mode = if keyed {
+            KEYED
+        } else if lifo {
+            LIFO
+        } else {
+            FIFO
+        };
+        GroupQueue {
+            mode,
+            core: GroupCore::default(),
+        }
+    }
+
+    /// Number of cells queued.
+    pub fn len(&self) -> usize {
+        self.core.len
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.core.len == 0
+    }
+
+    /// Bytes held by the floor array and the floors' group arrays.
+    pub fn floor_bytes(&self) -> usize {
+        self.core.floors.capacity() * std::mem::size_of::<Vec<(u64, u32)>>()
+            + self
+                .core
+                .floors
+                .iter()
+                .map(|g| g.capacity() * std::mem::size_of::<(u64, u32)>())
+                .sum::<usize>()
+    }
+
+    /// Empties the queue, keeping its memory; costs the range of floors used.
+    pub fn clear(&mut self) {
+        self.core.clear();
+    }
+
+    /// Queues `cell` with key `(f, tie)` and insertion number `seq`, where `f` is the
+    /// order bits of F; `tie` and `seq` are used only by a keyed queue.
+    #[inline]
+    pub fn push(&mut self, f: u64, tie: u64, seq: u32, cell: u32) {
+        let fl = group_floor_bits(f);
+        match self.mode {
+            KEYED => self
+                .core
+                .push::<KEYED>(fl, f, keyed_entry(tie, seq, cell), cell),
+            LIFO => self.core.push::<LIFO>(fl, f, 0, cell),
+            _ => self.core.push::<FIFO>(fl, f, 0, cell),
+        }
+    }
+
+    /// Removes the entry that comes next; returns its F, tie key and cell.
+    #[inline]
+    pub fn pop(&mut self) -> Option<(u64, u64, u32)> {
+        let e = match self.mode {
+            KEYED => self.core.pop::<KEYED>(),
+            LIFO => self.core.pop::<LIFO>(),
+            _ => self.core.pop::<FIFO>(),
+        };
+        e.map(|(f, key, cell)| (f, (key >> 64) as u64, cell))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+
+    /// Pops match one binary heap on (f, tie, ±insertion number) for random pushes and
+    /// pops with many equal keys, fifo, lifo and keyed, across clears, with F close
+    /// together (many groups in a floor) or spread out.
+    #[test]
+    fn pops_in_heap_order() {
+        for (lifo, keyed) in [(false, false), (true, false), (false, true)] {
+            for scale in [1.0 / 4096.0, 1.0, 64.0] {
+                let mut q = GroupQueue::new(lifo, keyed);
+                let mut heap = BinaryHeap::new();
+                let mut x: u64 = 4242;
+                let mut rnd = |m: u64| {
+                    x ^= x << 13;
+                    x ^= x >> 7;
+                    x ^= x << 17;
+                    x % m
+                };
+                let mut seq = 0u32;
+                for round in 0..4u32 {
+                    for i in 0..4000u32 {
+                        if rnd(3) == 0 {
+                            let a = q.pop();
+                            let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
+                            assert_eq!(
+                                a, b,
+                                "lifo {lifo} keyed {keyed} ×{scale}, round {round} step {i}"
+                            );
+                        } else {
+                            // F in [-2, 40) · scale on a grid of 1/8 (many equal), a few
+                            // huge, infinite, NaN or negative ones.
+                            let fv = match rnd(60) {
+                                0 => 1e12,
+                                1 => -3.5,
+                                2 => 3e6,
+                                3 => f64::NAN,
+                                4 => f64::INFINITY,
+                                5 => -f64::NAN,
+                                _ => ((rnd(336) as f64) * 0.125 - 2.0) * scale + 1.0,
+                            };
+                            let f = crate::search::best_first::order_bits(fv);
+                            let tie = if keyed { rnd(3) } else { 0 };
+                            seq += 1;
+                            let order = if lifo { u32::MAX - seq } else { seq };
+                            assert!(group_floor(fv) < GROUP_FLOORS);
+                            q.push(f, tie, seq, seq);
+                            heap.push(Reverse((f, tie, order, seq)));
+                        }
+                        assert_eq!(q.len(), heap.len());
+                    }
+                    if round % 2 == 1 {
+                        q.clear();
+                        heap.clear();
+                        assert!(q.is_empty() && q.pop().is_none());
+                    }
+                }
+                while let Some(Reverse((f, t, _, c))) = heap.pop() {
+                    assert_eq!(q.pop(), Some((f, t, c)));
+                }
+                assert_eq!(q.pop(), None);
+                // One array header a floor, and the groups alive at most.
+                assert!(q.floor_bytes() <= 24 * (GROUP_FLOORS as usize) + 16 * 12000);
+            }
+        }
+    }
+
+    /// The floor is monotone in F over every kind of value, F below 0 share floor 0, a
+    /// floor is a quarter of a unit up to 65,536, and there are fewer than 400,000.
+    #[test]
+    fn floors_are_monotone_and_few() {
+        let mut values = vec![f64::NEG_INFINITY, -1e300, -2.0, -0.0, 0.0, 1e-300, 0.5];
+        let mut x = 1.0f64;
+        while x < 1e300 {
+            values.extend([x, x * 1.000_001, x * 1.3, x * 1.7]);
+            x *= 2.0;
+        }
+        values.extend([f64::MAX, f64::INFINITY]);
+        let floors: Vec<u32> = values.iter().map(|&f| group_floor(f)).collect();
+        assert!(floors.windows(2).all(|w| w[0] <= w[1]), "{floors:?}");
+        assert!(floors.iter().all(|&f| f < GROUP_FLOORS));
+        assert_eq!(group_floor(0.1), 0);
+        assert_eq!(group_floor(-5.0), 0);
+        assert_eq!(group_floor(-0.0), 0);
+        assert_eq!(group_floor(1.0), 4);
+        assert_eq!(group_floor(65535.9), 4 * 65536);
+        assert_eq!(group_floor(65536.0), LINEAR_FLOORS);
+        const { assert!(GROUP_FLOORS < 400_000) };
+        assert_eq!(group_floor_bits(u64::MAX), GROUP_FLOORS - 1);
+        assert!(group_floor(f64::NAN) >= group_floor(f64::INFINITY));
+        // A quarter of a unit (4·F rounded).
+        assert_eq!(group_floor(700.12), group_floor(700.0));
+        assert_ne!(group_floor(700.13), group_floor(700.0));
+        assert_ne!(group_floor(699.87), group_floor(700.0));
+    }
+
+    /// The search's pattern for high-g: pushes into the group being popped with a
+    /// smaller tie key (appends to a sorted group) mixed with pushes elsewhere and
+    /// pushes into a sorted group that do not come first (insertions).
+    #[test]
+    fn keyed_sorted_groups_keep_the_order() {
+        let mut q = GroupQueue::new(false, true);
+        let mut heap = BinaryHeap::new();
+        let mut x: u64 = 99;
+        let mut rnd = |m: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x % m
+        };
+        let mut seq = 0u32;
+        let mut tie_of_last = 1000u64;
+        for step in 0..20000u32 {
+            if rnd(2) == 0 {
+                let a = q.pop();
+                let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
+                assert_eq!(a, b, "step {step}");
+                if let Some((_, t, _)) = a {
+                    tie_of_last = t;
+                }
+            } else {
+                let f = rnd(6) + 10;
+                let tie = match rnd(3) {
+                    0 => tie_of_last.saturating_sub(1 + rnd(3)),
+                    1 => tie_of_last,
+                    _ => rnd(1000),
+                };
+                seq += 1;
+                q.push(f, tie, seq, seq);
+                heap.push(Reverse((f, tie, seq, seq)));
+            }
+        }
+        while let Some(Reverse((f, t, _, c))) = heap.pop() {
+            assert_eq!(q.pop(), Some((f, t, c)));
+        }
+    }
+}
