@@ -7,10 +7,11 @@
 //! slots keep their arrays when a group is dropped, so that a new group costs no
 //! allocation, and the floor's array moves 12-byte entries only. Inside a group, without a tie key (fifo, lifo) the cells
 //! keep their insertion order: a push is an append and a pop a read. With a tie key
-//! (high-g, low-g) a group is an array of (tie key, insertion number, cell) appended to as
-//! long as nothing was popped from it, sorted once on its first pop, and kept sorted after
-//! (a push that comes first — with high-g, every push into the group being popped: its G
-//! is the largest — is an append; another one an insertion).
+//! (high-g, low-g) a group is a double-ended array of (tie key, insertion number, cell)
+//! appended to as long as nothing was popped from it, sorted once on its first pop, and
+//! kept sorted after: a push that comes first or last is put at that end (with high-g
+//! every push into the group being popped comes first, its G being the largest; with
+//! low-g last), another one inserted in its place.
 //!
 //! Keys are order-preserving integer images (`f`, `tie`), so the pops come in exactly the
 //! order of one binary heap on `(f, tie, insertion number)` (fifo, keyed) or
@@ -83,6 +84,8 @@ pub fn group_floor(f: f64) -> u32 {
     group_floor_bits(crate::search::best_first::order_bits(f))
 }
 
+use std::collections::VecDeque;
+
 /// No slot (the end of the free list).
 pub(crate) const NIL: u32 = u32::MAX;
 
@@ -100,30 +103,38 @@ pub(crate) struct Group {
     pub(crate) next: u32,
     /// Next cell to pop (first in first out); unused otherwise.
     pub(crate) head: u32,
-    /// Keyed: whether `keyed` is sorted (from the largest key to the smallest, so that
-    /// the next to pop is the last); set by the first pop.
+    /// Keyed: whether `keyed` is sorted (from the smallest key, the next to pop, to the
+    /// largest); set by the first pop.
     pub(crate) sorted: bool,
     /// The cells, without tie key.
     pub(crate) cells: Vec<u32>,
-    /// The entries, with a tie key ([`keyed_entry`]).
-    pub(crate) keyed: Vec<u128>,
+    /// The entries, with a tie key ([`keyed_entry`]): a double-ended array, so that an
+    /// entry that comes before all others (high-g: a push into the group being popped,
+    /// whose G is the largest) or after all others (low-g: likewise, the smallest G
+    /// first) costs no move.
+    pub(crate) keyed: VecDeque<u128>,
 }
 
 impl Group {
     /// Queues a keyed entry, keeping the order once the group is sorted.
     #[inline(always)]
     pub(crate) fn add_keyed(&mut self, key: u128) {
-        if self.sorted {
-            match self.keyed.last() {
-                Some(&last) if key > last => {
-                    // Not first: its place in the descending array.
-                    let at = self.keyed.partition_point(|&x| x > key);
+        if !self.sorted {
+            self.keyed.push_back(key);
+            return;
+        }
+        match self.keyed.front() {
+            Some(&first) if key < first => self.keyed.push_front(key),
+            Some(_) => match self.keyed.back() {
+                Some(&last) if key < last => {
+                    // Neither first nor last: its place (keys are distinct: the
+                    // insertion numbers are).
+                    let at = self.keyed.partition_point(|&x| x < key);
                     self.keyed.insert(at, key);
                 }
-                _ => self.keyed.push(key),
-            }
-        } else {
-            self.keyed.push(key);
+                _ => self.keyed.push_back(key),
+            },
+            None => self.keyed.push_back(key),
         }
     }
 
@@ -134,14 +145,14 @@ impl Group {
         if !self.sorted {
             self.sort();
         }
-        let e = self.keyed.pop().unwrap_or_default();
+        let e = self.keyed.pop_front().unwrap_or_default();
         (e, self.keyed.is_empty())
     }
 
     #[cold]
     #[inline(never)]
     fn sort(&mut self) {
-        self.keyed.sort_unstable_by(|a, b| b.cmp(a));
+        self.keyed.make_contiguous().sort_unstable();
         self.sorted = true;
     }
 
@@ -509,9 +520,9 @@ mod tests {
         assert_ne!(group_floor(699.87), group_floor(700.0));
     }
 
-    /// The search's pattern for high-g: pushes into the group being popped with a
-    /// smaller tie key (appends to a sorted group) mixed with pushes elsewhere and
-    /// pushes into a sorted group that do not come first (insertions).
+    /// The search's patterns: pushes into the group being popped with a smaller tie key
+    /// (high-g: the front of a sorted group) or a larger one (low-g: its back), mixed
+    /// with pushes elsewhere and insertions inside a sorted group.
     #[test]
     fn keyed_sorted_groups_keep_the_order() {
         let mut q = GroupQueue::new(false, true);
@@ -535,9 +546,12 @@ mod tests {
                 }
             } else {
                 let f = rnd(6) + 10;
-                let tie = match rnd(3) {
+                // Before the last popped (high-g's pushes), equal, after (low-g's), or
+                // anywhere.
+                let tie = match rnd(4) {
                     0 => tie_of_last.saturating_sub(1 + rnd(3)),
                     1 => tie_of_last,
+                    2 => tie_of_last + 1 + rnd(3),
                     _ => rnd(1000),
                 };
                 seq += 1;
