@@ -60,8 +60,8 @@ pub(crate) fn linear_floor(f: f64) -> u32 {
     ((f * SCALE + ROUNDER).to_bits() - ROUNDER.to_bits()) as u32
 }
 
-/// The floor of a [`GroupQueue`] entry whose F has the order bits `f` (see
-/// [`order_bits`](crate::search::best_first::order_bits)): 4·F rounded to an integer
+/// The floor of a [`GroupQueue`] entry whose F has the order bits `f` (the f64's bits
+/// mapped to a `u64` of the same order, sign bit flipped for F ≥ 0): 4·F rounded to an integer
 /// for F in [0, 65536) (a quarter of a unit of F: few distinct F a floor), the leading
 /// bits of F's exponent and mantissa past that (the floors widen with F, so that there
 /// are few of them whatever F), and 0 for F below 0. Monotone in `f`, and below
