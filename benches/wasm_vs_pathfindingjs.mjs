@@ -100,6 +100,51 @@ function pfLength(path) {
   return path.length ? len : null;
 }
 
+// ---- warm-up: V8 compiles wasm with its baseline compiler (Liftoff) first and optimises hot
+// functions with TurboFan in the background, which here takes seconds of searching: a search
+// measured early runs partly on baseline code (in one process the same 80×80 search took 578
+// µs the first hundred times, about 90 µs after 500, 62 µs after 2,300). The native side is
+// compiled ahead of time, so every side is warmed first: ours (run and the stepping loop, 4-
+// and 8-connected) and PathFinding.js, in turn, for WARM_MS of wall time each
+// (COSINE_ASTAR_WARM_MS=0 times without the warm-up, as this benchmark did before).
+const WARM_MS = process.env.COSINE_ASTAR_WARM_MS !== undefined ? Number(process.env.COSINE_ASTAR_WARM_MS) : quick ? 1500 : 3000;
+const coldMicros = (() => {
+  const g = Grid.random(80, 80, 0.2, 1, 0, 0, 79, 79);
+  const s = new Search(g, 0, 0, 79, 79);
+  const micros = s.run().micros;
+  s.free();
+  g.free();
+  return micros;
+})();
+{
+  const warmMaps = rates.map((rate) => Grid.random(80, 80, rate, 1000, 0, 0, 79, 79));
+  const pfMaps = warmMaps.map((g) => new PF.Grid(80, 80, Array.from({ length: 80 }, (_, y) => Array.from({ length: 80 }, (_, x) => (g.isBlocked(x, y) ? 1 : 0)))));
+  const pf4 = new PF.AStarFinder({ heuristic: PF.Heuristic.manhattan });
+  const pf8 = new PF.AStarFinder({ diagonalMovement: PF.DiagonalMovement.OnlyWhenNoObstacles, heuristic: PF.Heuristic.octile });
+  const ours = variants.flatMap(([tie]) => [4, 8].map((neighborhood) => ({ algorithm: 'astar', neighborhood, tie })));
+  for (const side of ['ours', 'pf']) {
+    const until = performance.now() + WARM_MS;
+    while (performance.now() < until) {
+      warmMaps.forEach((g, i) => {
+        if (side === 'pf') {
+          pf4.findPath(0, 0, 79, 79, pfMaps[i].clone());
+          pf8.findPath(0, 0, 79, 79, pfMaps[i].clone());
+          return;
+        }
+        for (const o of ours) {
+          const s = new Search(g, 0, 0, 79, 79, o);
+          s.run();
+          s.reset();
+          if (hasStepOne) while (s.stepOne() !== EventKind.None) { /* one event */ }
+          else while (!s.step(1).finished) { /* one event */ }
+          s.free();
+        }
+      });
+    }
+  }
+  warmMaps.forEach((g) => g.free());
+}
+
 const rows = [];
 let mismatches = 0;
 maps.forEach((m, k) => {
@@ -188,6 +233,7 @@ for (const [, variant] of variants) {
 console.log(`path lengths: ${mismatches === 0 ? 'equal' : `${mismatches} MISMATCHES`} (wasm = PathFinding.js = native on ${rows.length} searches)`);
 const small = rows.filter((r) => r.small);
 console.log(`inside wasm (run().micros: no JS crossing, no result object) / native on 80×80: ${f2(t(small, 'inside') / t(small, 'native'))}`);
+console.log(`every side warmed ${WARM_MS / 1000} s first; the very first search of this process (80×80 20 %, fifo, before the warm-up) took ${f1(coldMicros)} µs inside wasm`);
 process.exitCode = mismatches ? 1 : 0;
 
 // ---- many problems on one map, as the issue measured it: 2,000 problems between random free
