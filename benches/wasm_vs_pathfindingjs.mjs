@@ -241,10 +241,10 @@ process.exitCode = mismatches ? 1 : 0;
 // rate 10–35 %. Ours twice: a new Search per problem (new Search + run() + free()) and one
 // Search reused (setEndpoints + run(): a restart that costs what the last search touched).
 // PathFinding.js: grid.clone() + findPath. Each variant runs every problem once per round;
-// the fastest of 3 rounds is kept.
+// the fastest of 7 rounds (3 with --quick) is kept, the variants taking turns.
 {
   const [W, H, N] = [80, 80, quick ? 300 : 2000];
-  console.log(`\none 80×80 map per obstacle rate, ${N} problems between random free cells, default options (µs per problem, fastest of 3 rounds):`);
+  console.log(`\none 80×80 map per obstacle rate, ${N} problems between random free cells, default options (µs per problem, fastest of ${quick ? 3 : 7} rounds, the variants in turn):`);
   console.log(['map', 'PF µs', 'new Search µs', 'PF/new', 'reused µs', 'PF/reused', 'our exp', 'path lengths'].join(' | '));
   const totals = { pf: 0, fresh: 0, reused: 0 };
   for (const rate of rates) {
@@ -260,27 +260,34 @@ process.exitCode = mismatches ? 1 : 0;
     const finder = new PF.AStarFinder({ heuristic: PF.Heuristic.manhattan });
     const lengths = { pf: [], fresh: [], reused: [] };
     let expanded = 0;
-    const rounds = (f) => { const t = []; for (let r = 0; r < 3; r++) { const t0 = performance.now(); f(); t.push(performance.now() - t0); } return min(t) * 1000 / N; };
-    const pf = rounds(() => {
-      lengths.pf = problems.map(([s, g]) => pfLength(finder.findPath(s[0], s[1], g[0], g[1], pfGrid.clone())));
-    });
-    const fresh = rounds(() => {
-      expanded = 0;
-      lengths.fresh = problems.map(([s, g]) => {
-        const search = new Search(grid, s[0], s[1], g[0], g[1]);
-        const r = search.run();
-        search.free();
-        expanded += r.counters.expanded;
-        return r.length;
-      });
-    });
+    // The three variants take turns, round after round (fastest of ROUNDS kept for each), so
+    // that a busy spell of the shared machine falls on all of them.
+    const ROUNDS = quick ? 3 : 7;
+    const best = { pf: Infinity, fresh: Infinity, reused: Infinity };
+    const timed = (k, f) => { const t0 = performance.now(); f(); best[k] = Math.min(best[k], (performance.now() - t0) * 1000 / N); };
     const one = new Search(grid, 0, 0, W - 1, H - 1);
-    const reused = rounds(() => {
-      lengths.reused = problems.map(([s, g]) => {
-        one.setEndpoints(s[0], s[1], g[0], g[1]);
-        return one.run().length;
+    for (let r = 0; r < ROUNDS; r++) {
+      timed('pf', () => {
+        lengths.pf = problems.map(([s, g]) => pfLength(finder.findPath(s[0], s[1], g[0], g[1], pfGrid.clone())));
       });
-    });
+      timed('fresh', () => {
+        expanded = 0;
+        lengths.fresh = problems.map(([s, g]) => {
+          const search = new Search(grid, s[0], s[1], g[0], g[1]);
+          const r = search.run();
+          search.free();
+          expanded += r.counters.expanded;
+          return r.length;
+        });
+      });
+      timed('reused', () => {
+        lengths.reused = problems.map(([s, g]) => {
+          one.setEndpoints(s[0], s[1], g[0], g[1]);
+          return one.run().length;
+        });
+      });
+    }
+    const { pf, fresh, reused } = best;
     one.free();
     grid.free();
     const bad = problems.filter((_, i) => !close(lengths.pf[i], lengths.fresh[i]) || !close(lengths.pf[i], lengths.reused[i])).length;
