@@ -65,11 +65,18 @@ fn strip_bom(text: &str) -> &str {
 /// ```
 pub fn parse_map(text: &str) -> Result<Grid> {
     let text = strip_bom(text);
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
+    // Lines with their ends, so that the rows can be read from the byte after the header.
+    let mut lines = text.split_inclusive('\n').enumerate();
+    let mut offset = 0;
+    let mut header_lines = 0;
     let (mut height, mut width) = (None, None);
     let mut typed = false;
     loop {
-        let Some((n, line)) = lines.next() else {
+        let Some((n, line)) = lines.next().map(|(i, raw)| {
+            offset += raw.len();
+            header_lines = i + 1;
+            (i + 1, raw.trim_end())
+        }) else {
             return Err(Error::Parse {
                 line: text.lines().count() + 1,
                 message: "the file ended before the `map` line".into(),
@@ -117,7 +124,43 @@ pub fn parse_map(text: &str) -> Result<Grid> {
     let mut grid = Grid::new(width, height)?;
     let mut blocked = Vec::with_capacity(grid.len());
     let mut rows = 0;
-    for (n, line) in lines.by_ref() {
+    let wall = |b: u8| (b == b'@') | (b == b'O') | (b == b'T') | (b == b'W');
+    // Two passes of comparisons without branches, which the compiler turns into vector
+    // instructions (many bytes an instruction).
+    let known = |row: &[u8]| {
+        row.iter().fold(true, |k, &b| {
+            k & (wall(b) | (b == b'.') | (b == b'G') | (b == b'S'))
+        })
+    };
+    let w = width as usize;
+    let mut rest = &text[offset..];
+    let mut n = header_lines;
+    while !rest.is_empty() {
+        n += 1;
+        // The usual row: `width` cells of known terrain, ASCII, then "\n" or "\r\n":
+        // found where it must end, without a search for the line's end (a row of known
+        // terrain holds no line end), read as bytes.
+        let b = rest.as_bytes();
+        if rows < height && b.len() > w {
+            let end = match b[w] {
+                b'\n' => Some(w + 1),
+                b'\r' if b.get(w + 1) == Some(&b'\n') => Some(w + 2),
+                _ => None,
+            };
+            if let Some(end) = end.filter(|_| known(&b[..w])) {
+                blocked.extend(b[..w].iter().map(|&b| wall(b)));
+                rows += 1;
+                rest = &rest[end..];
+                continue;
+            }
+        }
+        // Anything else, one line at a time: the path below names the fault.
+        let (raw, tail) = match rest.find('\n') {
+            Some(i) => rest.split_at(i + 1),
+            None => (rest, ""),
+        };
+        rest = tail;
+        let line = raw.trim_end();
         if rows == height {
             if line.is_empty() {
                 continue;
@@ -127,21 +170,10 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                 message: format!("the map has more than the {height} rows its header gives"),
             });
         }
-        // The usual row is ASCII of the right length, all of it known terrain: read as
-        // bytes. Anything else takes the path below, which names the fault.
-        // Two passes of comparisons without branches, which the compiler turns into
-        // vector instructions (many bytes an instruction).
-        if line.len() == width as usize {
-            let row = line.as_bytes();
-            let wall = |b: u8| (b == b'@') | (b == b'O') | (b == b'T') | (b == b'W');
-            let known = row.iter().fold(true, |k, &b| {
-                k & (wall(b) | (b == b'.') | (b == b'G') | (b == b'S'))
-            });
-            if known {
-                blocked.extend(row.iter().map(|&b| wall(b)));
-                rows += 1;
-                continue;
-            }
+        if line.len() == w && known(line.as_bytes()) {
+            blocked.extend(line.bytes().map(wall));
+            rows += 1;
+            continue;
         }
         let count = line.chars().count();
         if count != width as usize {

@@ -78,9 +78,15 @@ impl Frame {
             }
             self.touched.clear();
         } else {
-            for c in self.touched.drain(..) {
-                self.state[c as usize] = blocked[c as usize] as u8;
+            // An indexed loop over both arrays cut to one length (one bound check a
+            // cell; `drain` cost about twelve instructions a cell).
+            let n = self.state.len();
+            let (state, blocked) = (&mut self.state[..n], &blocked[..n]);
+            for &c in &self.touched {
+                let c = c as usize;
+                state[c] = blocked[c] as u8;
             }
+            self.touched.clear();
         }
         self.counters = Counters::default();
         self.path.clear();

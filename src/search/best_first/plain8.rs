@@ -49,7 +49,9 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         counters,
         ..
     } = frame;
-    let cells = state.len();
+    // Every per-cell slice exactly `w · height` long (the grid's cells: slicing checks
+    // it once), the bound the unchecked accesses below rely on.
+    let cells = w as usize * height as usize;
     let (state, g, h, parent, opened_cells) = (
         &mut state[..cells],
         &mut g[..cells],
@@ -120,13 +122,15 @@ fn loop8<const MODE: u8, const HIGH: bool>(
             }};
         }
         // What `BestFirst::relax` does for neighbour `$n` at (`$x`, `$y`), a step of
-        // `$cost` away, whose state is `$st`.
+        // `$cost` away, whose state is `$st`. Every call site passes an `$n` inside the
+        // grid, which the accesses below rely on (see the SAFETY comment at the reads).
         macro_rules! visit {
             ($st:expr, $n:expr, $cost:expr, $x:expr, $y:expr) => {{
                 let st: u8 = $st;
                 if st == FREE {
                     let n: u32 = $n;
                     let i = n as usize;
+                    debug_assert!(i < cells && t < cells);
                     let ng = gq + $cost;
                     // `Heuristic::Octile.estimate`, the same operations.
                     let (dx, dy) = ($x.abs_diff(gx) as f64, $y.abs_diff(gy) as f64);
@@ -135,43 +139,71 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                         hn,
                         Heuristic::Octile.estimate(Point::new($x, $y), goal_point)
                     );
-                    g[i] = ng;
-                    parent[i] = q;
-                    h[i] = hn;
-                    state[i] = OPEN;
-                    opened_cells[t] = n;
+                    // SAFETY: `i < cells`, the length of `g`, `parent`, `h` and `state`
+                    // (the call site's bound, see the reads); `t < cells`, the length of
+                    // `opened_cells`: `t` counts the cells this run turned from free to
+                    // open, each once at most (no cell goes back to free), and `n` is one
+                    // more.
+                    unsafe {
+                        *g.get_unchecked_mut(i) = ng;
+                        *parent.get_unchecked_mut(i) = q;
+                        *h.get_unchecked_mut(i) = hn;
+                        *state.get_unchecked_mut(i) = OPEN;
+                        *opened_cells.get_unchecked_mut(t) = n;
+                    }
                     t += 1;
                     open += 1;
                     push!(n, ng, ng + hn);
                 } else if st == OPEN {
                     let n: u32 = $n;
                     let i = n as usize;
+                    debug_assert!(i < cells);
                     let ng = gq + $cost;
-                    if ng < g[i] {
-                        g[i] = ng;
-                        parent[i] = q;
-                        push!(n, ng, ng + h[i]);
+                    // SAFETY: `i < cells`, the length of `g`, `h` and `parent` (the call
+                    // site's bound, see the reads).
+                    unsafe {
+                        if ng < *g.get_unchecked(i) {
+                            *g.get_unchecked_mut(i) = ng;
+                            *parent.get_unchecked_mut(i) = q;
+                            push!(n, ng, ng + *h.get_unchecked(i));
+                        }
                     }
                 }
             }};
         }
+        // The state of neighbour `$i`, inside the grid.
+        macro_rules! state_at {
+            ($i:expr) => {{
+                let i: usize = $i;
+                debug_assert!(i < cells);
+                // SAFETY: `i < cells = w · height`, the length of `state`: `q < cells`
+                // (its state was read checked), so `y = q / w < height`, and each call
+                // site tests the bounds of its step: right `x + 1 < w`, so `q + 1 ≤
+                // y·w + w − 1 < cells`; down `y + 1 < height`, so `q + w < cells`; left
+                // `x > 0`, so `q ≥ 1`; up `y > 0`, so `q ≥ w`; a diagonal both of its
+                // orthogonal steps' bounds (it is visited only when both orthogonal
+                // cells are not blocked, and a cell outside counts as blocked).
+                unsafe { *state.get_unchecked(i) }
+            }};
+        }
         // Right, down, left, up, then the diagonals: the order of `Grid::neighbors`.
         // Outside the grid counts as blocked.
-        let right = if x + 1 < w { state[qi + 1] } else { BLOCKED };
+        let wu = w as usize;
+        let right = if x + 1 < w {
+            state_at!(qi + 1)
+        } else {
+            BLOCKED
+        };
         visit!(right, q + 1, 1.0, x + 1, y);
         let down = if y + 1 < height {
-            state[qi + w as usize]
+            state_at!(qi + wu)
         } else {
             BLOCKED
         };
         visit!(down, q + w, 1.0, x, y + 1);
-        let left = if x > 0 { state[qi - 1] } else { BLOCKED };
+        let left = if x > 0 { state_at!(qi - 1) } else { BLOCKED };
         visit!(left, q - 1, 1.0, x - 1, y);
-        let up = if y > 0 {
-            state[qi - w as usize]
-        } else {
-            BLOCKED
-        };
+        let up = if y > 0 { state_at!(qi - wu) } else { BLOCKED };
         visit!(up, q - w, 1.0, x, y - 1);
         // A diagonal needs both orthogonal cells it passes not blocked.
         let (right, down, left, up) = (
@@ -182,19 +214,19 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         );
         if down && right {
             let n = q + w + 1;
-            visit!(state[n as usize], n, D, x + 1, y + 1);
+            visit!(state_at!(n as usize), n, D, x + 1, y + 1);
         }
         if down && left {
             let n = q + w - 1;
-            visit!(state[n as usize], n, D, x - 1, y + 1);
+            visit!(state_at!(n as usize), n, D, x - 1, y + 1);
         }
         if up && left {
             let n = q - w - 1;
-            visit!(state[n as usize], n, D, x - 1, y - 1);
+            visit!(state_at!(n as usize), n, D, x - 1, y - 1);
         }
         if up && right {
             let n = q - w + 1;
-            visit!(state[n as usize], n, D, x + 1, y - 1);
+            visit!(state_at!(n as usize), n, D, x + 1, y - 1);
         }
     };
     queue.core = core;
