@@ -14,7 +14,10 @@ fn expected() -> Vec<bool> {
 }
 
 fn text(rows: &[&str], end: &str, last_end: bool) -> String {
-    let mut t = format!("type octile{end}height {}{end}width 5{end}map{end}", rows.len());
+    let mut t = format!(
+        "type octile{end}height {}{end}width 5{end}map{end}",
+        rows.len()
+    );
     for (i, r) in rows.iter().enumerate() {
         t += r;
         if i + 1 < rows.len() || last_end {
@@ -62,7 +65,10 @@ fn faults_name_their_line() {
     rows[1] = "@...";
     assert_eq!(line_of(parse_map(&text(&rows, "\n", true)).unwrap_err()), 6);
     rows[1] = "@.....";
-    assert_eq!(line_of(parse_map(&text(&rows, "\r\n", true)).unwrap_err()), 6);
+    assert_eq!(
+        line_of(parse_map(&text(&rows, "\r\n", true)).unwrap_err()),
+        6
+    );
     rows[1] = "@..é.";
     let e = parse_map(&text(&rows, "\n", true)).unwrap_err();
     assert_eq!(line_of(e.clone()), 6, "{e}");

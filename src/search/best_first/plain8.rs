@@ -101,18 +101,23 @@ fn loop8<const MODE: u8, const HIGH: bool>(
             ($n:expr, $ng:expr, $f:expr) => {{
                 let (ng, f): (f64, f64) = ($ng, $f);
                 s += 1;
+                // G > 0 and F ≥ 0 (G and H are), where `order_bits` is the bits with the
+                // sign bit set (and of −G the bits negated, sign bit clear).
+                debug_assert!(ng > 0.0 && f >= 0.0);
                 let key = if MODE == KEYED {
                     let tie = if HIGH {
-                        order_bits(-ng)
+                        !ng.to_bits() & (u64::MAX >> 1)
                     } else {
-                        order_bits(ng)
+                        ng.to_bits() | (1 << 63)
                     };
+                    debug_assert_eq!(tie, order_bits(if HIGH { -ng } else { ng }));
                     keyed_entry(tie, s, $n)
                 } else {
                     0
                 };
-                // F ≥ 0 (G and H are): below 65,536 its floor straight from F.
-                let bits = order_bits(f);
+                let bits = f.to_bits() | (1 << 63);
+                debug_assert_eq!(bits, order_bits(f));
+                // Below 65,536 the floor straight from F.
                 let fl = if f < LINEAR_TOP {
                     linear_floor(f)
                 } else {
