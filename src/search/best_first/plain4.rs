@@ -845,6 +845,8 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     const FREE: u8 = CellState::Free as u8;
     const CLOSED: u8 = CellState::Closed as u8;
     let (w, height) = (frame.grid.width(), frame.grid.height());
+    // A grid has a column at least.
+    let w_nonzero = std::num::NonZeroU32::new(w).unwrap_or(std::num::NonZeroU32::MIN);
     let goal_point = frame.goal;
     let gx = goal_point.x;
     let goal = frame.grid.id(goal_point);
@@ -892,19 +894,8 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
         let hq = h[qi];
         debug_assert_eq!(queue.f() as f64, g[qi] + hq);
         debug_assert!(!P::KNOWS_H || hq_int as f64 == hq);
-        let x = q % w;
-        // The H of a neighbour a step towards the goal and a step away (as integers
-        // too, for a queue's sub-key), and their queue: F, or F + `step`.
-        let (h_in, h_out) = if MANHATTAN {
-            (hq - 1.0, hq + 1.0)
-        } else {
-            (0.0, 0.0)
-        };
-        let (hi_in, hi_out) = if MANHATTAN {
-            (hq_int.wrapping_sub(1), hq_int.wrapping_add(1))
-        } else {
-            (0, 0)
-        };
+        // No division check: `w_nonzero` is `w`.
+        let x = q % w_nonzero;
         // What `BestFirst::relax` does for neighbour `$n` once it is free, or open with
         // a larger G: `$hn` is its H (`$hi` as an integer), `$closer` whether the step
         // moves towards the goal.
@@ -959,10 +950,15 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
                 // Free (0) or open (2) in one test: blocked (1) and closed (3) are
                 // the usual states and leave at once.
                 if st | OPEN == OPEN && (st == FREE || ng < unsafe { *g.get_unchecked(i) }) {
-                    if MANHATTAN && $closer {
-                        relax!(n, st, h_in, hi_in, true);
+                    // The H of a neighbour a step towards the goal and a step away (as
+                    // integers too, for a queue's sub-key), and their queue: F, or
+                    // F + `step`.
+                    if !MANHATTAN {
+                        relax!(n, st, 0.0, 0, false);
+                    } else if $closer {
+                        relax!(n, st, hq - 1.0, hq_int.wrapping_sub(1), true);
                     } else {
-                        relax!(n, st, h_out, hi_out, false);
+                        relax!(n, st, hq + 1.0, hq_int.wrapping_add(1), false);
                     }
                 }
             }};
