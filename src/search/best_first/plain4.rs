@@ -554,6 +554,21 @@ impl<const LIFO: bool> PairLevels<LIFO> {
     }
 }
 
+impl<const LIFO: bool> PairLevels<LIFO> {
+    /// F is drained: F + `step` is next, and its array the new (empty) level after it.
+    /// Out of line, which keeps the levels' fields in memory, read where they are used:
+    /// fewer values for the loop's registers than the pop and the pushes would keep in
+    /// them (callgrind: 74.3 M against 72.2 M on the 80×80 benchmark).
+    #[cold]
+    #[inline(never)]
+    fn advance(&mut self) {
+        self.cur.clear();
+        self.head = 0;
+        std::mem::swap(&mut self.cur, &mut self.next);
+        self.f += self.step;
+    }
+}
+
 impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
     const KNOWS_H: bool = false;
     #[inline(always)]
@@ -571,14 +586,7 @@ impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
                 Some(q) if state[q as usize] == OPEN => return Some((q, 0)),
                 Some(_) => {}
                 None if self.next.is_empty() => return None,
-                None => {
-                    // F is drained: F + `step` is next, and its array the new (empty)
-                    // level after it.
-                    self.cur.clear();
-                    self.head = 0;
-                    std::mem::swap(&mut self.cur, &mut self.next);
-                    self.f += self.step;
-                }
+                None => self.advance(),
             }
         }
     }
