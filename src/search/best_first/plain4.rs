@@ -694,19 +694,21 @@ impl<const HIGH: bool> PairBuckets<HIGH> {
     /// sub-bucket array must grow.
     #[inline(always)]
     fn file(b: &mut Bucket, sub: usize, cell: u32) {
-        if sub >= b.subs.len() {
-            b.subs = Self::grown(std::mem::take(&mut b.subs), sub);
+        match b.subs.get_mut(sub) {
+            Some(s) => append(&mut s.cells, cell),
+            None => b.subs = Self::grown(std::mem::take(&mut b.subs), sub, cell),
         }
-        b.subs[sub].cells.push(cell);
         b.min_sub = if b.len == 0 { sub } else { b.min_sub.min(sub) };
         b.len += 1;
     }
 
-    /// `subs` with a sub-bucket `sub` (out of line and by value, as [`grown`]).
+    /// `subs` with a sub-bucket `sub` holding `cell` (out of line and by value, as
+    /// [`grown`]).
     #[cold]
     #[inline(never)]
-    fn grown(mut subs: Vec<Sub>, sub: usize) -> Vec<Sub> {
+    fn grown(mut subs: Vec<Sub>, sub: usize, cell: u32) -> Vec<Sub> {
         subs.resize_with(sub + 1, Sub::default);
+        subs[sub].cells.push(cell);
         subs
     }
 }
