@@ -187,6 +187,124 @@ proptest! {
     }
 }
 
+/// A scenario file of valid lines (endpoints inside the map, padded fields), in which each
+/// field may be replaced by a near-miss: the files the property below accepts are common.
+fn mostly_valid_scen() -> impl Strategy<Value = String> {
+    let pad = "[ \t\u{a0}\u{3000}]{0,1}";
+    let line = (
+        (0u32..100, "[a-z]{1,6}\\.map", 1u32..600, 1u32..600),
+        (
+            any::<u32>(),
+            any::<u32>(),
+            any::<u32>(),
+            any::<u32>(),
+            0.0f64..1e4,
+        ),
+        prop::collection::vec((0usize..40, "[ -~]{0,3}"), 0..2),
+        pad,
+    )
+        .prop_map(|((bucket, map, w, h), (sx, sy, gx, gy, len), edits, pad)| {
+            let mut f = [
+                bucket.to_string(),
+                map,
+                w.to_string(),
+                h.to_string(),
+                (sx % w).to_string(),
+                (sy % h).to_string(),
+                (gx % w).to_string(),
+                (gy % h).to_string(),
+                len.to_string(),
+            ];
+            // A near-miss: a field replaced (a tab inside it changes the field count).
+            for (at, junk) in edits {
+                if let Some(field) = f.get_mut(at) {
+                    *field = junk;
+                }
+            }
+            f.iter()
+                .map(|v| format!("{pad}{v}{pad}"))
+                .collect::<Vec<_>>()
+                .join("\t")
+        });
+    prop::collection::vec(line, 0..5).prop_map(|lines| {
+        let mut s = String::from("version 1\n");
+        for l in lines {
+            s += &l;
+            s.push('\n');
+        }
+        s
+    })
+}
+
+/// Whether a scenario file is valid by the plain reading of the format (the parser before
+/// its one-pass field split): every line nine `split('\t')` fields, `trim`med, the numbers
+/// parse, the length is finite and ≥ 0, and both endpoints lie inside the map.
+fn reference_accepts(text: &str) -> bool {
+    reference_fields(text).iter().all(|line| {
+        let Some(f) = line else { return false };
+        let int = |i: usize| f[i].parse::<u32>().ok();
+        let (Some(_), Some(w), Some(h), Some(sx), Some(sy), Some(gx), Some(gy)) =
+            (int(0), int(2), int(3), int(4), int(5), int(6), int(7))
+        else {
+            return false;
+        };
+        let len_ok = f[8].parse::<f64>().is_ok_and(|v| v.is_finite() && v >= 0.0);
+        len_ok && sx < w && gx < w && sy < h && gy < h
+    })
+}
+
+proptest! {
+    /// `parse_scen` accepts exactly the files the plain reading accepts, with its values.
+    #[test]
+    fn scenario_files_are_accepted_exactly_as_before(text in mostly_valid_scen()) {
+        let expected = reference_fields(&text);
+        match parse_scen(&text) {
+            Ok(problems) => {
+                prop_assert!(reference_accepts(&text), "accepted a file the reference rejects: {text:?}");
+                prop_assert_eq!(problems.len(), expected.len());
+                for (p, f) in problems.iter().zip(&expected) {
+                    let f = f.as_ref().expect("a line of 9 fields");
+                    prop_assert_eq!(
+                        (p.bucket, p.map.as_str(), p.width, p.height),
+                        (f[0].parse::<u32>().unwrap(), f[1].as_str(), f[2].parse::<u32>().unwrap(), f[3].parse::<u32>().unwrap())
+                    );
+                    prop_assert_eq!(
+                        (p.start.x, p.start.y, p.goal.x, p.goal.y),
+                        (f[4].parse::<u32>().unwrap(), f[5].parse::<u32>().unwrap(), f[6].parse::<u32>().unwrap(), f[7].parse::<u32>().unwrap())
+                    );
+                    prop_assert_eq!(p.optimal, f[8].parse::<f64>().unwrap());
+                }
+            }
+            Err(e) => {
+                prop_assert!(!reference_accepts(&text), "rejected a valid file ({e}): {text:?}");
+                check_error(&e)?;
+            }
+        }
+    }
+}
+
+/// The mostly valid files are valid often enough for the property above to test acceptance.
+#[test]
+fn mostly_valid_files_are_often_valid() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = mostly_valid_scen();
+    let (mut valid, mut nonempty_valid) = (0, 0);
+    for _ in 0..400 {
+        let text = strategy.new_tree(&mut runner).unwrap().current();
+        if reference_accepts(&text) {
+            valid += 1;
+            if text.lines().count() > 1 {
+                nonempty_valid += 1;
+            }
+        }
+    }
+    assert!(
+        valid > 100 && nonempty_valid > 50,
+        "{valid} valid, {nonempty_valid} with lines, of 400"
+    );
+}
+
 /// Fields padded with white space, ASCII or not, are trimmed as `str::trim` does.
 #[test]
 fn padded_scenario_fields_are_trimmed() {
