@@ -175,21 +175,37 @@ test("on file:// an error thrown by a handler is shown with its real message", a
   await page.click("#save-map");
   await page.waitForSelector(".msg.error");
   const ms = await messages(page);
-  assert.ok(ms.some((m) => /Unexpected error: .*(replace is not a function)/.test(m.text)), JSON.stringify(ms));
+  // Save .map's own TypeError (map-panel.js), or the one of a save for the next visit still
+  // pending from start-up, which reads the same name (persist.js): both real, from the bundle.
+  assert.ok(ms.some((m) => /Unexpected error: .*(replace|slice) is not a function/.test(m.text)), JSON.stringify(ms));
   assert.ok(!ms.some((m) => /Script error/.test(m.text)), JSON.stringify(ms));
   await context.close();
 });
 
 test("a shared link does not silently replace the user's own map: it is kept and restorable", async () => {
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  // What each document found in storage when it started (before the page's own code).
+  await context.addInitScript((key) => {
+    window.__storedAtStart = (JSON.parse(localStorage.getItem(key) || "{}").map || {}).text || null;
+  }, "cosine-astar.page.v1");
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
-  await loadMapText(page, GOOD_MAP, "mine.map");
-  await page.waitForFunction((t) => (JSON.parse(localStorage.getItem(CA.STORAGE_KEY) || "{}").map || {}).text === t, GOOD_MAP);
-  // The link opens in the same tab (a reload with the link's hash). A second tab opened right
-  // after the write sometimes finds the file:// storage without it in this headless Chromium
-  // (about 1 run in 4, even 10 s later, while the writing tab reads it): not what is tested here.
-  await page.goto(PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved");
-  await page.reload();
+  assert.equal(await page.evaluate(() => CA.STORAGE_KEY), "cosine-astar.page.v1");
+  // The link opens in the same tab (a reload with the link's hash). Headless Chromium
+  // sometimes starts the reloaded file:// document with empty local storage (measured: 3 of
+  // 20 reloads under load, 1 of 20 after waiting 1.5 s, the same through about:blank; the
+  // writing document had read its write back). The test needs the user's map stored, so it
+  // checks that precondition and tries again, at most 4 times.
+  for (let attempt = 1; ; attempt++) {
+    await loadMapText(page, GOOD_MAP, "mine.map");
+    await page.waitForFunction((t) => (JSON.parse(localStorage.getItem(CA.STORAGE_KEY) || "{}").map || {}).text === t, GOOD_MAP);
+    await page.goto(PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved");
+    await page.reload();
+    if ((await page.evaluate(() => window.__storedAtStart)) === GOOD_MAP) break;
+    assert.ok(attempt < 4, "the reloaded page never found the user's map in storage");
+    await settle(page);
+    await page.goto(PAGE_FILE_URL);
+    await settle(page);
+  }
   await settle(page);
   const link = { page, errors };
   const st = await pageState(link.page);
