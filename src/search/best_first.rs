@@ -168,6 +168,25 @@ pub struct BestFirst {
     phase: Phase,
     current: u32,
     around: Neighbors,
+    /// The neighbours of `current` still to visit on the integer-F queues without filter
+    /// ([`step_int4`](Self::step_int4)); `around` serves the other configurations.
+    around4: Around4,
+}
+
+/// What [`BestFirst::step_int4`] keeps of the cell it expanded, for the events of its
+/// neighbours: computed once at the expansion, not per event.
+#[derive(Debug, Clone, Copy, Default)]
+struct Around4 {
+    /// The directions (bit 0 right, 1 down, 2 left, 3 up: the order of
+    /// [`Grid::neighbors`]) whose neighbour gets an event, an `open` or an `update`.
+    todo: u8,
+    /// The directions whose step goes towards the goal: with the Manhattan heuristic the
+    /// neighbour's H is the expanded cell's minus one, else plus one.
+    closer: u8,
+    /// The expanded cell's G + 1: the G of each of those neighbours.
+    ng: f64,
+    /// The expanded cell's H.
+    hq: f64,
 }
 
 impl BestFirst {
@@ -198,6 +217,7 @@ impl BestFirst {
             phase: Phase::Start,
             current: 0,
             around: Neighbors::default(),
+            around4: Around4::default(),
         };
         search.reset_buffers();
         Ok(search)
@@ -583,7 +603,167 @@ impl BestFirst {
         };
     }
 
+    /// The next event: [`step_int4`](Self::step_int4) for a pop or a neighbour on the
+    /// integer-F queues without filter, [`step_general`](Self::step_general) otherwise.
+    #[inline(always)]
     fn step(&mut self) -> Option<Event> {
+        if self.int4() && matches!(self.phase, Phase::Pop | Phase::Neighbors) {
+            return self.step_int4();
+        }
+        self.step_general()
+    }
+
+    /// Whether [`step_int4`](Self::step_int4) serves this search's pops and neighbours:
+    /// the level or bucket queue (4-connected, integer F: unit steps, the Manhattan or
+    /// zero heuristic, no cross or cosine term) and no filter.
+    #[inline(always)]
+    fn int4(&self) -> bool {
+        self.cfg.filter == FilterMode::Off
+            && matches!(self.open, Open::Levels(_) | Open::Buckets { .. })
+    }
+
+    /// [`step_general`](Self::step_general)'s transitions from a pop or a neighbour
+    /// visit, for the configurations of [`int4`](Self::int4), with what changes only per
+    /// expansion worked out at the expansion: which of the four neighbours get an event
+    /// (in bounds, and free, or open with a larger G: a visit changes its own cell only,
+    /// so each neighbour is judged as its visit would judge it), which steps go towards
+    /// the goal (a neighbour's H is then the expanded cell's minus one, else plus one,
+    /// exactly the Manhattan estimate; zero with the zero heuristic), and G + 1. A visit
+    /// is then one event, without a look at the cells that give none.
+    #[inline(never)]
+    fn step_int4(&mut self) -> Option<Event> {
+        const FREE: u8 = CellState::Free as u8;
+        const OPEN: u8 = CellState::Open as u8;
+        let w = self.frame.grid.width();
+        if self.phase == Phase::Neighbors {
+            let a = &mut self.around4;
+            debug_assert!(a.todo != 0);
+            let d = a.todo.trailing_zeros();
+            a.todo &= a.todo - 1;
+            if a.todo == 0 {
+                self.phase = Phase::Pop;
+            }
+            let (ng, hq, closer) = (a.ng, a.hq, a.closer >> d & 1 == 1);
+            let q = self.current;
+            let n = match d {
+                0 => q + 1,
+                1 => q + w,
+                2 => q - 1,
+                _ => q - w,
+            };
+            let i = n as usize;
+            self.g[i] = ng;
+            self.parent[i] = q;
+            if self.frame.byte(n) == FREE {
+                let h = if self.cfg.heuristic == Heuristic::Zero {
+                    0.0
+                } else if closer {
+                    hq - 1.0
+                } else {
+                    hq + 1.0
+                };
+                debug_assert_eq!(h, self.heuristic(self.frame.grid.point(n), 1.0), "cell {n}");
+                self.h[i] = h;
+                self.enter_open(n);
+                self.frame.counters.opened += 1;
+                return Some(Event::Open {
+                    cell: n,
+                    parent: Some(q),
+                    g: ng,
+                    h,
+                    f: ng + h,
+                });
+            }
+            debug_assert_eq!(self.frame.byte(n), OPEN);
+            self.push_open(n);
+            self.frame.counters.updated += 1;
+            let h = self.h[i];
+            return Some(Event::Update {
+                cell: n,
+                parent: q,
+                g: ng,
+                h,
+                f: ng + h,
+            });
+        }
+        debug_assert!(self.phase == Phase::Pop);
+        let state = &self.frame.state;
+        let (g, h) = (&self.g, &self.h);
+        let live = |f: u32, cell: u32| {
+            let c = cell as usize;
+            state[c] == OPEN && f as f64 == g[c] + h[c]
+        };
+        let popped = match &mut self.open {
+            Open::Levels(queue) => loop {
+                match queue.pop() {
+                    Some((f, cell)) if live(f, cell) => break Some((f, cell)),
+                    Some(_) => {}
+                    None => break None,
+                }
+            },
+            Open::Buckets { queue, .. } => loop {
+                match queue.pop() {
+                    Some((f, cell)) if live(f, cell) => break Some((f, cell)),
+                    Some(_) => {}
+                    None => break None,
+                }
+            },
+            _ => unreachable!("step_int4 serves the level and bucket queues"),
+        };
+        // OPEN is empty: the general step ends the search (its pop finds nothing either).
+        let Some((f, q)) = popped else {
+            return self.step_general();
+        };
+        let qi = q as usize;
+        self.frame.set(q, CellState::Closed);
+        self.frame.counters.open_size -= 1;
+        self.frame.counters.expanded += 1;
+        let (gq, hq) = (self.g[qi], self.h[qi]);
+        let goal = self.frame.goal;
+        if q == goal.y * w + goal.x {
+            self.phase = Phase::Found;
+        } else {
+            let (x, y) = (q % w, q / w);
+            let cells = self.frame.state.len();
+            let ng = gq + 1.0;
+            let state = &self.frame.state;
+            let g = &self.g;
+            let gets = |n: u32| {
+                let s = state[n as usize];
+                s == FREE || (s == OPEN && ng < g[n as usize])
+            };
+            let todo = u8::from(x + 1 < w && gets(q + 1))
+                | u8::from(qi + (w as usize) < cells && gets(q + w)) << 1
+                | u8::from(x > 0 && gets(q - 1)) << 2
+                | u8::from(q >= w && gets(q - w)) << 3;
+            let closer = u8::from(x < goal.x)
+                | u8::from(y < goal.y) << 1
+                | u8::from(x > goal.x) << 2
+                | u8::from(y > goal.y) << 3;
+            self.around4 = Around4 {
+                todo,
+                closer,
+                ng,
+                hq,
+            };
+            self.current = q;
+            self.phase = if todo != 0 {
+                Phase::Neighbors
+            } else {
+                Phase::Pop
+            };
+        }
+        Some(Event::Expand {
+            cell: q,
+            g: gq,
+            h: hq,
+            f: f as f64,
+        })
+    }
+
+    /// The next event, for every configuration: the reference transitions.
+    #[inline(never)]
+    fn step_general(&mut self) -> Option<Event> {
         loop {
             match self.phase {
                 Phase::Done => return None,
@@ -664,6 +844,13 @@ impl StepSearch for BestFirst {
         loop {
             match self.phase {
                 Phase::Done => break,
+                Phase::Neighbors if self.int4() => {
+                    while self.phase == Phase::Neighbors {
+                        if self.step_int4().is_some() {
+                            self.frame.counters.events += 1;
+                        }
+                    }
+                }
                 Phase::Neighbors => {
                     while let Some((n, cost)) = self.around.next() {
                         if self.relax(self.current, n, cost).is_some() {

@@ -166,6 +166,35 @@ impl EventKind {
             E::Iteration { .. } => EventKind::Iteration,
         }
     }
+
+    /// The kind of `event` and its cell (`NO_CELL` when none): [`EventKind::of`] and
+    /// `event.cell()` in one match.
+    #[inline]
+    pub fn with_cell(event: &crate::search::Event) -> (EventKind, u32) {
+        use crate::search::Event as E;
+        match *event {
+            E::Open { cell, .. } => (EventKind::Open, cell),
+            E::Expand { cell, .. } => (EventKind::Expand, cell),
+            E::Update { cell, .. } => (EventKind::Update, cell),
+            E::Filter { cell, .. } => (EventKind::Filter, cell),
+            E::Release { cell, .. } => (EventKind::Release, cell),
+            E::AntMove { cell, .. } => (EventKind::AntMove, cell),
+            E::Found { .. } => (EventKind::Found, NO_CELL),
+            E::Exhausted => (EventKind::Exhausted, NO_CELL),
+            E::AntDone { .. } => (EventKind::AntDone, NO_CELL),
+            E::Iteration { .. } => (EventKind::Iteration, NO_CELL),
+        }
+    }
+}
+
+/// [`StepInfo::Found`]'s number for a record's `found`: 0 running, 1 no path, 2 found.
+#[inline]
+fn found_code(found: Option<bool>) -> u32 {
+    match found {
+        None => 0,
+        Some(false) => 1,
+        Some(true) => 2,
+    }
 }
 
 /// [`StepInfo::Cell`] and [`StepInfo::Current`] when there is no cell (`0xFFFFFFFF`).
@@ -183,11 +212,7 @@ pub fn step_info(rec: &StepRecord) -> [u32; StepInfo::Len as usize] {
         cell,
         rec.current.unwrap_or(NO_CELL),
         u32::from(rec.finished),
-        match rec.found {
-            None => 0,
-            Some(false) => 1,
-            Some(true) => 2,
-        },
+        found_code(rec.found),
     ]
 }
 
@@ -257,12 +282,23 @@ impl Search {
     #[wasm_bindgen(js_name = stepOne)]
     pub fn step_one(&mut self) -> EventKind {
         let rec = &mut *self.record.borrow_mut();
-        self.session.step(1, rec);
-        *self.info = step_info(rec);
-        match &rec.last {
-            Some(e) if rec.events > 0 => EventKind::of(e),
-            _ => EventKind::None,
-        }
+        let Some(event) = self.session.step_one(rec) else {
+            *self.info = step_info(rec);
+            return EventKind::None;
+        };
+        // What `step_info(rec)` gives, from the event in hand (one match for its kind and
+        // cell; `tests/wasm.rs` checks the view against `step(1)`'s record).
+        let (kind, cell) = EventKind::with_cell(&event);
+        *self.info = [
+            1,
+            kind as u32,
+            cell,
+            rec.current.unwrap_or(NO_CELL),
+            u32::from(rec.finished),
+            found_code(rec.found),
+        ];
+        debug_assert_eq!(*self.info, step_info(rec));
+        kind
     }
 
     /// A zero-copy view (`Uint32Array`, indexed by `StepInfo`) of what the last call

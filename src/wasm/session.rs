@@ -52,21 +52,26 @@ impl StepRecord {
         self.released.clear();
     }
 
+    #[inline]
     fn note(&mut self, event: &Event) {
         self.events += 1;
+        // The lists and the current node (`current_after`) in one match.
         match *event {
             Event::Open { cell, .. } => self.opened.push(cell),
-            Event::Expand { cell, .. } => self.closed.push(cell),
+            Event::Expand { cell, .. } => {
+                self.closed.push(cell);
+                self.current = Some(cell);
+            }
             Event::Update { cell, .. } => self.updated.push(cell),
             Event::Filter { cell, .. } => self.filtered.push(cell),
             Event::Release { cell, .. } => self.released.push(cell),
-            Event::AntMove { .. }
-            | Event::Found { .. }
+            Event::AntMove { cell, .. } => self.current = Some(cell),
+            Event::Found { .. }
             | Event::Exhausted
             | Event::AntDone { .. }
             | Event::Iteration { .. } => {}
         }
-        self.current = current_after(event, self.current);
+        debug_assert_eq!(self.current, current_after(event, self.current));
         self.last = Some(*event);
     }
 }
@@ -288,6 +293,24 @@ impl Session {
         if finished && self.end_states.is_none() {
             self.end_states = Some(self.search.states().to_vec());
         }
+    }
+
+    /// [`step(1)`](Self::step), for loops over many events: does one event (none when
+    /// the search has ended), records it as `step(1)` does, and returns it.
+    #[inline]
+    pub fn step_one(&mut self, rec: &mut StepRecord) -> Option<Event> {
+        rec.clear_changes();
+        let event = self.search.next();
+        if let Some(e) = &event {
+            rec.note(e);
+        }
+        let finished = self.search.is_finished();
+        rec.finished = finished;
+        rec.found = finished.then(|| self.search.length().is_some());
+        if finished && self.end_states.is_none() {
+            self.end_states = Some(self.search.states().to_vec());
+        }
+        event
     }
 
     /// Runs to the end and returns the result, through the planner's own
