@@ -215,8 +215,10 @@ impl GroupCore {
         if fl >= self.floors.len() {
             self.floors = grow_floors(std::mem::take(&mut self.floors), fl);
         }
+        debug_assert!(fl < self.floors.len());
         // The floor's groups from the smallest F: find `f` or where it goes.
-        let groups = &self.floors[fl];
+        // SAFETY: `fl < self.floors.len()`, grown just above.
+        let groups = unsafe { self.floors.get_unchecked(fl) };
         let mut i = groups.len();
         let found = loop {
             if i == 0 {
@@ -243,12 +245,16 @@ impl GroupCore {
                     self.slots = new_slot(std::mem::take(&mut self.slots));
                     (self.slots.len() - 1) as u32
                 };
-                self.floors[fl].insert(i, (f, gi));
+                // SAFETY: as for `groups` above.
+                unsafe { self.floors.get_unchecked_mut(fl) }.insert(i, (f, gi));
                 self.live += 1;
                 gi
             }
         };
-        let g = &mut self.slots[gi as usize];
+        debug_assert!((gi as usize) < self.slots.len());
+        // SAFETY: every slot index held (in a floor or the free list) is below
+        // `slots.len()`: slots are made at the end of `slots`, which never shrinks.
+        let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
         if MODE == KEYED {
             g.add_keyed(key);
         } else {
@@ -267,13 +273,19 @@ impl GroupCore {
         }
         let mut cur = self.cursor;
         let (f, gi) = loop {
-            if let Some(&last) = self.floors[cur].last() {
+            debug_assert!(cur < self.floors.len());
+            // SAFETY: `len > 0`, so some floor at or above `cursor` is not empty (no
+            // non-empty floor lies below it, and every entry is in a floor's group), and
+            // the scan stops at the first one, below `floors.len()`.
+            if let Some(&last) = unsafe { self.floors.get_unchecked(cur) }.last() {
                 break last;
             }
             cur += 1;
         };
         self.cursor = cur;
-        let g = &mut self.slots[gi as usize];
+        debug_assert!((gi as usize) < self.slots.len());
+        // SAFETY: as in `push`, a slot index held is below `slots.len()`.
+        let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
         let (key, cell, drained) = if MODE == KEYED {
             let (e, drained) = g.take_keyed();
             (e, e as u32, drained)
@@ -281,12 +293,16 @@ impl GroupCore {
             let cell = g.cells.pop().unwrap_or_default();
             (0, cell, g.cells.is_empty())
         } else {
-            let c = g.cells[g.head as usize];
+            debug_assert!((g.head as usize) < g.cells.len());
+            // SAFETY: a group in a floor is not empty (a drained one leaves its floor at
+            // once), so its next cell, at `head`, is below `cells.len()`.
+            let c = unsafe { *g.cells.get_unchecked(g.head as usize) };
             g.head += 1;
             (0, c, g.head as usize == g.cells.len())
         };
         if drained {
-            self.floors[cur].pop();
+            // SAFETY: `cur` is the floor just read.
+            unsafe { self.floors.get_unchecked_mut(cur) }.pop();
             g.reset();
             g.next = self.free;
             self.free = gi;
