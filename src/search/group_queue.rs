@@ -216,22 +216,23 @@ impl GroupCore {
             self.floors = grow_floors(std::mem::take(&mut self.floors), fl);
         }
         debug_assert!(fl < self.floors.len());
-        // The floor's groups from the smallest F: find `f` or where it goes.
+        // The floor's groups from the largest F (new F tend to be the largest of their
+        // floor: fewer steps than from the smallest): find `f` or where it goes.
         // SAFETY: `fl < self.floors.len()`, grown just above.
         let groups = unsafe { self.floors.get_unchecked(fl) };
-        let mut i = groups.len();
+        let mut i = 0;
         let found = loop {
-            if i == 0 {
+            if i == groups.len() {
                 break None;
             }
-            let (gf, gi) = groups[i - 1];
+            let (gf, gi) = groups[i];
             if gf == f {
                 break Some(gi);
             }
-            if gf > f {
+            if gf < f {
                 break None;
             }
-            i -= 1;
+            i += 1;
         };
         let gi = match found {
             Some(gi) => gi,
@@ -248,6 +249,10 @@ impl GroupCore {
                 // SAFETY: as for `groups` above.
                 unsafe { self.floors.get_unchecked_mut(fl) }.insert(i, (f, gi));
                 self.live += 1;
+                // (A group found is in a non-empty floor, at or above the cursor.)
+                if fl < self.cursor {
+                    self.cursor = fl;
+                }
                 gi
             }
         };
@@ -260,7 +265,6 @@ impl GroupCore {
         } else {
             g.cells.push(cell);
         }
-        self.cursor = self.cursor.min(fl);
         self.len += 1;
     }
 
