@@ -156,6 +156,23 @@ impl Group {
         self.sorted = true;
     }
 
+    /// [`reset`](Self::reset) of a group of a queue in `MODE`, which holds nothing in
+    /// the other mode's array (nor a head, nor the sorted flag, unless in its mode).
+    #[inline(always)]
+    pub(crate) fn reset_mode<const MODE: u8>(&mut self) {
+        debug_assert!(MODE == KEYED || (self.keyed.is_empty() && !self.sorted));
+        debug_assert!(MODE != KEYED || (self.cells.is_empty() && self.head == 0));
+        if MODE == KEYED {
+            self.keyed.clear();
+            self.sorted = false;
+        } else {
+            self.cells.clear();
+            if MODE == FIFO {
+                self.head = 0;
+            }
+        }
+    }
+
     /// Empties the group, keeping its arrays.
     #[inline(always)]
     pub(crate) fn reset(&mut self) {
@@ -307,7 +324,7 @@ impl GroupCore {
         if drained {
             // SAFETY: `cur` is the floor just read.
             unsafe { self.floors.get_unchecked_mut(cur) }.pop();
-            g.reset();
+            g.reset_mode::<MODE>();
             g.next = self.free;
             self.free = gi;
             self.live -= 1;

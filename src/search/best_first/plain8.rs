@@ -40,6 +40,8 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     const BLOCKED: u8 = CellState::Blocked as u8;
     debug_assert_eq!(queue.mode, MODE);
     let (w, height) = (frame.grid.width(), frame.grid.height());
+    // A grid has a column at least.
+    let w_nonzero = std::num::NonZeroU32::new(w).unwrap_or(std::num::NonZeroU32::MIN);
     let goal_point = frame.goal;
     let (gx, gy) = (goal_point.x, goal_point.y);
     let goal = frame.grid.id(goal_point);
@@ -94,7 +96,8 @@ fn loop8<const MODE: u8, const HIGH: bool>(
             break Phase::Found;
         }
         let gq = g[qi];
-        let (x, y) = (q % w, q / w);
+        // No division check: `w_nonzero` is `w`.
+        let (x, y) = (q % w_nonzero, q / w_nonzero);
         // Queues cell `n` with G `ng` and F `f` (≥ 0: G and H are), as
         // `BestFirst::push_open` does after `BestFirst::entry`.
         macro_rules! push {
