@@ -362,3 +362,247 @@ fn pair_loops_fall_back_when_open_spans_more_levels() {
         assert_eq!(fast.counters(), stepped.counters(), "{tie:?}");
     }
 }
+
+/// The fast paths (the integer-F step `step_int4`, the plain loops, the level, bucket and
+/// group queues) against the heap's general step on every grid from 1×1 to 5×5 at three wall
+/// densities, every start and goal pair, every heuristic and tie-break: events, counters and
+/// states in lockstep, `run_to_end` from every event (a half-visited expansion included), and
+/// restarts with swapped endpoints.
+#[test]
+fn tiny_grids_step_and_finish_as_the_heap() {
+    let mut checked = 0u64;
+    for w in 1..=5u32 {
+        for hgt in 1..=5u32 {
+            for seed in 0..3u64 {
+                let rate = [0.0, 0.25, 0.45][seed as usize];
+                let grid =
+                    Grid::random(w, hgt, rate, seed * 31 + (w * 7 + hgt) as u64, &[]).unwrap();
+                let free: Vec<Point> = (0..grid.len() as u32)
+                    .filter(|&c| !grid.is_blocked(c))
+                    .map(|c| grid.point(c))
+                    .collect();
+                for &s in &free {
+                    for &g in &free {
+                        for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
+                            let heuristics: &[Heuristic] = if neighborhood == Neighborhood::Four {
+                                &[Heuristic::Manhattan, Heuristic::Zero]
+                            } else {
+                                &[Heuristic::Octile, Heuristic::Manhattan, Heuristic::Zero]
+                            };
+                            for &heuristic in heuristics {
+                                for &tie in TieBreak::ALL {
+                                    let cfg = BestFirstConfig {
+                                        heuristic,
+                                        tie,
+                                        ..BestFirstConfig::astar(neighborhood)
+                                    };
+                                    let fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+                                    let mut heap = fast.clone();
+                                    heap.open = Open::Heap(BinaryHeap::new());
+                                    // Lockstep, with a finish() from every point.
+                                    let (mut a, mut b) = (fast.clone(), heap.clone());
+                                    let mut k = 0;
+                                    loop {
+                                        let mut fa = a.clone();
+                                        let mut fb = b.clone();
+                                        let oa = fa.run_to_end();
+                                        while fb.next().is_some() {}
+                                        let at = format!(
+                                            "{w}x{hgt} seed {seed} {s:?}->{g:?} {cfg:?} k {k}"
+                                        );
+                                        assert_eq!(oa, fb.outcome(), "{at}");
+                                        assert_eq!(fa.states(), fb.states(), "{at}");
+                                        assert_eq!(fa.counters(), fb.counters(), "{at}");
+                                        for c in 0..grid.len() as u32 {
+                                            assert_eq!(fa.cell_info(c), fb.cell_info(c), "{at}");
+                                        }
+                                        // Restart mid-search with swapped endpoints.
+                                        if k % 3 == 1 {
+                                            let (mut ra, mut rb) = (a.clone(), b.clone());
+                                            ra.restart(g, s).unwrap();
+                                            rb.restart(g, s).unwrap();
+                                            let ea: Vec<Event> = ra.by_ref().collect();
+                                            let eb: Vec<Event> = rb.by_ref().collect();
+                                            assert_eq!(ea, eb, "restart {at}");
+                                            assert_eq!(
+                                                ra.counters(),
+                                                rb.counters(),
+                                                "restart {at}"
+                                            );
+                                            assert_eq!(ra.states(), rb.states(), "restart {at}");
+                                        }
+                                        let (ea, eb) = (a.next(), b.next());
+                                        assert_eq!(ea, eb, "{at}");
+                                        assert_eq!(a.counters(), b.counters(), "{at}");
+                                        assert_eq!(a.states(), b.states(), "{at}");
+                                        checked += 1;
+                                        if ea.is_none() {
+                                            break;
+                                        }
+                                        k += 1;
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 10_000, "{checked}");
+}
+
+/// 1×4096, 4096×1 and 2-wide grids (the neighbour bounds of the unchecked reads), finished
+/// after a few steps, against the heap.
+#[test]
+fn long_thin_grids_finish_as_the_heap() {
+    for (w, hgt) in [(1u32, 4096u32), (4096, 1), (2, 3000), (3000, 2), (64, 64)] {
+        for seed in 0..2u64 {
+            let rate = 0.1 * seed as f64;
+            let (s, g) = (Point::new(0, 0), Point::new(w - 1, hgt - 1));
+            let grid = Grid::random(w, hgt, rate, seed, &[s, g]).unwrap();
+            for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
+                for &tie in TieBreak::ALL {
+                    let heuristic = if neighborhood == Neighborhood::Four {
+                        Heuristic::Manhattan
+                    } else {
+                        Heuristic::Octile
+                    };
+                    let cfg = BestFirstConfig {
+                        heuristic,
+                        tie,
+                        ..BestFirstConfig::astar(neighborhood)
+                    };
+                    for steps in [0usize, 1, 2, 5, 50] {
+                        let mut fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+                        for _ in 0..steps {
+                            fast.next();
+                        }
+                        let mut heap = fast.clone();
+                        heap.open = Open::Heap(BinaryHeap::new());
+                        // The heap from the same point: restarted and stepped the same number of events.
+                        heap.restart(s, g).unwrap();
+                        for _ in 0..steps {
+                            heap.next();
+                        }
+                        let oa = fast.run_to_end();
+                        while heap.next().is_some() {}
+                        assert_eq!(oa, heap.outcome(), "{w}x{hgt} {cfg:?} {steps}");
+                        assert_eq!(fast.states(), heap.states(), "{w}x{hgt} {cfg:?}");
+                        assert_eq!(fast.counters(), heap.counters(), "{w}x{hgt} {cfg:?}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A serpentine whose path is longer than 65,536 (F past the group queue's linear floors,
+/// into its widening ones), every tie-break, 4- and 8-connected, against the heap.
+#[test]
+fn serpentine_past_the_linear_floors_runs_as_the_heap() {
+    let (w, hgt) = (600u32, 260u32);
+    let mut grid = Grid::new(w, hgt).unwrap();
+    for y in (1..hgt).step_by(2) {
+        let gap = if (y / 2) % 2 == 0 { w - 1 } else { 0 };
+        for x in 0..w {
+            if x != gap {
+                grid.set_blocked(Point::new(x, y), true).unwrap();
+            }
+        }
+    }
+    let (s, g) = (Point::new(0, 0), Point::new(0, hgt - 1));
+    for neighborhood in [Neighborhood::Eight, Neighborhood::Four] {
+        for &tie in TieBreak::ALL {
+            let heuristic = if neighborhood == Neighborhood::Four {
+                Heuristic::Manhattan
+            } else {
+                Heuristic::Octile
+            };
+            let cfg = BestFirstConfig {
+                heuristic,
+                tie,
+                ..BestFirstConfig::astar(neighborhood)
+            };
+            let mut fast = BestFirst::new(&grid, s, g, cfg).unwrap();
+            let mut heap = fast.clone();
+            heap.open = Open::Heap(BinaryHeap::new());
+            let oa = fast.run_to_end();
+            while heap.next().is_some() {}
+            assert!(oa.length.unwrap() > 70000.0, "{:?}", oa.length);
+            assert_eq!(oa, heap.outcome(), "{cfg:?}");
+            assert_eq!(fast.states(), heap.states(), "{cfg:?}");
+            assert_eq!(fast.counters(), heap.counters(), "{cfg:?}");
+        }
+    }
+}
+
+/// Mid-search restarts onto other grids and endpoints after a random number of events, with
+/// finishes on the way, against the heap.
+#[test]
+fn random_restarts_on_other_grids_step_as_the_heap() {
+    let mut x: u64 = 99;
+    let mut rnd = |m: u64| {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x % m
+    };
+    let grids: Vec<Grid> = (0..4)
+        .map(|i| Grid::random(3 + 9 * i, 17 - 4 * i, 0.2, i as u64, &[]).unwrap())
+        .collect();
+    for round in 0..300 {
+        let neighborhood = if round % 2 == 0 {
+            Neighborhood::Four
+        } else {
+            Neighborhood::Eight
+        };
+        let tie = TieBreak::ALL[rnd(4) as usize];
+        let heuristic = match (neighborhood, rnd(2)) {
+            (Neighborhood::Four, 0) => Heuristic::Manhattan,
+            (Neighborhood::Four, _) => Heuristic::Zero,
+            (_, 0) => Heuristic::Octile,
+            _ => Heuristic::Manhattan,
+        };
+        let cfg = BestFirstConfig {
+            heuristic,
+            tie,
+            ..BestFirstConfig::astar(neighborhood)
+        };
+        let pick = |grid: &Grid, r: u64| {
+            let free: Vec<u32> = (0..grid.len() as u32)
+                .filter(|&c| !grid.is_blocked(c))
+                .collect();
+            grid.point(free[(r % free.len() as u64) as usize])
+        };
+        let g0 = &grids[rnd(4) as usize];
+        let (s, g) = (pick(g0, rnd(1000)), pick(g0, rnd(1000)));
+        let mut fast = BestFirst::new(g0, s, g, cfg).unwrap();
+        let mut heap = fast.clone();
+        heap.open = Open::Heap(BinaryHeap::new());
+        for _ in 0..4 {
+            let k = rnd(60);
+            for _ in 0..k {
+                assert_eq!(fast.next(), heap.next(), "round {round}");
+            }
+            assert_eq!(fast.counters(), heap.counters());
+            if rnd(3) == 0 {
+                let mut f2 = fast.clone();
+                let mut h2 = heap.clone();
+                assert_eq!(f2.run_to_end(), {
+                    while h2.next().is_some() {}
+                    h2.outcome()
+                });
+                assert_eq!(f2.states(), h2.states());
+                assert_eq!(f2.counters(), h2.counters());
+            }
+            let gi = &grids[rnd(4) as usize];
+            let (s, g) = (pick(gi, rnd(1000)), pick(gi, rnd(1000)));
+            fast.restart_on(gi, s, g).unwrap();
+            heap.restart_on(gi, s, g).unwrap();
+        }
+        let a: Vec<Event> = fast.by_ref().collect();
+        let b: Vec<Event> = heap.by_ref().collect();
+        assert_eq!(a, b);
+    }
+}
