@@ -78,8 +78,9 @@ impl Frame {
             }
             self.touched.clear();
         } else {
-            // An indexed loop over both arrays cut to one length (one bound check a
-            // cell; `drain` cost about twelve instructions a cell).
+            // An indexed loop over both arrays cut to one length (a bound check for each
+            // of the two reads, which the compiler may merge; `drain` cost about twelve
+            // instructions a cell).
             let n = self.state.len();
             let (state, blocked) = (&mut self.state[..n], &blocked[..n]);
             for &c in &self.touched {

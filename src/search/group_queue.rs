@@ -384,7 +384,9 @@ fn new_slot(mut slots: Vec<Group>) -> Vec<Group> {
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct GroupQueue {
-    /// [`FIFO`], [`LIFO`] or [`KEYED`].
+    /// [`FIFO`], [`LIFO`] or [`KEYED`]; set when the queue is made and never after:
+    /// `reset_mode` and the unchecked fifo read in the pop rely on a queue's groups having
+    /// been filled in this one mode (a setter would have to clear the queue first).
     pub(crate) mode: u8,
     pub(crate) core: GroupCore,
 }
