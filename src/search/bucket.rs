@@ -47,6 +47,28 @@ pub(super) struct Bucket {
     pub(super) len: usize,
 }
 
+impl Bucket {
+    /// Takes the first cell in of the lowest non-empty sub-bucket and returns it with that
+    /// sub-bucket's key; a sub-bucket read to its end is emptied at once. The bucket must
+    /// hold a cell.
+    #[inline(always)]
+    pub(super) fn pop_first(&mut self) -> (u32, u32) {
+        loop {
+            let s = &mut self.subs[self.min_sub];
+            if s.head < s.cells.len() {
+                let c = s.cells[s.head];
+                s.head += 1;
+                if s.head == s.cells.len() {
+                    s.cells.clear();
+                    s.head = 0;
+                }
+                return (c, self.min_sub as u32);
+            }
+            self.min_sub += 1;
+        }
+    }
+}
+
 #[derive(Debug, Clone, Default)]
 pub(super) struct Sub {
     pub(super) cells: Vec<u32>,
@@ -121,22 +143,15 @@ impl BucketQueue {
         }
         let f = self.cursor;
         let b = &mut self.buckets[f];
-        let cell = loop {
-            let s = &mut b.subs[b.min_sub];
-            if self.lifo {
-                if let Some(c) = s.cells.pop() {
+        let cell = if self.lifo {
+            loop {
+                if let Some(c) = b.subs[b.min_sub].cells.pop() {
                     break c;
                 }
-            } else if s.head < s.cells.len() {
-                let c = s.cells[s.head];
-                s.head += 1;
-                if s.head == s.cells.len() {
-                    s.cells.clear();
-                    s.head = 0;
-                }
-                break c;
+                b.min_sub += 1;
             }
-            b.min_sub += 1;
+        } else {
+            b.pop_first().0
         };
         b.len -= 1;
         self.len -= 1;

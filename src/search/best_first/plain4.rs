@@ -245,19 +245,7 @@ impl<const HIGH: bool> IntQueue for PlainBuckets<HIGH> {
                 self.cursor += 1;
                 continue;
             }
-            let (cell, sub) = loop {
-                let s = &mut b.subs[b.min_sub];
-                if s.head < s.cells.len() {
-                    let c = s.cells[s.head];
-                    s.head += 1;
-                    if s.head == s.cells.len() {
-                        s.cells.clear();
-                        s.head = 0;
-                    }
-                    break (c, b.min_sub as u32);
-                }
-                b.min_sub += 1;
-            };
+            let (cell, sub) = b.pop_first();
             b.len -= 1;
             self.len -= 1;
             if b.len == 0 {
@@ -729,19 +717,7 @@ impl<const HIGH: bool> PairQueue for PairBuckets<HIGH> {
                 continue;
             }
             let b = &mut self.cur;
-            let (cell, sub) = loop {
-                let s = &mut b.subs[b.min_sub];
-                if s.head < s.cells.len() {
-                    let c = s.cells[s.head];
-                    s.head += 1;
-                    if s.head == s.cells.len() {
-                        s.cells.clear();
-                        s.head = 0;
-                    }
-                    break (c, b.min_sub as u32);
-                }
-                b.min_sub += 1;
-            };
+            let (cell, sub) = b.pop_first();
             b.len -= 1;
             if state[cell as usize] == OPEN {
                 return Some((cell, if HIGH { sub } else { self.top - sub }));
