@@ -190,6 +190,8 @@ fn below(spread: f64, gap: f64) -> bool {
 
 /// Whether `options` is guaranteed to return a shortest path from `start` to `goal` on
 /// `grid` (see the module documentation for the argument). Costs O(height of the grid).
+/// It reads only the grid's width and height, never its cells: the wasm `Search` keeps its
+/// last answer by size, endpoints and options (a change here must change that key too).
 pub fn admissibility(
     grid: &Grid,
     start: Point,

@@ -19,7 +19,7 @@ use serde::Serialize;
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-pub use read::{from_value, options_from_js, JsReader};
+pub use read::{from_value, options_from_js, read_in_js, JsReader};
 
 use crate::error::{Error, Result};
 use crate::grid::Point;

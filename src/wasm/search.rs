@@ -220,7 +220,7 @@ pub fn step_info(rec: &StepRecord) -> [u32; StepInfo::Len as usize] {
 #[wasm_bindgen]
 pub struct Search {
     pub(super) session: Session,
-    admissibility: Admissibility,
+    admissibility: Rc<Admissibility>,
     record: Rc<RefCell<StepRecord>>,
     changes: Option<JsValue>,
     /// What [`Search::step_info`] shows, boxed so that its view keeps its address.
@@ -251,7 +251,7 @@ impl Search {
         memory::reserve(memory::search_bytes(cells), "the search").map_err(js_err)?;
         let session = Session::shared(grid.shared(), start, goal, options).map_err(js_err)?;
         Ok(Search {
-            admissibility: admissibility(grid.core(), start, goal, session.options()),
+            admissibility: admissibility_of(grid.core(), start, goal, session.options()),
             session,
             record: Rc::default(),
             changes: None,
@@ -343,7 +343,7 @@ impl Search {
     /// is (`alternative`, in the CLI's words). Known before the first step.
     #[wasm_bindgen(unchecked_return_type = "Admissibility")]
     pub fn admissibility(&self) -> Result<JsValue, JsError> {
-        convert::to_js(&self.admissibility)
+        convert::to_js(&*self.admissibility)
     }
 
     /// A zero-copy view of the per-cell state bytes (0 free, 1 blocked, 2 open,
@@ -454,7 +454,7 @@ impl Search {
             .set_endpoints(start, goal, &mut self.record.borrow_mut())
             .map_err(js_err)?;
         self.admissibility =
-            admissibility(self.session.grid(), start, goal, self.session.options());
+            admissibility_of(self.session.grid(), start, goal, self.session.options());
         self.sync_info();
         Ok(())
     }
@@ -628,4 +628,37 @@ impl Search {
         paint::paint(self.session.search().states(), s, g, &mut self.rgba);
         Ok(())
     }
+}
+
+/// [`admissibility`] for a search, the answer kept for the last grid size, endpoints and
+/// options asked about: it reads only the grid's width and height, and it writes its
+/// reasons with `format!`, which a loop of new searches would otherwise pay every time.
+fn admissibility_of(
+    grid: &crate::grid::Grid,
+    start: crate::grid::Point,
+    goal: crate::grid::Point,
+    options: &PlannerOptions,
+) -> Rc<Admissibility> {
+    type Key = (
+        u32,
+        u32,
+        crate::grid::Point,
+        crate::grid::Point,
+        PlannerOptions,
+    );
+    thread_local! {
+        static LAST: RefCell<Option<(Key, Rc<Admissibility>)>> = const { RefCell::new(None) };
+    }
+    let key = (grid.width(), grid.height(), start, goal, *options);
+    LAST.with(|last| {
+        let mut last = last.borrow_mut();
+        match &*last {
+            Some((k, a)) if *k == key => Rc::clone(a),
+            _ => {
+                let a = Rc::new(admissibility(grid, start, goal, options));
+                *last = Some((key, Rc::clone(&a)));
+                a
+            }
+        }
+    })
 }

@@ -56,3 +56,36 @@ test("without `new Function` (as under a CSP without 'unsafe-eval') run() and co
   assert.ok(a.every((r) => r.run.counters.expanded > 0 && (r.early.events === 25 || r.early.finished)), JSON.stringify(a.map((r) => r.early)));
   assert.ok(a.filter((r) => r.run.found && r.run.path.length > 1).length >= 3, JSON.stringify(a.map((r) => r.run.found)));
 });
+
+test("without `new Function` the options are read by the Rust reader: the same options and the same refusals", () => {
+  const allowed = load(true);
+  const refused = load(false);
+  // Each realm makes its own objects (a class, a Map, a Proxy of that realm).
+  const cases = `[
+    undefined, null, {}, { algorithm: "improved", omega: 2, tie: "lifo" }, { algorithm: "aco", aco: { ants: 3, seed: 5n } },
+    { bogus: 1 }, { aco: { antz: 1 } }, { omega: NaN }, { omega: undefined }, { aco: [] }, { aco: new Map() },
+    { omega: () => 1 }, { tie: 1 }, new (class Options {})(), "astar", [1],
+    { s: "a\\ud800" }, { get tie() { throw new Error("no tie"); } },
+    new Proxy({}, { ownKeys() { throw new TypeError("no keys"); } }),
+    { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: { a: 1 } } } } } } } } } } } } } } } } },
+    Object.assign(Object.create(null), { algorithm: "bfs" }),
+  ]`;
+  const read = ({ ctx, w }) => {
+    const grid = w.Grid.empty(6, 6);
+    const out = vm.runInContext(cases, ctx).map((o) => {
+      try {
+        const s = new w.Search(grid, 0, 0, 5, 5, o);
+        const options = s.options();
+        s.free();
+        return { options };
+      } catch (e) {
+        return { error: e.message };
+      }
+    });
+    grid.free();
+    return JSON.parse(JSON.stringify(out, (_, v) => (typeof v === "bigint" ? `${v}n` : v)));
+  };
+  const a = read(allowed);
+  assert.deepEqual(read(refused), a);
+  assert.equal(a.filter((r) => r.error).length, 15, JSON.stringify(a));
+});

@@ -6,6 +6,9 @@
 //! every error names the option it is about (`aco.ants`). This half is plain Rust, so
 //! `cargo test` covers it, property tests included.
 
+use std::any::{Any, TypeId};
+use std::cell::RefCell;
+
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use serde_json::Value;
@@ -183,6 +186,11 @@ fn json_kind(v: &Value) -> &'static str {
 /// Reads a JS value as JSON data, refusing anything JSON cannot say, with the key it was
 /// found at. `undefined` values are read as `null` and their keys remembered in
 /// [`JsReader::undefined`], so that [`from_value`] can say what they needed.
+///
+/// This is the reader written in Rust, one call into JavaScript for every check, key and
+/// value. [`read_in_js`] does the same reading in one call where it can (its JS is made with
+/// `new Function`); [`options_from_js`] takes that route first and this one where code
+/// generation from strings is refused.
 #[derive(Debug, Default)]
 pub struct JsReader {
     /// Keys (dotted paths) whose value was `undefined`.
@@ -192,6 +200,72 @@ pub struct JsReader {
 /// How deep an options object may nest (ours nest two or three levels).
 const MAX_DEPTH: usize = 16;
 
+/// The refusals of both readers, so that both say exactly the same. `what` names the whole,
+/// `path` the key (empty for the whole).
+mod refuse {
+    use super::js_message;
+    use crate::error::Error;
+    use wasm_bindgen::prelude::*;
+
+    pub fn at(what: &str, path: &str) -> String {
+        if path.is_empty() {
+            what.to_string()
+        } else {
+            format!("{what}: `{path}`")
+        }
+    }
+    pub fn too_deep(what: &str, path: &str) -> Error {
+        Error::Parameter(format!(
+            "{} nests deeper than {} levels",
+            at(what, path),
+            super::MAX_DEPTH
+        ))
+    }
+    pub fn not_finite(what: &str, path: &str, x: f64) -> Error {
+        Error::Parameter(format!(
+            "{} must be a finite number, got {x}",
+            at(what, path)
+        ))
+    }
+    pub fn big(what: &str, path: &str) -> Error {
+        Error::Parameter(format!("{} is a BigInt outside 0..2^64", at(what, path)))
+    }
+    /// `type_of`: the value's `typeof`.
+    pub fn not_data(what: &str, path: &str, type_of: &str) -> Error {
+        Error::Parameter(format!(
+            "{} must be JSON data (an object, array, string, number, boolean or null), got a {type_of}",
+            at(what, path),
+        ))
+    }
+    /// `proto`: the prototype of the object, whose constructor's name is said.
+    pub fn not_plain(what: &str, path: &str, proto: &JsValue) -> Error {
+        let kind = js_sys::Reflect::get(proto, &JsValue::from_str("constructor"))
+            .ok()
+            .and_then(|c| js_sys::Reflect::get(&c, &JsValue::from_str("name")).ok())
+            .and_then(|n| n.as_string())
+            .filter(|n| !n.is_empty())
+            .unwrap_or_else(|| "object of a class".into());
+        Error::Parameter(format!(
+            "{} must be a plain object {{ … }}, got a {kind}",
+            at(what, path)
+        ))
+    }
+    pub fn keys_threw(what: &str, path: &str, e: &JsValue) -> Error {
+        Error::Parameter(format!(
+            "{}: listing its keys threw: {}",
+            at(what, path),
+            js_message(e)
+        ))
+    }
+    pub fn get_threw(what: &str, path: &str, key: &str, e: &JsValue) -> Error {
+        Error::Parameter(format!(
+            "{}: reading `{key}` threw: {}",
+            at(what, path),
+            js_message(e)
+        ))
+    }
+}
+
 impl JsReader {
     /// `value` as JSON data; `what` names the whole in messages (`"search options"`).
     pub fn read(&mut self, what: &str, value: &JsValue) -> Result<Value> {
@@ -200,18 +274,8 @@ impl JsReader {
 
     fn value(&mut self, what: &str, path: &str, v: &JsValue, depth: usize) -> Result<Value> {
         use wasm_bindgen::JsCast;
-        let at = |path: &str| {
-            if path.is_empty() {
-                what.to_string()
-            } else {
-                format!("{what}: `{path}`")
-            }
-        };
         if depth > MAX_DEPTH {
-            return Err(Error::Parameter(format!(
-                "{} nests deeper than {MAX_DEPTH} levels",
-                at(path)
-            )));
+            return Err(refuse::too_deep(what, path));
         }
         if v.is_undefined() {
             self.undefined.push(path.to_string());
@@ -235,9 +299,7 @@ impl JsReader {
             }
             return serde_json::Number::from_f64(x)
                 .map(Value::Number)
-                .ok_or_else(|| {
-                    Error::Parameter(format!("{} must be a finite number, got {x}", at(path)))
-                });
+                .ok_or_else(|| refuse::not_finite(what, path, x));
         }
         if let Some(s) = v.as_string() {
             return Ok(Value::String(s));
@@ -245,16 +307,11 @@ impl JsReader {
         if v.is_bigint() {
             return u64::try_from(v.clone())
                 .map(|n| Value::Number(n.into()))
-                .map_err(|_| {
-                    Error::Parameter(format!("{} is a BigInt outside 0..2^64", at(path)))
-                });
+                .map_err(|_| refuse::big(what, path));
         }
         if v.is_function() || v.is_symbol() || !v.is_object() {
-            return Err(Error::Parameter(format!(
-                "{} must be JSON data (an object, array, string, number, boolean or null), got a {}",
-                at(path),
-                v.js_typeof().as_string().unwrap_or_default()
-            )));
+            let type_of = v.js_typeof().as_string().unwrap_or_default();
+            return Err(refuse::not_data(what, path, &type_of));
         }
         if js_sys::Array::is_array(v) {
             let array: &js_sys::Array = v.unchecked_ref();
@@ -272,39 +329,20 @@ impl JsReader {
         let proto: JsValue = js_sys::Object::get_prototype_of(v).into();
         let plain = proto.is_null() || js_sys::Object::get_prototype_of(&proto).is_null();
         if !plain {
-            let kind = js_sys::Reflect::get(&proto, &JsValue::from_str("constructor"))
-                .ok()
-                .and_then(|c| js_sys::Reflect::get(&c, &JsValue::from_str("name")).ok())
-                .and_then(|n| n.as_string())
-                .filter(|n| !n.is_empty())
-                .unwrap_or_else(|| "object of a class".into());
-            return Err(Error::Parameter(format!(
-                "{} must be a plain object {{ … }}, got a {kind}",
-                at(path)
-            )));
+            return Err(refuse::not_plain(what, path, &proto));
         }
         let mut out = serde_json::Map::new();
         // Reflect.ownKeys, not Object.keys: it is caught if a Proxy throws (an exception
         // going through wasm would leave the grid argument borrowed for good).
-        let keys = js_sys::Reflect::own_keys(object).map_err(|e| {
-            Error::Parameter(format!(
-                "{}: listing its keys threw: {}",
-                at(path),
-                js_message(&e)
-            ))
-        })?;
+        let keys =
+            js_sys::Reflect::own_keys(object).map_err(|e| refuse::keys_threw(what, path, &e))?;
         for key_js in keys.iter() {
             // Symbol keys are not data.
             let Some(key) = key_js.as_string() else {
                 continue;
             };
-            let item = js_sys::Reflect::get(v, &key_js).map_err(|e| {
-                Error::Parameter(format!(
-                    "{}: reading `{key}` threw: {}",
-                    at(path),
-                    js_message(&e)
-                ))
-            })?;
+            let item = js_sys::Reflect::get(v, &key_js)
+                .map_err(|e| refuse::get_threw(what, path, &key, &e))?;
             let sub = if path.is_empty() {
                 key.clone()
             } else {
@@ -316,18 +354,326 @@ impl JsReader {
     }
 }
 
-/// Reads a JS options object as a `T` ([`JsReader`], then [`from_value`]); `undefined`
-/// and `null` give the defaults.
+/// The reader of [`read_in_js`]: [`JsReader::value`] step for step in JavaScript (the same
+/// operations on the value in the same order: a Proxy sees the same traps, a getter runs as
+/// often), which writes JSON text instead of handing each key and value to wasm. Rust
+/// still says every refusal: the reader returns the text, or `[0, text, undefinedPaths]`
+/// when some values were `undefined`, or where [`JsReader`] stops, `[code, path, …]`:
+/// 1 too deep, 2 a number that is not finite (`x`), 3 a BigInt outside 0..2^64, 4 not
+/// JSON data (its `typeof`), 5 not a plain object (its prototype), 6 `Reflect.ownKeys`
+/// threw (the exception), 7 reading a key threw (the key, the exception). What throws
+/// through `JsReader` (a Proxy's `getPrototypeOf` trap, an array's getter) throws through
+/// here too.
+///
+/// Text as `JsReader` reads it: a whole number up to 2^53 is written as an integer,
+/// any other as a float (`1e20` as `100000000000000000000.0`, so that serde reads a
+/// float, as `JsReader` makes one); a BigInt as its digits; strings escaped for JSON, a
+/// lone surrogate becoming U+FFFD as it does in every string wasm-bindgen hands to Rust.
+const READER_JS: &str = r#"
+const getProto = Object.getPrototypeOf, ownKeys = Reflect.ownKeys, get = Reflect.get;
+const isArray = Array.isArray, isInteger = Number.isInteger, abs = Math.abs;
+const MAX_DEPTH = 16, TWO_53 = 9007199254740992, TWO_64 = 18446744073709551616n;
+// What is read is kept as tokens: the primitives as they are, objects and arrays between
+// markers, keys before their values. Equal tokens make equal text.
+const OBJ = {}, ARR = {}, END = {}, UNDEF = {};
+const quote = (s) => {
+  let out = '"', from = 0;
+  for (let i = 0; i < s.length; i++) {
+    const c = s.charCodeAt(i);
+    if (c >= 0x20 && c !== 0x22 && c !== 0x5c && (c < 0xd800 || c > 0xdfff)) continue;
+    let rep;
+    if (c === 0x22) rep = '\\"';
+    else if (c === 0x5c) rep = '\\\\';
+    else if (c < 0x20) rep = '\\u00' + (c < 0x10 ? '0' : '') + c.toString(16);
+    else if (c <= 0xdbff && i + 1 < s.length && (s.charCodeAt(i + 1) & 0xfc00) === 0xdc00) { i++; continue; }
+    else rep = '\ufffd';
+    out += s.slice(from, i) + rep;
+    from = i + 1;
+  }
+  return out + s.slice(from) + '"';
+};
+const text = (t) => {
+  let i = 0;
+  const val = () => {
+    const x = t[i++];
+    if (x === OBJ || x === ARR) {
+      let s = '';
+      while (t[i] !== END) s += (s ? ',' : '') + (x === OBJ ? quote(t[i++]) + ':' : '') + val();
+      i++;
+      return x === OBJ ? '{' + s + '}' : '[' + s + ']';
+    }
+    if (x === null || x === UNDEF) return 'null';
+    const ty = typeof x;
+    if (ty === 'string') return quote(x);
+    if (ty === 'boolean') return x ? 'true' : 'false';
+    if (ty === 'bigint' || (isInteger(x) && abs(x) <= TWO_53)) return '' + x;
+    const s = '' + x;
+    return isInteger(x) && s.indexOf('e') < 0 ? s + '.0' : s;
+  };
+  return val();
+};
+// The path of the keys being read, as JsReader writes it.
+const pathOf = (st) => {
+  let p = '';
+  for (const k of st.keys) p = typeof k === 'number' ? p + '[' + k + ']' : p === '' ? k : p + '.' + k;
+  return p;
+};
+// One token: compared with the last read's while they agree, copied from the first difference.
+const emit = (st, x) => {
+  if (st.toks === null) {
+    if (st.pos < st.base.length && st.base[st.pos] === x) { st.pos++; return; }
+    st.toks = st.base.slice(0, st.pos);
+  }
+  st.toks.push(x);
+  st.pos++;
+};
+// false when reading stops (st.fail says why).
+const value = (st, v, depth) => {
+  if (depth > MAX_DEPTH) { st.fail = [1, pathOf(st)]; return false; }
+  if (v === undefined) { (st.undef || (st.undef = [])).push(pathOf(st)); emit(st, UNDEF); return true; }
+  if (v === null) { emit(st, null); return true; }
+  const t = typeof v;
+  if (t === 'boolean' || t === 'string') { emit(st, v); return true; }
+  if (t === 'number') {
+    if (v - v !== 0) { st.fail = [2, pathOf(st), v]; return false; }
+    emit(st, v);
+    return true;
+  }
+  if (t === 'bigint') {
+    if (v >= 0n && v < TWO_64) { emit(st, v); return true; }
+    st.fail = [3, pathOf(st)];
+    return false;
+  }
+  if (t !== 'object') { st.fail = [4, pathOf(st), t]; return false; }
+  if (isArray(v)) {
+    // The length is read twice, as JsReader does (Vec::with_capacity, then Array::iter).
+    v.length;
+    const n = v.length >>> 0;
+    emit(st, ARR);
+    for (let i = 0; i < n; i++) {
+      st.keys.push(i);
+      if (!value(st, v[i], depth + 1)) return false;
+      st.keys.pop();
+    }
+    emit(st, END);
+    return true;
+  }
+  const proto = getProto(v);
+  if (!(proto === null || getProto(proto) === null)) { st.fail = [5, pathOf(st), proto]; return false; }
+  let keys;
+  try { keys = ownKeys(v); } catch (e) { st.fail = [6, pathOf(st), e]; return false; }
+  emit(st, OBJ);
+  for (let k = 0; k < keys.length; k++) {
+    const key = keys[k];
+    if (typeof key !== 'string') continue;
+    let item;
+    try { item = get(v, key); } catch (e) { st.fail = [7, pathOf(st), key, e]; return false; }
+    emit(st, key);
+    st.keys.push(key);
+    if (!value(st, item, depth + 1)) return false;
+    st.keys.pop();
+  }
+  emit(st, END);
+  return true;
+};
+// The last text handed to Rust, its tokens, and the kind of options Rust read from it.
+let last = '', lastToks = [], lastKind = 0, answer;
+return {
+  // `kind`: 0, or the kind of options Rust keeps the value of the last text for. Returns 1
+  // when the text is that one again, else 0 with the answer left for `take()`.
+  read(v, kind) {
+    // (A getter may make a Search of its own, which reads options too: each call has its
+    // own state, and compares with what was last when it began.)
+    const base = lastToks, baseText = last;
+    const st = { keys: [], undef: null, fail: null, toks: null, pos: 0, base };
+    if (!value(st, v, 0)) { answer = st.fail; return 0; }
+    const same = st.toks === null && st.pos === base.length;
+    const t = same ? baseText : text(st.toks);
+    if (st.undef) { answer = [0, t, st.undef]; return 0; }
+    if (same && kind !== 0 && kind === lastKind && base === lastToks) return 1;
+    last = t;
+    lastToks = same ? base : st.toks;
+    lastKind = kind;
+    answer = t;
+    return 0;
+  },
+  take() {
+    const r = answer;
+    answer = undefined;
+    return r;
+  },
+};
+"#;
+
+#[wasm_bindgen]
+extern "C" {
+    /// The global `Function` constructor, to make [`Reader`] once.
+    #[wasm_bindgen(js_name = Function)]
+    type ReaderMaker;
+    #[wasm_bindgen(constructor, js_class = "Function", catch)]
+    fn new(body: &str) -> std::result::Result<ReaderMaker, JsValue>;
+    #[wasm_bindgen(method, js_name = call, catch)]
+    fn make(this: &ReaderMaker, this_arg: &JsValue) -> std::result::Result<Reader, JsValue>;
+
+    /// What [`READER_JS`] returns.
+    type Reader;
+    /// Not `catch`: what throws through [`JsReader`] throws through here.
+    #[wasm_bindgen(method, js_name = read)]
+    fn read(this: &Reader, v: &JsValue, kind: u32) -> u32;
+    /// The answer of the last `read` that returned 0.
+    #[wasm_bindgen(method, js_name = take)]
+    fn take(this: &Reader) -> JsValue;
+}
+
+/// The options read from the reader's last text, which [`options_from_js`] gives again
+/// when the next object reads as the same text (the reader answers 1): `from_value` of the
+/// same text is the same value.
+struct Kept {
+    /// The kind of options, as the reader was told it (an index into [`KINDS`], plus 1).
+    kind: u32,
+    value: Box<dyn Any>,
+}
+
+thread_local! {
+    /// None where `new Function` is refused (a Content-Security-Policy without
+    /// `unsafe-eval`): [`options_from_js`] then reads with [`JsReader`].
+    static READER: Option<Reader> = ReaderMaker::new(READER_JS)
+        .and_then(|m| m.make(&JsValue::NULL))
+        .ok();
+    /// What the reader's last text was read as, if it was.
+    static KEPT: RefCell<Option<Kept>> = const { RefCell::new(None) };
+    /// The kinds of options read so far: the type and its name in messages.
+    static KINDS: RefCell<Vec<(TypeId, String)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The number of the kind `T` read as `what` (1, 2, …).
+fn kind_of<T: 'static>(what: &str) -> u32 {
+    KINDS.with(|kinds| {
+        let mut kinds = kinds.borrow_mut();
+        let ty = TypeId::of::<T>();
+        let at = match kinds.iter().position(|(t, w)| *t == ty && w == what) {
+            Some(at) => at,
+            None => {
+                kinds.push((ty, what.to_string()));
+                kinds.len() - 1
+            }
+        };
+        at as u32 + 1
+    })
+}
+
+/// What [`JsReader::read`] gives for `value` (the JSON data, or the same refusal, and the
+/// keys that were `undefined`), read in one call into JavaScript; `None` where that
+/// reader could not be made (no `new Function`). `tests/wasm.rs` compares the two on
+/// random and hostile values, Proxies counting their traps included.
+pub fn read_in_js(what: &str, value: &JsValue) -> Option<Result<(Value, Vec<String>)>> {
+    let r = READER
+        .with(|r| r.as_ref().map(|r| (r.read(value, 0), r.take())))?
+        .1;
+    if r.is_string() {
+        // The reader's last text is this one now, which nothing was read as.
+        KEPT.with(|k| k.borrow_mut().take());
+    }
+    Some(answer(what, r))
+}
+
+/// The data or the refusal of [`READER_JS`]'s answer `r`.
+fn answer(what: &str, r: JsValue) -> Result<(Value, Vec<String>)> {
+    use wasm_bindgen::JsCast;
+    let parse = |text: Option<String>| {
+        serde_json::from_str::<Value>(text.as_deref().unwrap_or_default()).map_err(|e| {
+            Error::Parameter(format!("{what}: cannot read the text of the options: {e}"))
+        })
+    };
+    if let Some(text) = r.as_string() {
+        return Ok((parse(Some(text))?, Vec::new()));
+    }
+    let r: js_sys::Array = r.unchecked_into();
+    let code = r.get(0).as_f64().unwrap_or_default() as u32;
+    if code == 0 {
+        let undefined: js_sys::Array = r.get(2).unchecked_into();
+        let undefined = undefined
+            .iter()
+            .map(|p| p.as_string().unwrap_or_default())
+            .collect();
+        return Ok((parse(r.get(1).as_string())?, undefined));
+    }
+    let path = r.get(1).as_string().unwrap_or_default();
+    Err(match code {
+        1 => refuse::too_deep(what, &path),
+        2 => refuse::not_finite(what, &path, r.get(2).as_f64().unwrap_or(f64::NAN)),
+        3 => refuse::big(what, &path),
+        4 => refuse::not_data(what, &path, &r.get(2).as_string().unwrap_or_default()),
+        5 => refuse::not_plain(what, &path, &r.get(2)),
+        6 => refuse::keys_threw(what, &path, &r.get(2)),
+        _ => refuse::get_threw(
+            what,
+            &path,
+            &r.get(2).as_string().unwrap_or_default(),
+            &r.get(3),
+        ),
+    })
+}
+
+/// Reads a JS options object as a `T` ([`read_in_js`], or [`JsReader`] where that cannot
+/// be, then [`from_value`]); `undefined` and `null` give the defaults.
+///
+/// Options that read as the same text as the last ones (the same keys and values: the
+/// page and a loop of searches pass the same object again and again) are not parsed again:
+/// the reader says so and the value read from that text is given again.
 pub fn options_from_js<T>(what: &str, v: &JsValue) -> Result<T>
 where
-    T: DeserializeOwned + Serialize + Default,
+    T: DeserializeOwned + Serialize + Default + Clone + 'static,
 {
     if v.is_undefined() || v.is_null() {
         return Ok(T::default());
     }
-    let mut reader = JsReader::default();
-    let value = reader.read(&format!("{what}s"), v)?;
-    from_value(what, value, &reader.undefined)
+    let kind = kind_of::<T>(what);
+    let kept = KEPT.with(|k| k.borrow().as_ref().is_some_and(|k| k.kind == kind));
+    let read = READER.with(|r| {
+        r.as_ref()
+            .map(|r| match r.read(v, if kept { kind } else { 0 }) {
+                1 => None,
+                _ => Some(r.take()),
+            })
+    });
+    let whole = || format!("{what}s");
+    let r = match read {
+        None => {
+            let mut reader = JsReader::default();
+            let value = reader.read(&whole(), v)?;
+            return from_value(what, value, &reader.undefined);
+        }
+        // The text of the kept options again (the reader answers 1 only for the kind of
+        // options kept, and only Rust changes what is kept, right after each answer).
+        Some(None) => {
+            return KEPT.with(|k| {
+                k.borrow()
+                    .as_ref()
+                    .filter(|k| k.kind == kind)
+                    .and_then(|k| k.value.downcast_ref::<T>().cloned())
+                    .ok_or_else(|| {
+                        Error::Parameter(format!("{}: the options read last are lost", whole()))
+                    })
+            })
+        }
+        Some(Some(r)) => r,
+    };
+    let text = r.is_string();
+    if text {
+        KEPT.with(|k| k.borrow_mut().take());
+    }
+    let (value, undefined) = answer(&whole(), r)?;
+    let options: T = from_value(what, value, &undefined)?;
+    if text {
+        KEPT.with(|k| {
+            *k.borrow_mut() = Some(Kept {
+                kind,
+                value: Box::new(options.clone()),
+            })
+        });
+    }
+    Ok(options)
 }
 
 // Native only: proptest does not build for wasm32 (`wasm-pack test` compiles this crate's
