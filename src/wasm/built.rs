@@ -20,6 +20,7 @@ use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 use super::convert::{to_js, RunResult, SearchCounters};
+use crate::search::{Outcome, StepSearch};
 
 /// The JS side: `new Function("memory", BUILDERS)` gives the two builders. Counters are
 /// 11 doubles (`pathLength` NaN when absent, `found` −1 while running); a run result is 4
@@ -40,8 +41,8 @@ return {
   counters(at) { views(); return counters(at >>> 3); },
   run(at, xy, n) {
     views();
-    const i = at >>> 3, path = [];
-    for (let k = 0, j = xy >>> 2; k < n; k++, j += 2) path.push([u[j], u[j + 1]]);
+    const i = at >>> 3, path = new Array(n);
+    for (let k = 0, j = xy >>> 2; k < n; k++, j += 2) path[k] = [u[j], u[j + 1]];
     return { found: f[i] === 1, length: num(f[i + 1]), path, counters: counters(i + 4), micros: num(f[i + 2]), admissible: f[i + 3] === 1 };
   },
 };
@@ -112,8 +113,49 @@ pub fn counters(c: &SearchCounters) -> Result<JsValue, JsError> {
 
 /// `r` as the plain object `run()` returns (that of [`RunResult`]'s JSON).
 pub fn run_result(r: &RunResult) -> Result<JsValue, JsError> {
+    run_parts(
+        r,
+        |xy| xy.extend(r.path.iter().flatten()),
+        r.path.len(),
+        || to_js(r),
+    )
+}
+
+/// What [`run_result`] gives for `RunResult::of(outcome, search, micros, admissible)`,
+/// the path written straight from the outcome's points (no `[x, y]` list in between).
+pub fn run_outcome(
+    outcome: &Outcome,
+    search: &dyn StepSearch,
+    micros: f64,
+    admissible: bool,
+) -> Result<JsValue, JsError> {
+    // RunResult::of without the path (`tests/wasm.rs` compares the two routes).
+    let r = RunResult {
+        admissible,
+        found: outcome.found,
+        length: outcome.length,
+        path: Vec::new(),
+        counters: SearchCounters::of(&outcome.counters, search),
+        micros,
+    };
+    run_parts(
+        &r,
+        |xy| xy.extend(outcome.path.iter().flat_map(|p| [p.x, p.y])),
+        outcome.path.len(),
+        || to_js(&RunResult::of(outcome, search, micros, admissible)),
+    )
+}
+
+/// The run result of `r` (its path left aside), the path's `pairs` pairs written by
+/// `path`; `json` where results take the JSON route.
+fn run_parts(
+    r: &RunResult,
+    path: impl FnOnce(&mut Vec<u32>),
+    pairs: usize,
+    json: impl FnOnce() -> Result<JsValue, JsError>,
+) -> Result<JsValue, JsError> {
     if !BUILT.with(Option::is_some) {
-        return to_js(r);
+        return json();
     }
     Ok(SCRATCH.with(|s| {
         let (head, xy) = &mut *s.borrow_mut();
@@ -126,11 +168,11 @@ pub fn run_result(r: &RunResult) -> Result<JsValue, JsError> {
         ]);
         push_counters(head, &r.counters);
         xy.clear();
-        xy.extend(r.path.iter().flatten());
-        let (at, pairs) = (head.as_ptr() as u32, xy.as_ptr() as u32);
+        path(xy);
+        let (at, pairs_at) = (head.as_ptr() as u32, xy.as_ptr() as u32);
         BUILT.with(|b| {
             b.as_ref()
-                .map_or(JsValue::NULL, |b| b.run(at, pairs, r.path.len() as u32))
+                .map_or(JsValue::NULL, |b| b.run(at, pairs_at, pairs as u32))
         })
     }))
 }

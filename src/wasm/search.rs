@@ -8,7 +8,7 @@ use js_sys::{Reflect, Uint32Array, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::{Clamped, JsCast};
 
-use super::convert::{self, CellInspection, RunResult, SearchCounters};
+use super::convert::{self, CellInspection, SearchCounters};
 use super::grid::JsGrid;
 use super::session::{Session, StepRecord};
 use super::{args, built, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
@@ -330,12 +330,7 @@ impl Search {
         let micros = (now_ms() - t0) * 1000.0;
         self.sync_info();
         let admissible = self.admissibility.admissible;
-        built::run_result(&RunResult::of(
-            &outcome,
-            self.session.search(),
-            micros,
-            admissible,
-        ))
+        built::run_outcome(&outcome, self.session.search(), micros, admissible)
     }
 
     /// Whether this planner is guaranteed to return a shortest path (when it finds one)
