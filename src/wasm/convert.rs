@@ -8,7 +8,8 @@
 //!
 //! **In:** an options or configuration object is read as JSON data and deserialized with
 //! the types' own `deny_unknown_fields`, every error naming its key: `read`
-//! ([`JsReader`], [`from_value`], [`options_from_js`]).
+//! ([`read_in_js`], one call into JavaScript, or [`JsReader`] where `new Function` is
+//! refused; [`from_value`], [`options_from_js`]).
 //!
 //! The result types below derive [`Tsify`], which writes their TypeScript declarations
 //! into the `.d.ts`: the types the page sees are generated from these, not restated.

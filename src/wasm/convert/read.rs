@@ -1,5 +1,5 @@
 //! JS values in: an options or configuration object is read into a [`serde_json::Value`]
-//! by [`JsReader`], which accepts only what JSON can say (plain objects, arrays, strings,
+//! by [`JsReader`] (or, in one call, by its JavaScript twin [`read_in_js`]), which accepts only what JSON can say (plain objects, arrays, strings,
 //! finite numbers, booleans, null; a BigInt where a whole number is wanted) and names the
 //! key of anything else (`undefined`, a `Map`, a `Date`, a function, `NaN`). The value is
 //! then deserialized by [`from_value`] with the types' own `deny_unknown_fields`, and
