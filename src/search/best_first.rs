@@ -589,7 +589,7 @@ impl BestFirst {
             Open::Groups(queue)
                 if cfg.neighborhood == Neighborhood::Eight && heuristic == Heuristic::Octile =>
             {
-                plain_loop8(queue, tie, frame, g, h, parent, o, seq)
+                plain_loop8(queue, tie, frame, g, h, parent, seq)
             }
             Open::Groups(queue) if cfg.neighborhood == Neighborhood::Eight => {
                 run!(&mut PlainGroups { queue, tie }, Octile, true)

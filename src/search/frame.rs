@@ -78,14 +78,18 @@ impl Frame {
             }
             self.touched.clear();
         } else {
-            // An indexed loop over both arrays cut to one length (a bound check for each
-            // of the two reads, which the compiler may merge; `drain` cost about twelve
-            // instructions a cell).
+            // An indexed loop over both arrays cut to one length, without bound checks
+            // (with them, eight instructions a cell; `drain` cost about twelve).
             let n = self.state.len();
             let (state, blocked) = (&mut self.state[..n], &blocked[..n]);
             for &c in &self.touched {
                 let c = c as usize;
-                state[c] = blocked[c] as u8;
+                debug_assert!(c < n);
+                // SAFETY: `c < n`, the length of both: every cell in `touched` is a cell
+                // of this grid (`set` indexes `state` checked, the plain loops push cells
+                // they read in bounds), and a new grid (`restart_on`) clears the list;
+                // the grid's size never changes otherwise.
+                unsafe { *state.get_unchecked_mut(c) = *blocked.get_unchecked(c) as u8 };
             }
             self.touched.clear();
         }

@@ -5,7 +5,10 @@
 //! a *group*, and the groups of one *floor* (a quarter of a unit of F) a short array of
 //! (F, slot) sorted by F, one array a floor. The groups themselves lie in a slab whose
 //! slots keep their arrays when a group is dropped, so that a new group costs no
-//! allocation, and the floor's array moves 12-byte entries only. Inside a group, without a tie key (fifo, lifo) the cells
+//! allocation, and the floor's array moves 12-byte entries only. A group emptied by a pop
+//! stays in its floor until a pop finds it empty, so that the pushes of its F that
+//! follow (in a search, the neighbours whose F is that of the cell just expanded: close
+//! to half of the pushes) go straight to it. Inside a group, without a tie key (fifo, lifo) the cells
 //! keep their insertion order: a push is an append and a pop a read. With a tie key
 //! (high-g, low-g) a group is a double-ended array of (tie key, insertion number, cell)
 //! appended to as long as nothing was popped from it, sorted once on its first pop, and
@@ -139,14 +142,13 @@ impl Group {
     }
 
     /// Takes the next keyed entry (sorting the group first if nothing was popped from it
-    /// yet); returns it and whether the group is now empty. The group must not be empty.
+    /// yet). The group must not be empty.
     #[inline(always)]
-    pub(crate) fn take_keyed(&mut self) -> (u128, bool) {
+    pub(crate) fn take_keyed(&mut self) -> u128 {
         if !self.sorted {
             self.sort();
         }
-        let e = self.keyed.pop_front().unwrap_or_default();
-        (e, self.keyed.is_empty())
+        self.keyed.pop_front().unwrap_or_default()
     }
 
     #[cold]
@@ -289,48 +291,86 @@ impl GroupCore {
     /// 0 otherwise) and the cell.
     #[inline(always)]
     pub(crate) fn pop<const MODE: u8>(&mut self) -> Option<(u64, u128, u32)> {
+        self.pop_slot::<MODE>()
+            .map(|(f, key, cell, _)| (f, key, cell))
+    }
+
+    /// [`pop`](Self::pop), with the slot of the entry's group too. That group stays in
+    /// its floor even when this pop empties it (it goes when a pop finds it empty), so
+    /// that until the next pop a push of the same F may go straight to it
+    /// ([`push_slot`](Self::push_slot)).
+    #[inline(always)]
+    pub(crate) fn pop_slot<const MODE: u8>(&mut self) -> Option<(u64, u128, u32, u32)> {
         if self.len == 0 {
             return None;
         }
         let mut cur = self.cursor;
-        let (f, gi) = loop {
+        loop {
             debug_assert!(cur < self.floors.len());
-            // SAFETY: `len > 0`, so some floor at or above `cursor` is not empty (no
-            // non-empty floor lies below it, and every entry is in a floor's group), and
-            // the scan stops at the first one, below `floors.len()`.
-            if let Some(&last) = unsafe { self.floors.get_unchecked(cur) }.last() {
-                break last;
+            // SAFETY: `len > 0`, so some floor at or above `cursor` holds a group that is
+            // not empty (no non-empty floor lies below it, and every entry is in a floor's
+            // group), and the scan stops at or before the first one, below `floors.len()`
+            // (an empty group found is dropped from its floor, and the floor read again).
+            let Some(&(f, gi)) = unsafe { self.floors.get_unchecked(cur) }.last() else {
+                cur += 1;
+                continue;
+            };
+            debug_assert!((gi as usize) < self.slots.len());
+            // SAFETY: as in `push`, a slot index held is below `slots.len()`.
+            let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
+            let empty = if MODE == KEYED {
+                g.keyed.is_empty()
+            } else if MODE == LIFO {
+                g.cells.is_empty()
+            } else {
+                g.head as usize == g.cells.len()
+            };
+            if empty {
+                // Emptied by an earlier pop: it leaves its floor and goes back to the
+                // free slots.
+                // SAFETY: `cur` is the floor just read.
+                unsafe { self.floors.get_unchecked_mut(cur) }.pop();
+                g.reset_mode::<MODE>();
+                g.next = self.free;
+                self.free = gi;
+                self.live -= 1;
+                continue;
             }
-            cur += 1;
-        };
-        self.cursor = cur;
-        debug_assert!((gi as usize) < self.slots.len());
-        // SAFETY: as in `push`, a slot index held is below `slots.len()`.
-        let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
-        let (key, cell, drained) = if MODE == KEYED {
-            let (e, drained) = g.take_keyed();
-            (e, e as u32, drained)
-        } else if MODE == LIFO {
-            let cell = g.cells.pop().unwrap_or_default();
-            (0, cell, g.cells.is_empty())
-        } else {
-            debug_assert!((g.head as usize) < g.cells.len());
-            // SAFETY: a group in a floor is not empty (a drained one leaves its floor at
-            // once), so its next cell, at `head`, is below `cells.len()`.
-            let c = unsafe { *g.cells.get_unchecked(g.head as usize) };
-            g.head += 1;
-            (0, c, g.head as usize == g.cells.len())
-        };
-        if drained {
-            // SAFETY: `cur` is the floor just read.
-            unsafe { self.floors.get_unchecked_mut(cur) }.pop();
-            g.reset_mode::<MODE>();
-            g.next = self.free;
-            self.free = gi;
-            self.live -= 1;
+            self.cursor = cur;
+            let (key, cell) = if MODE == KEYED {
+                let e = g.take_keyed();
+                (e, e as u32)
+            } else if MODE == LIFO {
+                (0, g.cells.pop().unwrap_or_default())
+            } else {
+                debug_assert!((g.head as usize) < g.cells.len());
+                // SAFETY: the group is not empty (tested above): its next cell, at
+                // `head`, is below `cells.len()`.
+                let c = unsafe { *g.cells.get_unchecked(g.head as usize) };
+                g.head += 1;
+                (0, c)
+            };
+            self.len -= 1;
+            return Some((f, key, cell, gi));
         }
-        self.len -= 1;
-        Some((f, key, cell))
+    }
+
+    /// Queues `cell` (keyed entry `key` for [`KEYED`]) into the group in slot `gi`: the
+    /// same as [`push`](Self::push) with that group's F, for the slot returned by the
+    /// last [`pop_slot`](Self::pop_slot) (with no pop since: the group is in its floor,
+    /// even if empty).
+    #[inline(always)]
+    pub(crate) fn push_slot<const MODE: u8>(&mut self, gi: u32, key: u128, cell: u32) {
+        debug_assert!((gi as usize) < self.slots.len());
+        // SAFETY: `gi` was returned by `pop_slot`, a slot index held, below `slots.len()`
+        // (slots never shrink).
+        let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
+        if MODE == KEYED {
+            g.add_keyed(key);
+        } else {
+            g.cells.push(cell);
+        }
+        self.len += 1;
     }
 
     /// Empties the queue, keeping its memory; costs the range of floors used.

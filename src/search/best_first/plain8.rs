@@ -19,7 +19,8 @@ use crate::search::group_queue::{
 ///   the orthogonal states read by their visits (a visit only turns a free cell open,
 ///   never blocked or free);
 /// - H is computed with the same operations as [`Heuristic::Octile`], and the cells
-///   opened go to a scratch array (no growth check).
+///   opened go straight to the frame's touched list, into room reserved for every cell
+///   (no growth check, no copy).
 ///
 /// Out of line, so that its registers serve this loop alone.
 #[inline(never)]
@@ -30,7 +31,6 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     g: &mut [f64],
     h: &mut [f64],
     parent: &mut [u32],
-    opened_cells: &mut [u32],
     seq: &mut u32,
 ) -> Phase {
     const D: f64 = std::f64::consts::SQRT_2;
@@ -54,13 +54,18 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     // Every per-cell slice exactly `w · height` long (the grid's cells: slicing checks
     // it once), the bound the unchecked accesses below rely on.
     let cells = w as usize * height as usize;
-    let (state, g, h, parent, opened_cells) = (
+    let (state, g, h, parent) = (
         &mut state[..cells],
         &mut g[..cells],
         &mut h[..cells],
         &mut parent[..cells],
-        &mut opened_cells[..cells],
     );
+    // Room for every cell after the touched list's end: the cells this run opens, each
+    // once at most (no cell goes back to free), are written there and the length set
+    // past them at the end.
+    touched_list.reserve(cells);
+    let touched_before = touched_list.len();
+    let opened_cells = &mut touched_list.spare_capacity_mut()[..cells];
     let mut core = std::mem::take(&mut queue.core);
     let mut t = 0usize;
     let seq_before = *seq;
@@ -74,18 +79,18 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         // The first entry out whose cell is still open (see `PlainQueue` for why the
         // state alone decides).
         let q = loop {
-            match core.pop::<MODE>() {
-                Some((f, _, cell)) => {
+            match core.pop_slot::<MODE>() {
+                Some((f, _, cell, gi)) => {
                     let i = cell as usize;
                     if state[i] == OPEN {
                         debug_assert_eq!(f, order_bits(g[i] + h[i]));
-                        break Some(cell);
+                        break Some((cell, f, gi));
                     }
                 }
                 None => break None,
             }
         };
-        let Some(q) = q else {
+        let Some((q, fq, gq_slot)) = q else {
             exhausted = true;
             break Phase::Done;
         };
@@ -120,13 +125,18 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                 };
                 let bits = f.to_bits() | (1 << 63);
                 debug_assert_eq!(bits, order_bits(f));
-                // Below 65,536 the floor straight from F.
-                let fl = if f < LINEAR_TOP {
-                    linear_floor(f)
+                if bits == fq {
+                    // The F of the cell expanded: its group, still in its floor.
+                    core.push_slot::<MODE>(gq_slot, key, $n);
                 } else {
-                    group_floor_bits(bits)
-                };
-                core.push::<MODE>(fl, bits, key, $n);
+                    // Below 65,536 the floor straight from F.
+                    let fl = if f < LINEAR_TOP {
+                        linear_floor(f)
+                    } else {
+                        group_floor_bits(bits)
+                    };
+                    core.push::<MODE>(fl, bits, key, $n);
+                }
             }};
         }
         // What `BestFirst::relax` does for neighbour `$n` at (`$x`, `$y`), a step of
@@ -157,7 +167,7 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                         *parent.get_unchecked_mut(i) = q;
                         *h.get_unchecked_mut(i) = hn;
                         *state.get_unchecked_mut(i) = OPEN;
-                        *opened_cells.get_unchecked_mut(t) = n;
+                        opened_cells.get_unchecked_mut(t).write(n);
                     }
                     t += 1;
                     open += 1;
@@ -238,7 +248,10 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         }
     };
     queue.core = core;
-    touched_list.extend_from_slice(&opened_cells[..t]);
+    debug_assert!(t <= cells && touched_list.capacity() >= touched_before + cells);
+    // SAFETY: the `t` entries after the list's end were written (`opened_cells[..t]`),
+    // within the room reserved (`t ≤ cells`).
+    unsafe { touched_list.set_len(touched_before + t) };
     let opened = t as u64;
     let expanded = open_before + opened - open;
     // One insertion number per push: a cell opened or improved.
@@ -258,14 +271,12 @@ pub(super) fn plain_loop8(
     g: &mut [f64],
     h: &mut [f64],
     parent: &mut [u32],
-    opened_cells: &mut [u32],
     seq: &mut u32,
 ) -> Phase {
-    let o = opened_cells;
     match (queue.mode, tie) {
-        (KEYED, TieBreak::HighG) => loop8::<KEYED, true>(queue, frame, g, h, parent, o, seq),
-        (KEYED, _) => loop8::<KEYED, false>(queue, frame, g, h, parent, o, seq),
-        (LIFO, _) => loop8::<LIFO, false>(queue, frame, g, h, parent, o, seq),
-        _ => loop8::<FIFO, false>(queue, frame, g, h, parent, o, seq),
+        (KEYED, TieBreak::HighG) => loop8::<KEYED, true>(queue, frame, g, h, parent, seq),
+        (KEYED, _) => loop8::<KEYED, false>(queue, frame, g, h, parent, seq),
+        (LIFO, _) => loop8::<LIFO, false>(queue, frame, g, h, parent, seq),
+        _ => loop8::<FIFO, false>(queue, frame, g, h, parent, seq),
     }
 }
