@@ -272,7 +272,10 @@ pub fn read_file(path: &Path, limit: u64, what: &str) -> Result<String> {
     use std::io::Read;
     let cannot = |e: std::io::Error| Error::Io(format!("cannot read {}: {e}", path.display()));
     let file = std::fs::File::open(path).map_err(cannot)?;
-    let mut bytes = Vec::new();
+    // Room for the whole file at once when its size is known (`take` hides it from
+    // `read_to_end`, which would otherwise grow the buffer by doubling, a copy each time).
+    let hint = file.metadata().map_or(0, |m| m.len().min(limit + 1));
+    let mut bytes = Vec::with_capacity(hint as usize + 1);
     file.take(limit + 1)
         .read_to_end(&mut bytes)
         .map_err(cannot)?;
