@@ -69,13 +69,18 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     let mut core = std::mem::take(&mut queue.core);
     let mut t = 0usize;
     let seq_before = *seq;
+    // The insertion numbers: one a push, which is a cell opened (`t`) or improved
+    // (`upd`); counted per push only where a push needs it (keyed entries).
     let mut s = seq_before;
+    let mut upd = 0u32;
     let mut c = *counters;
     let open_before = c.open_size;
-    let (mut open, mut max_open) = (open_before, c.max_open);
+    // OPEN's size less the cells opened (`t`), modulo 2⁶⁴ (more cells may be expanded
+    // than were open at the start): one update an expansion instead of one a cell opened.
+    let (mut open_base, mut max_open) = (open_before, c.max_open);
     let mut exhausted = false;
     let phase = loop {
-        max_open = max_open.max(open);
+        max_open = max_open.max(open_base.wrapping_add(t as u64));
         // The first entry out whose cell is still open (see `PlainQueue` for why the
         // state alone decides).
         let q = loop {
@@ -96,7 +101,7 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         };
         let qi = q as usize;
         state[qi] = CLOSED;
-        open -= 1;
+        open_base = open_base.wrapping_sub(1);
         if q == goal {
             break Phase::Found;
         }
@@ -108,7 +113,9 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         macro_rules! push {
             ($n:expr, $ng:expr, $f:expr) => {{
                 let (ng, f): (f64, f64) = ($ng, $f);
-                s += 1;
+                if MODE == KEYED {
+                    s += 1;
+                }
                 // G > 0 and F ≥ 0 (G and H are), where `order_bits` is the bits with the
                 // sign bit set (and of −G the bits negated, sign bit clear).
                 debug_assert!(ng > 0.0 && f >= 0.0);
@@ -170,7 +177,6 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                         opened_cells.get_unchecked_mut(t).write(n);
                     }
                     t += 1;
-                    open += 1;
                     push!(n, ng, ng + hn);
                 } else if st == OPEN {
                     let n: u32 = $n;
@@ -181,6 +187,7 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                     // site's bound, see the reads).
                     unsafe {
                         if ng < *g.get_unchecked(i) {
+                            upd += 1;
                             *g.get_unchecked_mut(i) = ng;
                             *parent.get_unchecked_mut(i) = q;
                             push!(n, ng, ng + *h.get_unchecked(i));
@@ -253,6 +260,11 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     // within the room reserved (`t ≤ cells`).
     unsafe { touched_list.set_len(touched_before + t) };
     let opened = t as u64;
+    let open = open_base.wrapping_add(opened);
+    if MODE != KEYED {
+        s = seq_before + t as u32 + upd;
+    }
+    debug_assert!(MODE != KEYED || s == seq_before + t as u32 + upd);
     let expanded = open_before + opened - open;
     // One insertion number per push: a cell opened or improved.
     let updated = (s - seq_before) as u64 - opened;
