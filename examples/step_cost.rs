@@ -3,7 +3,7 @@
 //! (4-connected A\*, Manhattan, otherwise default options) in one of four ways.
 //!
 //! ```text
-//! cargo run --release --example step_cost -- MAP SCEN N TIE run|next|session|stepone [REPS]
+//! cargo run --release --example step_cost -- MAP SCEN N TIE run|next|session|stepone|lazy [REPS]
 //! valgrind --tool=callgrind --toggle-collect='step_cost::measured' \
 //!     target/release/examples/step_cost /tmp/bd/r80.map /tmp/bd/r80.map.scen 1000 fifo next
 //! ```
@@ -12,7 +12,9 @@
 //! `Iterator::next` until it ends (the step-wise search). `session`: a `Session` (the wasm
 //! façade's plain-Rust layer) restarted + `step(1)` and the step-info numbers refreshed per
 //! event, as `Search.stepOne()` did; `stepone`: the same through `Session::step_one`, the
-//! view's numbers from the event, as `Search.stepOne()` does now. Prints the events and the time per event; under
+//! view's numbers from the event, as `Search.stepOne()` did next; `lazy`: through
+//! `Session::step_lazy` into a `LazyRecord` (its lists left to be filled in when read), as
+//! `Search.stepOne()` does now. Prints the events and the time per event; under
 //! callgrind, `--toggle-collect='step_cost::measured'` counts the searches alone.
 
 use std::hint::black_box;
@@ -24,7 +26,7 @@ use cosine_astar::movingai::{parse_map, parse_scen};
 use cosine_astar::planner::{plan_shared, PlannerOptions};
 use cosine_astar::search::{StepSearch, TieBreak};
 use cosine_astar::wasm::search::{step_info, EventKind};
-use cosine_astar::wasm::session::{Session, StepRecord};
+use cosine_astar::wasm::session::{LazyRecord, Session, StepRecord};
 
 /// One measured pass over the problems; returns the events done (and a checksum).
 #[inline(never)]
@@ -96,6 +98,32 @@ fn measured(
             }
             black_box(info);
         }
+        "lazy" => {
+            let (s, g) = problems[0];
+            let mut session = Session::shared(grid, s, g, *options).expect("endpoints");
+            let mut lazy = LazyRecord::default();
+            let mut info = [0u32; 6];
+            for &(s, g) in problems {
+                session
+                    .set_endpoints(s, g, lazy.get_mut())
+                    .expect("endpoints");
+                while let Some(e) = session.step_lazy(&mut lazy) {
+                    // What `Search.stepOne()` writes into its step-info view.
+                    let (kind, cell) = EventKind::with_cell(&e);
+                    info = black_box([
+                        1,
+                        kind as u32,
+                        cell,
+                        lazy.current().unwrap_or(u32::MAX),
+                        u32::from(lazy.finished()),
+                        u32::from(lazy.found().is_some()),
+                    ]);
+                    events += 1;
+                    sum += u64::from(info[2]);
+                }
+            }
+            black_box(info);
+        }
         other => panic!("unknown mode {other}"),
     }
     (events, sum)
@@ -105,7 +133,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     assert!(
         args.len() >= 5,
-        "usage: step_cost MAP SCEN N fifo|lifo|high-g|low-g run|next|session|stepone [REPS]"
+        "usage: step_cost MAP SCEN N fifo|lifo|high-g|low-g run|next|session|stepone|lazy [REPS]"
     );
     let grid = Arc::new(parse_map(&std::fs::read_to_string(&args[0]).expect("map")).expect("map"));
     let scen = parse_scen(&std::fs::read_to_string(&args[1]).expect("scen")).expect("scen");

@@ -5,7 +5,7 @@
 
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{Algorithm, PlannerOptions};
-use cosine_astar::search::TieBreak;
+use cosine_astar::search::{StepSearch, TieBreak};
 use cosine_astar::wasm::session::{Session, StepRecord};
 
 /// `Session::step_one` (what `Search.stepOne()` calls) leaves the record `step(1)` leaves and
@@ -62,5 +62,85 @@ fn step_one_leaves_the_record_of_step_1() {
     assert!(
         sessions >= 120 && events > 5_000,
         "{sessions} sessions, {events} events"
+    );
+}
+
+/// `Session::step_lazy` (what `Search.stepOne()` calls) into a `LazyRecord` gives, whenever
+/// the record is read, exactly the record `Session::step_one` leaves, and its scalars (current
+/// node, last event, end) without a read; the record is read after every step, every few steps
+/// (lists left pending over several events) or never until the end, and an eager call
+/// (`step(n)`, `seek`) in between takes the filled record. Every planner, connectivity and
+/// tie-break, whole searches on 1×1, 1×7, 7×1, 12×9 and 30×30 grids.
+#[test]
+fn a_lazy_record_reads_as_the_eager_one() {
+    use cosine_astar::wasm::session::LazyRecord;
+    let (mut sessions, mut reads) = (0, 0);
+    for (w, h) in [(1u32, 1u32), (1, 7), (7, 1), (12, 9), (30, 30)] {
+        let (s, g) = (Point::new(0, 0), Point::new(w - 1, h - 1));
+        let grid = Grid::random(w, h, 0.25, 5, &[s, g]).unwrap();
+        for alg in Algorithm::ALL.iter().copied() {
+            for nb in [Neighborhood::Four, Neighborhood::Eight] {
+                for tie in [
+                    TieBreak::Fifo,
+                    TieBreak::Lifo,
+                    TieBreak::HighG,
+                    TieBreak::LowG,
+                ] {
+                    for every in [1u64, 3, 7, u64::MAX] {
+                        let options = PlannerOptions {
+                            algorithm: alg,
+                            neighborhood: nb,
+                            tie,
+                            ..PlannerOptions::default()
+                        };
+                        let Ok(mut eager) = Session::new(&grid, s, g, options) else {
+                            continue;
+                        };
+                        sessions += 1;
+                        let mut lazy = Session::new(&grid, s, g, options).unwrap();
+                        let (mut re, mut rl) = (StepRecord::default(), LazyRecord::default());
+                        let what = format!("{options:?}, read every {every}");
+                        for i in 0..100_000u64 {
+                            // Now and then an eager call on both, taking the filled record.
+                            if every == 7 && i % 50 == 20 {
+                                eager.step(2, &mut re);
+                                lazy.step(2, rl.get_mut());
+                            } else if every == 3 && i % 40 == 30 {
+                                eager.seek(i / 2, &mut re).unwrap();
+                                lazy.seek(i / 2, rl.get_mut()).unwrap();
+                            }
+                            let e = eager.step_one(&mut re);
+                            let l = lazy.step_lazy(&mut rl);
+                            assert_eq!(e, l, "{what}: event {i}");
+                            assert_eq!(rl.current(), re.current, "{what}: {i}");
+                            assert_eq!(rl.last(), re.last.as_ref(), "{what}: {i}");
+                            assert_eq!(rl.finished(), re.finished, "{what}: {i}");
+                            assert_eq!(rl.found(), re.found, "{what}: {i}");
+                            assert!(rl.is_pending());
+                            let end = re.finished && re.events == 0;
+                            if end || i % every == 0 {
+                                assert_eq!(rl.get(), &re, "{what}: record after {i}");
+                                assert!(!rl.is_pending());
+                                reads += 1;
+                            }
+                            assert_eq!(eager.knows_end(), lazy.knows_end(), "{what}: {i}");
+                            assert_eq!(eager.event_index(), lazy.event_index());
+                            if end {
+                                assert_eq!(
+                                    eager.search().states(),
+                                    lazy.search().states(),
+                                    "{what}"
+                                );
+                                break;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        sessions >= 500 && reads > 20_000,
+        "{sessions} sessions, {reads} reads"
     );
 }

@@ -509,9 +509,21 @@ fn step_one_gives_the_events_of_step_and_the_view_what_step_changes_says() {
             "{options}"
         );
         let events = run["events"].as_array().unwrap();
+        // The one search's StepChanges object, held from a step(0) before the first event:
+        // stepOne refreshes it (its lists filled in when read), read here every few events.
+        let held = one.step(Some(0.0)).unwrap();
+        let json = |c: &JsValue| js_sys::JSON::stringify(c).unwrap();
         for (i, want) in events.iter().enumerate() {
             let c = stepped.step(Some(1.0)).unwrap();
             let kind = one.step_one();
+            if i % 3 != 1 {
+                assert_eq!(
+                    json(&held),
+                    json(&c),
+                    "{options}: StepChanges after event {i}"
+                );
+                assert_eq!(u32s(&get(&held, "opened")), u32s(&get(&c, "opened")));
+            }
             let view = info(&one);
             // The golden event's kind and cell, through the number and the view.
             let e = event_from_js(&get(&c, "last"));

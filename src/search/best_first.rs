@@ -71,7 +71,10 @@ pub(crate) fn from_order_bits(b: u64) -> f64 {
 
 /// OPEN, chosen once per configuration. Both pop the smallest (F, tie, insertion
 /// number); stale entries are skipped by the caller.
+// `repr(u8)`: the variant is a tag byte of its own, one load to tell, where the niche in a
+// vector's capacity took a few instructions (the single step asks once or twice an event).
 #[derive(Debug, Clone)]
+#[repr(u8)]
 enum Open {
     /// Any F: one binary heap of [`Entry`] (the reference the other two are tested
     /// against).
@@ -607,8 +610,14 @@ impl BestFirst {
     /// integer-F queues without filter, [`step_general`](Self::step_general) otherwise.
     #[inline(always)]
     fn step(&mut self) -> Option<Event> {
-        if self.int4() && matches!(self.phase, Phase::Pop | Phase::Neighbors) {
-            return self.step_int4();
+        if self.int4() {
+            // A neighbour's visit, the commonest event, inline; a pop in its own function.
+            if self.phase == Phase::Neighbors {
+                return Some(self.int4_visit());
+            }
+            if self.phase == Phase::Pop {
+                return self.step_int4();
+            }
         }
         self.step_general()
     }
@@ -620,6 +629,89 @@ impl BestFirst {
     fn int4(&self) -> bool {
         self.cfg.filter == FilterMode::Off
             && matches!(self.open, Open::Levels(_) | Open::Buckets { .. })
+    }
+
+    /// The neighbour visit of [`step_int4`](Self::step_int4) (phase `Neighbors`): the
+    /// event of the next direction in `around4.todo`, an `open` for a free cell, else an
+    /// `update` (the cell is open with a larger G: `todo` holds only those).
+    #[inline(always)]
+    fn int4_visit(&mut self) -> Event {
+        const FREE: u8 = CellState::Free as u8;
+        let a = &mut self.around4;
+        debug_assert!(a.todo != 0);
+        let d = a.todo.trailing_zeros();
+        a.todo &= a.todo - 1;
+        if a.todo == 0 {
+            self.phase = Phase::Pop;
+        }
+        let (ng, hq, closer) = (a.ng, a.hq, a.closer >> d & 1 == 1);
+        let q = self.current;
+        // Right (+1), down (+w), left (-1), up (-w).
+        let by = if d & 1 == 0 {
+            1
+        } else {
+            self.frame.grid.width()
+        };
+        let n = if d & 2 == 0 { q + by } else { q - by };
+        let i = n as usize;
+        self.g[i] = ng;
+        self.parent[i] = q;
+        if self.frame.state[i] == FREE {
+            let h = if self.cfg.heuristic == Heuristic::Zero {
+                0.0
+            } else if closer {
+                hq - 1.0
+            } else {
+                hq + 1.0
+            };
+            debug_assert_eq!(h, self.heuristic(self.frame.grid.point(n), 1.0), "cell {n}");
+            self.h[i] = h;
+            // `enter_open`: the cell's state (first touched now), the counters, the queue.
+            self.frame.state[i] = CellState::Open as u8;
+            self.frame.touched.push(n);
+            let c = &mut self.frame.counters;
+            c.open_size += 1;
+            c.max_open = c.max_open.max(c.open_size);
+            c.opened += 1;
+            self.push_int4(n, ng, h);
+            return Event::Open {
+                cell: n,
+                parent: Some(q),
+                g: ng,
+                h,
+                f: ng + h,
+            };
+        }
+        debug_assert_eq!(self.frame.state[i], CellState::Open as u8);
+        let h = self.h[i];
+        self.push_int4(n, ng, h);
+        self.frame.counters.updated += 1;
+        Event::Update {
+            cell: n,
+            parent: q,
+            g: ng,
+            h,
+            f: ng + h,
+        }
+    }
+
+    /// [`push_open`](Self::push_open) on the level or bucket queue of `cell`, whose G and
+    /// H are `g` and `h`.
+    #[inline(always)]
+    fn push_int4(&mut self, cell: u32, g: f64, h: f64) {
+        self.seq += 1;
+        match &mut self.open {
+            Open::Levels(queue) => queue.push((g + h) as u32, cell),
+            Open::Buckets { queue, top } => {
+                let sub = match self.cfg.tie {
+                    TieBreak::HighG => h as u32,
+                    TieBreak::LowG => *top - h as u32,
+                    TieBreak::Fifo | TieBreak::Lifo => 0,
+                };
+                queue.push((g + h) as u32, sub, cell);
+            }
+            _ => unreachable!("step_int4 serves the level and bucket queues"),
+        }
     }
 
     /// [`step_general`](Self::step_general)'s transitions from a pop or a neighbour
@@ -636,55 +728,7 @@ impl BestFirst {
         const OPEN: u8 = CellState::Open as u8;
         let w = self.frame.grid.width();
         if self.phase == Phase::Neighbors {
-            let a = &mut self.around4;
-            debug_assert!(a.todo != 0);
-            let d = a.todo.trailing_zeros();
-            a.todo &= a.todo - 1;
-            if a.todo == 0 {
-                self.phase = Phase::Pop;
-            }
-            let (ng, hq, closer) = (a.ng, a.hq, a.closer >> d & 1 == 1);
-            let q = self.current;
-            let n = match d {
-                0 => q + 1,
-                1 => q + w,
-                2 => q - 1,
-                _ => q - w,
-            };
-            let i = n as usize;
-            self.g[i] = ng;
-            self.parent[i] = q;
-            if self.frame.byte(n) == FREE {
-                let h = if self.cfg.heuristic == Heuristic::Zero {
-                    0.0
-                } else if closer {
-                    hq - 1.0
-                } else {
-                    hq + 1.0
-                };
-                debug_assert_eq!(h, self.heuristic(self.frame.grid.point(n), 1.0), "cell {n}");
-                self.h[i] = h;
-                self.enter_open(n);
-                self.frame.counters.opened += 1;
-                return Some(Event::Open {
-                    cell: n,
-                    parent: Some(q),
-                    g: ng,
-                    h,
-                    f: ng + h,
-                });
-            }
-            debug_assert_eq!(self.frame.byte(n), OPEN);
-            self.push_open(n);
-            self.frame.counters.updated += 1;
-            let h = self.h[i];
-            return Some(Event::Update {
-                cell: n,
-                parent: q,
-                g: ng,
-                h,
-                f: ng + h,
-            });
+            return Some(self.int4_visit());
         }
         debug_assert!(self.phase == Phase::Pop);
         let state = &self.frame.state;
@@ -715,7 +759,8 @@ impl BestFirst {
             return self.step_general();
         };
         let qi = q as usize;
-        self.frame.set(q, CellState::Closed);
+        // `frame.set`: the cell is open (`live`), so it was touched already.
+        self.frame.state[qi] = CellState::Closed as u8;
         self.frame.counters.open_size -= 1;
         self.frame.counters.expanded += 1;
         let (gq, hq) = (self.g[qi], self.h[qi]);
@@ -846,9 +891,8 @@ impl StepSearch for BestFirst {
                 Phase::Done => break,
                 Phase::Neighbors if self.int4() => {
                     while self.phase == Phase::Neighbors {
-                        if self.step_int4().is_some() {
-                            self.frame.counters.events += 1;
-                        }
+                        self.int4_visit();
+                        self.frame.counters.events += 1;
                     }
                 }
                 Phase::Neighbors => {

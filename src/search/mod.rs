@@ -247,6 +247,7 @@ macro_rules! iterate_by_step {
     ($planner:ty) => {
         impl Iterator for $planner {
             type Item = $crate::search::Event;
+            #[inline]
             fn next(&mut self) -> Option<$crate::search::Event> {
                 let event = self.step();
                 self.frame.counted(event)

@@ -10,7 +10,7 @@ use wasm_bindgen::{Clamped, JsCast};
 
 use super::convert::{self, CellInspection, SearchCounters};
 use super::grid::JsGrid;
-use super::session::{Session, StepRecord};
+use super::session::{LazyRecord, Session, StepRecord};
 use super::{args, built, js_err, memory, now_ms, or_null, paint, point_arg, point_js};
 use crate::admissible::{admissibility, Admissibility};
 use crate::planner::PlannerOptions;
@@ -23,7 +23,7 @@ use crate::search::StepSearch;
 /// `run`. The arrays are fresh copies made when read; `toJSON()` gives a plain snapshot.
 #[wasm_bindgen]
 pub struct StepChanges {
-    record: Rc<RefCell<StepRecord>>,
+    record: Rc<RefCell<LazyRecord>>,
 }
 
 #[wasm_bindgen]
@@ -31,49 +31,49 @@ impl StepChanges {
     /// Events done by the last call.
     #[wasm_bindgen(getter)]
     pub fn events(&self) -> u32 {
-        self.record.borrow().events
+        self.record.borrow_mut().get().events
     }
 
     /// The cell expanded most recently in the search (null before the first expansion).
     #[wasm_bindgen(getter, unchecked_return_type = "number | null")]
     pub fn current(&self) -> JsValue {
-        or_null(self.record.borrow().current)
+        or_null(self.record.borrow_mut().get().current)
     }
 
     /// Cells that entered OPEN.
     #[wasm_bindgen(getter)]
     pub fn opened(&self) -> Uint32Array {
-        Uint32Array::from(&self.record.borrow().opened[..])
+        Uint32Array::from(&self.record.borrow_mut().get().opened[..])
     }
 
     /// Cells that entered CLOSED.
     #[wasm_bindgen(getter)]
     pub fn closed(&self) -> Uint32Array {
-        Uint32Array::from(&self.record.borrow().closed[..])
+        Uint32Array::from(&self.record.borrow_mut().get().closed[..])
     }
 
     /// Cells rejected by the cosine filter.
     #[wasm_bindgen(getter)]
     pub fn filtered(&self) -> Uint32Array {
-        Uint32Array::from(&self.record.borrow().filtered[..])
+        Uint32Array::from(&self.record.borrow_mut().get().filtered[..])
     }
 
     /// Cells that got a cheaper g.
     #[wasm_bindgen(getter)]
     pub fn updated(&self) -> Uint32Array {
-        Uint32Array::from(&self.record.borrow().updated[..])
+        Uint32Array::from(&self.record.borrow_mut().get().updated[..])
     }
 
     /// Cells handed back to OPEN by the deferred queue.
     #[wasm_bindgen(getter)]
     pub fn released(&self) -> Uint32Array {
-        Uint32Array::from(&self.record.borrow().released[..])
+        Uint32Array::from(&self.record.borrow_mut().get().released[..])
     }
 
     /// The last event of the search so far (null before the first).
     #[wasm_bindgen(getter, unchecked_return_type = "SearchEvent | null")]
     pub fn last(&self) -> Result<JsValue, JsError> {
-        match self.record.borrow().last.as_ref() {
+        match self.record.borrow_mut().get().last.as_ref() {
             Some(e) => convert::to_js(e),
             None => Ok(JsValue::NULL),
         }
@@ -82,20 +82,20 @@ impl StepChanges {
     /// Whether the search has ended.
     #[wasm_bindgen(getter)]
     pub fn finished(&self) -> bool {
-        self.record.borrow().finished
+        self.record.borrow_mut().get().finished
     }
 
     /// Null while running, then whether a path was found.
     #[wasm_bindgen(getter, unchecked_return_type = "boolean | null")]
     pub fn found(&self) -> JsValue {
-        or_null(self.record.borrow().found)
+        or_null(self.record.borrow_mut().get().found)
     }
 
     /// A plain-object snapshot of every field, cell lists as plain arrays (also what
     /// `JSON.stringify` uses).
     #[wasm_bindgen(js_name = toJSON, unchecked_return_type = "StepRecord")]
     pub fn to_json(&self) -> Result<JsValue, JsError> {
-        convert::to_js(&*self.record.borrow())
+        convert::to_js(self.record.borrow_mut().get())
     }
 }
 
@@ -221,7 +221,8 @@ pub fn step_info(rec: &StepRecord) -> [u32; StepInfo::Len as usize] {
 pub struct Search {
     pub(super) session: Session,
     admissibility: Rc<Admissibility>,
-    record: Rc<RefCell<StepRecord>>,
+    /// What the last call changed; `stepOne` leaves its lists to be filled in when read.
+    record: Rc<RefCell<LazyRecord>>,
     changes: Option<JsValue>,
     /// What [`Search::step_info`] shows, boxed so that its view keeps its address.
     info: Box<[u32; StepInfo::Len as usize]>,
@@ -269,7 +270,7 @@ impl Search {
             Some(1.0) => 1,
             Some(n) => args::count("step count", n).map_err(js_err)?,
         };
-        self.session.step(n, &mut self.record.borrow_mut());
+        self.session.step(n, self.record.borrow_mut().get_mut());
         self.sync_info();
         Ok(self.changes())
     }
@@ -281,24 +282,33 @@ impl Search {
     /// node, the end) and this search's `StepChanges` object.
     #[wasm_bindgen(js_name = stepOne)]
     pub fn step_one(&mut self) -> EventKind {
-        let rec = &mut *self.record.borrow_mut();
-        let Some(event) = self.session.step_one(rec) else {
-            *self.info = step_info(rec);
-            return EventKind::None;
+        let lazy = &mut *self.record.borrow_mut();
+        // The record's lists are filled in only if the `StepChanges` object is read.
+        let event = self.session.step_lazy(lazy);
+        // What `step_info` of the record gives, from the event in hand (one match for its
+        // kind and cell; `tests/wasm.rs` checks the view against `step(1)`'s record).
+        let (events, (kind, cell)) = match &event {
+            Some(e) => (1, EventKind::with_cell(e)),
+            None => (
+                0,
+                lazy.last()
+                    .map_or((EventKind::None, NO_CELL), EventKind::with_cell),
+            ),
         };
-        // What `step_info(rec)` gives, from the event in hand (one match for its kind and
-        // cell; `tests/wasm.rs` checks the view against `step(1)`'s record).
-        let (kind, cell) = EventKind::with_cell(&event);
         *self.info = [
-            1,
+            events,
             kind as u32,
             cell,
-            rec.current.unwrap_or(NO_CELL),
-            u32::from(rec.finished),
-            found_code(rec.found),
+            lazy.current().unwrap_or(NO_CELL),
+            u32::from(lazy.finished()),
+            found_code(lazy.found()),
         ];
-        debug_assert_eq!(*self.info, step_info(rec));
-        kind
+        debug_assert_eq!(*self.info, step_info(lazy.clone().get()));
+        if event.is_some() {
+            kind
+        } else {
+            EventKind::None
+        }
     }
 
     /// A zero-copy view (`Uint32Array`, indexed by `StepInfo`) of what the last call
@@ -326,7 +336,7 @@ impl Search {
     #[wasm_bindgen(unchecked_return_type = "RunResult")]
     pub fn run(&mut self) -> Result<JsValue, JsError> {
         let t0 = now_ms();
-        let outcome = self.session.run(&mut self.record.borrow_mut());
+        let outcome = self.session.run(self.record.borrow_mut().get_mut());
         let micros = (now_ms() - t0) * 1000.0;
         self.sync_info();
         let admissible = self.admissibility.admissible;
@@ -399,7 +409,7 @@ impl Search {
         let p = point_arg(x, y, "cell").map_err(js_err)?;
         let edit = self
             .session
-            .set_blocked(p, blocked, &mut self.record.borrow_mut())
+            .set_blocked(p, blocked, self.record.borrow_mut().get_mut())
             .map_err(js_err)?;
         self.sync_info();
         Ok(edit.word().to_string())
@@ -431,7 +441,7 @@ impl Search {
     /// Back to before the first event, same grid and options.
     pub fn reset(&mut self) -> Result<(), JsError> {
         self.session
-            .reset(&mut self.record.borrow_mut())
+            .reset(self.record.borrow_mut().get_mut())
             .map_err(js_err)?;
         self.sync_info();
         Ok(())
@@ -446,7 +456,7 @@ impl Search {
         let start = point_arg(sx, sy, "start").map_err(js_err)?;
         let goal = point_arg(gx, gy, "goal").map_err(js_err)?;
         self.session
-            .set_endpoints(start, goal, &mut self.record.borrow_mut())
+            .set_endpoints(start, goal, self.record.borrow_mut().get_mut())
             .map_err(js_err)?;
         self.admissibility =
             admissibility_of(self.session.grid(), start, goal, self.session.options());
@@ -460,7 +470,7 @@ impl Search {
         let k = args::int_in("event index", k, 0, u32::MAX).map_err(js_err)?;
         let at = self
             .session
-            .seek(u64::from(k), &mut self.record.borrow_mut())
+            .seek(u64::from(k), self.record.borrow_mut().get_mut())
             .map_err(js_err)?;
         self.sync_info();
         Ok(at as f64)
@@ -592,7 +602,7 @@ pub(super) fn image_data(
 impl Search {
     /// Refreshes what [`Search::step_info`] shows from the record.
     fn sync_info(&mut self) {
-        *self.info = step_info(&self.record.borrow());
+        *self.info = step_info(self.record.borrow_mut().get());
     }
 
     fn changes(&mut self) -> JsValue {

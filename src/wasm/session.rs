@@ -76,6 +76,85 @@ impl StepRecord {
     }
 }
 
+/// A [`StepRecord`] that [`Session::step_lazy`] keeps up to date by its few scalars only
+/// (the current node, the last event, the end), filling in the rest (`events` and the cell
+/// lists) when it is read: a loop of single steps whose records are seldom read then pays
+/// for no list. [`get`](Self::get) gives exactly the record [`Session::step_one`] (or
+/// `step(1)`) would have left; the other `Session` calls take [`get_mut`](Self::get_mut),
+/// as they take a `StepRecord`.
+#[derive(Debug, Clone, Default)]
+pub struct LazyRecord {
+    rec: StepRecord,
+    /// `Some` when the last call was a `step_lazy`, whose `events` and lists `rec` does
+    /// not hold yet: `Some(true)` when it did one event (`rec.last`), `Some(false)` none.
+    pending: Option<bool>,
+}
+
+impl LazyRecord {
+    /// The record, filled in first if the last step left it pending.
+    #[inline]
+    pub fn get(&mut self) -> &StepRecord {
+        self.fill();
+        &self.rec
+    }
+
+    /// The record to hand to the eager `Session` calls (`step`, `run`, `seek`, ...),
+    /// filled in first.
+    #[inline]
+    pub fn get_mut(&mut self) -> &mut StepRecord {
+        self.fill();
+        &mut self.rec
+    }
+
+    /// The cell expanded most recently in the whole search (as `get().current`, without
+    /// filling anything in).
+    #[inline]
+    pub fn current(&self) -> Option<u32> {
+        self.rec.current
+    }
+
+    /// The last event of the search so far (as `get().last`).
+    #[inline]
+    pub fn last(&self) -> Option<&Event> {
+        self.rec.last.as_ref()
+    }
+
+    /// Whether the search has ended (as `get().finished`).
+    #[inline]
+    pub fn finished(&self) -> bool {
+        self.rec.finished
+    }
+
+    /// `None` while running, then whether a path was found (as `get().found`).
+    #[inline]
+    pub fn found(&self) -> Option<bool> {
+        self.rec.found
+    }
+
+    /// Whether `events` and the cell lists are still to be filled in (for tests).
+    pub fn is_pending(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// `events` and the cell lists of the pending step: `note` of its event (whose current
+    /// node and last event `step_lazy` already set, to the same values).
+    #[cold]
+    fn fill_pending(&mut self, one: bool) {
+        self.rec.clear_changes();
+        if one {
+            let event = self.rec.last.expect("a pending event is the last one");
+            self.rec.note(&event);
+        }
+    }
+
+    #[inline]
+    fn fill(&mut self) {
+        if let Some(one) = self.pending.take() {
+            self.fill_pending(one);
+        }
+    }
+}
+
 /// The node being worked on after `event`, given the one before: the cell expanded last (an
 /// ant's cell for ACO). The page marks it and shows it in its inspector; stepping and seeking
 /// both keep it through this one rule.
@@ -311,6 +390,49 @@ impl Session {
             self.end_states = Some(self.search.states().to_vec());
         }
         event
+    }
+
+    /// [`step_one`](Self::step_one) into a [`LazyRecord`]: does one event (none when the
+    /// search has ended) and returns it, setting only the record's current node, last event
+    /// and end; its `events` and cell lists are filled in when it is read. The best-first
+    /// searches step without going through [`Planned`]'s dispatch. `tests/session_step_one.rs`
+    /// checks the record read against `step_one`'s, event by event and read now and then.
+    #[inline]
+    pub fn step_lazy(&mut self, lazy: &mut LazyRecord) -> Option<Event> {
+        let (event, finished) = match &mut *self.search {
+            Planned::BestFirst(b) => {
+                let e = b.next();
+                (e, StepSearch::is_finished(b))
+            }
+            other => {
+                let e = other.next();
+                (e, other.is_finished())
+            }
+        };
+        let rec = &mut lazy.rec;
+        match event {
+            Some(e) => {
+                rec.current = current_after(&e, rec.current);
+                rec.last = Some(e);
+                lazy.pending = Some(true);
+            }
+            None => lazy.pending = Some(false),
+        }
+        rec.finished = finished;
+        if finished {
+            self.note_finished(lazy);
+        } else {
+            rec.found = None;
+        }
+        event
+    }
+
+    /// The end of a search in a lazy record, and its final states kept.
+    #[cold]
+    #[inline(never)]
+    fn note_finished(&mut self, lazy: &mut LazyRecord) {
+        lazy.rec.found = Some(self.search.length().is_some());
+        self.note_end();
     }
 
     /// Runs to the end and returns the result, through the planner's own
