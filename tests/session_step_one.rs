@@ -144,3 +144,84 @@ fn a_lazy_record_reads_as_the_eager_one() {
         "{sessions} sessions, {reads} reads"
     );
 }
+
+/// The lazy record with every other `Session` call between its steps (`reset`,
+/// `set_endpoints`, `set_blocked`, `run`): each takes the filled record, so the record read
+/// after it and the steps after it are the eager record's.
+#[test]
+fn a_lazy_record_stays_the_eager_one_across_other_calls() {
+    use cosine_astar::wasm::session::LazyRecord;
+    let (mut sessions, mut calls) = (0, 0);
+    for (w, h) in [(1u32, 1u32), (7, 1), (12, 9), (30, 30)] {
+        let (s, g) = (Point::new(0, 0), Point::new(w - 1, h - 1));
+        let grid = Grid::random(w, h, 0.25, 9, &[s, g]).unwrap();
+        let wall = Point::new(w / 2, h / 2);
+        for alg in Algorithm::ALL.iter().copied() {
+            for nb in [Neighborhood::Four, Neighborhood::Eight] {
+                for tie in [TieBreak::Fifo, TieBreak::HighG] {
+                    let options = PlannerOptions {
+                        algorithm: alg,
+                        neighborhood: nb,
+                        tie,
+                        ..PlannerOptions::default()
+                    };
+                    let Ok(mut eager) = Session::new(&grid, s, g, options) else {
+                        continue;
+                    };
+                    sessions += 1;
+                    let mut lazy = Session::new(&grid, s, g, options).unwrap();
+                    let (mut re, mut rl) = (StepRecord::default(), LazyRecord::default());
+                    let what = format!("{options:?} on {w}x{h}");
+                    let mut swapped = false;
+                    for i in 0..3_000u64 {
+                        match i % 97 {
+                            13 => {
+                                eager.reset(&mut re).unwrap();
+                                lazy.reset(rl.get_mut()).unwrap();
+                                calls += 1;
+                            }
+                            41 => {
+                                swapped = !swapped;
+                                let (a, b) = if swapped { (g, s) } else { (s, g) };
+                                let e = eager.set_endpoints(a, b, &mut re);
+                                let l = lazy.set_endpoints(a, b, rl.get_mut());
+                                assert_eq!(e.is_ok(), l.is_ok(), "{what}: {i}");
+                                calls += 1;
+                            }
+                            67 => {
+                                let blocked = !eager.grid().is_blocked(eager.grid().id(wall));
+                                let e = eager.set_blocked(wall, blocked, &mut re);
+                                let l = lazy.set_blocked(wall, blocked, rl.get_mut());
+                                assert_eq!(format!("{e:?}"), format!("{l:?}"), "{what}: {i}");
+                                calls += 1;
+                            }
+                            _ => {}
+                        }
+                        assert_eq!(rl.get(), &re, "{what}: record after the call at {i}");
+                        if i == 2_500 {
+                            let e = eager.run(&mut re);
+                            let l = lazy.run(rl.get_mut());
+                            assert_eq!(e.length, l.length, "{what}");
+                            assert_eq!(e.path, l.path, "{what}");
+                            assert_eq!(rl.get(), &re, "{what}: record after run");
+                            calls += 1;
+                            break;
+                        }
+                        let e = eager.step_one(&mut re);
+                        let l = lazy.step_lazy(&mut rl);
+                        assert_eq!(e, l, "{what}: event {i}");
+                        if i % 5 == 0 {
+                            assert_eq!(rl.get(), &re, "{what}: record after {i}");
+                        }
+                        assert_eq!(eager.event_index(), lazy.event_index(), "{what}: {i}");
+                    }
+                    assert_eq!(eager.search().states(), lazy.search().states(), "{what}");
+                }
+            }
+        }
+    }
+    assert!(
+        sessions >= 100 && calls > 1_000,
+        "{sessions} sessions, {calls} calls"
+    );
+}

@@ -162,8 +162,8 @@ pub struct BestFirst {
     g: Vec<f64>,
     h: Vec<f64>,
     parent: Vec<u32>,
-    /// Scratch of the plain loops on the level, bucket and group queues: the cells they
-    /// opened (once a cell at most).
+    /// Scratch of the plain loops on the level and bucket queues: the cells they opened
+    /// (once a cell at most).
     opened: Vec<u32>,
     open: Open,
     deferred: BinaryHeap<Entry>,
@@ -252,10 +252,8 @@ impl BestFirst {
         self.g.resize(n, f64::INFINITY);
         self.h.resize(n, f64::NAN);
         self.parent.resize(n, NO_PARENT);
-        if matches!(
-            self.open,
-            Open::Levels(_) | Open::Buckets { .. } | Open::Groups(_)
-        ) {
+        // The group queue's loop writes the cells it opens straight into the frame's list.
+        if matches!(self.open, Open::Levels(_) | Open::Buckets { .. }) {
             if self.opened.is_empty() {
                 self.opened = vec![0; n];
             }

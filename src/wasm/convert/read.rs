@@ -564,7 +564,7 @@ fn kind_of<T: 'static>(what: &str) -> u32 {
 
 /// What [`JsReader::read`] gives for `value` (the JSON data, or the same refusal, and the
 /// keys that were `undefined`), read in one call into JavaScript; `None` where that
-/// reader could not be made (no `new Function`). `tests/wasm.rs` compares the two on
+/// reader could not be made (no `new Function`). `tests/wasm_options.rs` compares the two on
 /// random and hostile values, Proxies counting their traps included.
 pub fn read_in_js(what: &str, value: &JsValue) -> Option<Result<(Value, Vec<String>)>> {
     let r = READER
