@@ -25,7 +25,7 @@ use cosine_astar::grid::{Grid, Point};
 use cosine_astar::movingai::{parse_map, parse_scen};
 use cosine_astar::planner::{plan_shared, PlannerOptions};
 use cosine_astar::search::{StepSearch, TieBreak};
-use cosine_astar::wasm::search::{step_info, EventKind};
+use cosine_astar::wasm::search::{lazy_step_info, step_info, EventKind};
 use cosine_astar::wasm::session::{LazyRecord, Session, StepRecord};
 
 /// One measured pass over the problems; returns the events done (and a checksum).
@@ -109,15 +109,7 @@ fn measured(
                     .expect("endpoints");
                 while let Some(e) = session.step_lazy(&mut lazy) {
                     // What `Search.stepOne()` writes into its step-info view.
-                    let (kind, cell) = EventKind::with_cell(&e);
-                    info = black_box([
-                        1,
-                        kind as u32,
-                        cell,
-                        lazy.current().unwrap_or(u32::MAX),
-                        u32::from(lazy.finished()),
-                        u32::from(lazy.found().is_some()),
-                    ]);
+                    info = black_box(lazy_step_info(Some(&e), &lazy).1);
                     events += 1;
                     sum += u64::from(info[2]);
                 }

@@ -216,6 +216,41 @@ pub fn step_info(rec: &StepRecord) -> [u32; StepInfo::Len as usize] {
     ]
 }
 
+/// What [`Search::step_one`] returns and writes into the step-info view after
+/// [`Session::step_lazy`] gave `event`: the event's kind ([`EventKind::None`] for none) and
+/// [`step_info`] of the record, taken from the event in hand without filling the record in
+/// (one match for its kind and cell; `tests/wasm.rs` checks the view against `step(1)`'s).
+#[inline]
+pub fn lazy_step_info(
+    event: Option<&crate::search::Event>,
+    lazy: &LazyRecord,
+) -> (EventKind, [u32; StepInfo::Len as usize]) {
+    let (events, (kind, cell)) = match event {
+        Some(e) => (1, EventKind::with_cell(e)),
+        None => (
+            0,
+            lazy.last()
+                .map_or((EventKind::None, NO_CELL), EventKind::with_cell),
+        ),
+    };
+    let info = [
+        events,
+        kind as u32,
+        cell,
+        lazy.current().unwrap_or(NO_CELL),
+        u32::from(lazy.finished()),
+        found_code(lazy.found()),
+    ];
+    (
+        if event.is_some() {
+            kind
+        } else {
+            EventKind::None
+        },
+        info,
+    )
+}
+
 /// A step-wise search over a copy of a grid (JS class `Search`).
 #[wasm_bindgen]
 pub struct Search {
@@ -285,30 +320,10 @@ impl Search {
         let lazy = &mut *self.record.borrow_mut();
         // The record's lists are filled in only if the `StepChanges` object is read.
         let event = self.session.step_lazy(lazy);
-        // What `step_info` of the record gives, from the event in hand (one match for its
-        // kind and cell; `tests/wasm.rs` checks the view against `step(1)`'s record).
-        let (events, (kind, cell)) = match &event {
-            Some(e) => (1, EventKind::with_cell(e)),
-            None => (
-                0,
-                lazy.last()
-                    .map_or((EventKind::None, NO_CELL), EventKind::with_cell),
-            ),
-        };
-        *self.info = [
-            events,
-            kind as u32,
-            cell,
-            lazy.current().unwrap_or(NO_CELL),
-            u32::from(lazy.finished()),
-            found_code(lazy.found()),
-        ];
+        let (kind, info) = lazy_step_info(event.as_ref(), lazy);
+        *self.info = info;
         debug_assert_eq!(*self.info, step_info(lazy.clone().get()));
-        if event.is_some() {
-            kind
-        } else {
-            EventKind::None
-        }
+        kind
     }
 
     /// A zero-copy view (`Uint32Array`, indexed by `StepInfo`) of what the last call
