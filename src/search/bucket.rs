@@ -323,13 +323,7 @@ mod tests {
         for lifo in [false, true] {
             let mut q = BucketQueue::new(lifo);
             let mut heap = BinaryHeap::new();
-            let mut x: u64 = 12345;
-            let mut rnd = |m: u64| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                x % m
-            };
+            let mut rnd = crate::search::xorshift(12345);
             for round in 0..3 {
                 for i in 0..2000u32 {
                     let seq = round * 2000 + i;
@@ -367,13 +361,7 @@ mod tests {
         for lifo in [false, true] {
             let mut q = LevelQueue::new(lifo);
             let mut heap = BinaryHeap::new();
-            let mut x: u64 = 777;
-            let mut rnd = |m: u64| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                x % m
-            };
+            let mut rnd = crate::search::xorshift(777);
             for round in 0..3 {
                 for i in 0..3000u32 {
                     let seq = round * 3000 + i;
@@ -532,13 +520,7 @@ mod floor_tests {
     fn pops_in_heap_order() {
         let mut q = FloorQueue::default();
         let mut heap = BinaryHeap::new();
-        let mut x: u64 = 99;
-        let mut rnd = |m: u64| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x % m
-        };
+        let mut rnd = crate::search::xorshift(99);
         for round in 0..3u32 {
             for i in 0..3000u32 {
                 if rnd(3) == 0 {

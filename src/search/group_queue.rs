@@ -515,13 +515,7 @@ mod tests {
             for scale in [1.0 / 4096.0, 1.0, 64.0] {
                 let mut q = GroupQueue::new(lifo, keyed);
                 let mut heap = BinaryHeap::new();
-                let mut x: u64 = 4242;
-                let mut rnd = |m: u64| {
-                    x ^= x << 13;
-                    x ^= x >> 7;
-                    x ^= x << 17;
-                    x % m
-                };
+                let mut rnd = crate::search::xorshift(4242);
                 let mut seq = 0u32;
                 for round in 0..4u32 {
                     for i in 0..4000u32 {
@@ -606,13 +600,7 @@ mod tests {
     fn keyed_sorted_groups_keep_the_order() {
         let mut q = GroupQueue::new(false, true);
         let mut heap = BinaryHeap::new();
-        let mut x: u64 = 99;
-        let mut rnd = |m: u64| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x % m
-        };
+        let mut rnd = crate::search::xorshift(99);
         let mut seq = 0u32;
         let mut tie_of_last = 1000u64;
         for step in 0..20000u32 {

@@ -337,3 +337,16 @@ pub trait StepSearch: Iterator<Item = Event> {
         }
     }
 }
+
+/// Random numbers below `m` for the tests: xorshift64 from `seed` (not 0), the same
+/// sequence for the same seed.
+#[cfg(test)]
+pub(crate) fn xorshift(seed: u64) -> impl FnMut(u64) -> u64 {
+    let mut x = seed;
+    move |m| {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x % m
+    }
+}

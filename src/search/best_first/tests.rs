@@ -463,13 +463,8 @@ fn long_thin_grids_finish_as_the_heap() {
             let grid = Grid::random(w, hgt, rate, seed, &[s, g]).unwrap();
             for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
                 for &tie in TieBreak::ALL {
-                    let heuristic = if neighborhood == Neighborhood::Four {
-                        Heuristic::Manhattan
-                    } else {
-                        Heuristic::Octile
-                    };
+                    // `astar` takes the usual heuristic: Manhattan 4-connected, octile 8-connected.
                     let cfg = BestFirstConfig {
-                        heuristic,
                         tie,
                         ..BestFirstConfig::astar(neighborhood)
                     };
@@ -514,13 +509,8 @@ fn serpentine_past_the_linear_floors_runs_as_the_heap() {
     let (s, g) = (Point::new(0, 0), Point::new(0, hgt - 1));
     for neighborhood in [Neighborhood::Eight, Neighborhood::Four] {
         for &tie in TieBreak::ALL {
-            let heuristic = if neighborhood == Neighborhood::Four {
-                Heuristic::Manhattan
-            } else {
-                Heuristic::Octile
-            };
+            // `astar` takes the usual heuristic: Manhattan 4-connected, octile 8-connected.
             let cfg = BestFirstConfig {
-                heuristic,
                 tie,
                 ..BestFirstConfig::astar(neighborhood)
             };
@@ -541,13 +531,7 @@ fn serpentine_past_the_linear_floors_runs_as_the_heap() {
 /// finishes on the way, against the heap.
 #[test]
 fn random_restarts_on_other_grids_step_as_the_heap() {
-    let mut x: u64 = 99;
-    let mut rnd = |m: u64| {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        x % m
-    };
+    let mut rnd = crate::search::xorshift(99);
     let grids: Vec<Grid> = (0..4)
         .map(|i| Grid::random(3 + 9 * i, 17 - 4 * i, 0.2, i as u64, &[]).unwrap())
         .collect();
