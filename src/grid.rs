@@ -268,6 +268,17 @@ impl Grid {
         &self.blocked
     }
 
+    /// The blocked flags as bytes, 1 blocked and 0 free, row by row: a search's initial
+    /// cell states, copied with one `memcpy` (in wasm one `memory.copy`; a loop turning
+    /// each flag into a byte is not vectorised there and costs about a cycle a cell).
+    pub fn cell_bytes(&self) -> &[u8] {
+        // SAFETY: `bool` is one byte holding 0 or 1 (same size and alignment as `u8`),
+        // and every byte value is a valid `u8`; the slice borrows `self.blocked` as is.
+        unsafe {
+            std::slice::from_raw_parts(self.blocked.as_ptr().cast::<u8>(), self.blocked.len())
+        }
+    }
+
     /// Block or free the cell at `p`.
     pub fn set_blocked(&mut self, p: Point, blocked: bool) -> Result<()> {
         let id = self.checked_id(p)?;
@@ -352,6 +363,17 @@ fn check_size(width: u32, height: u32) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bytes are the flags, 1 blocked and 0 free, after edits too.
+    #[test]
+    fn cell_bytes_are_the_flags() {
+        let mut g = Grid::random(37, 23, 0.3, 5, &[]).unwrap();
+        g.set_blocked(Point::new(3, 4), true).unwrap();
+        g.set_blocked(Point::new(36, 22), false).unwrap();
+        let flags: Vec<u8> = g.cells().iter().map(|&b| u8::from(b)).collect();
+        assert_eq!(g.cell_bytes(), &flags[..]);
+        assert!(g.cell_bytes().contains(&1) && g.cell_bytes().contains(&0));
+    }
 
     #[test]
     fn rejects_bad_sizes() {

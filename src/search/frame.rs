@@ -48,7 +48,7 @@ impl Frame {
         grid.check_endpoint(start, "start")?;
         grid.check_endpoint(goal, "goal")?;
         // Blocked is 1 and Free 0, so the flags are the initial states.
-        let state = grid.cells().iter().map(|&b| b as u8).collect();
+        let state = grid.cell_bytes().to_vec();
         Ok(Frame {
             grid,
             start,
@@ -69,13 +69,11 @@ impl Frame {
         self.grid.check_endpoint(goal, "goal")?;
         self.start = start;
         self.goal = goal;
-        let blocked = self.grid.cells();
+        let blocked = self.grid.cell_bytes();
         if self.touched.len() >= self.state.len() / 16 {
-            // Many cells touched: one pass over the grid (vectorised, a few bytes an
-            // instruction) costs less than a read, a look-up and a store per cell.
-            for (s, &b) in self.state.iter_mut().zip(blocked) {
-                *s = b as u8;
-            }
+            // Many cells touched: a copy of the whole grid (a `memcpy`) costs less than
+            // a read, a look-up and a store per cell.
+            self.state.copy_from_slice(blocked);
             self.touched.clear();
         } else {
             // An indexed loop over both arrays cut to one length, without bound checks
@@ -89,7 +87,7 @@ impl Frame {
                 // of this grid (`set` indexes `state` checked, the plain loops push cells
                 // they read in bounds), and a new grid (`restart_on`) clears the list;
                 // the grid's size never changes otherwise.
-                unsafe { *state.get_unchecked_mut(c) = *blocked.get_unchecked(c) as u8 };
+                unsafe { *state.get_unchecked_mut(c) = *blocked.get_unchecked(c) };
             }
             self.touched.clear();
         }
@@ -111,7 +109,7 @@ impl Frame {
         self.start = start;
         self.goal = goal;
         self.state.clear();
-        self.state.extend(grid.cells().iter().map(|&b| b as u8));
+        self.state.extend_from_slice(grid.cell_bytes());
         self.touched.clear();
         self.counters = Counters::default();
         self.path.clear();
