@@ -186,7 +186,7 @@ pub struct Session {
     goal: Point,
     options: PlannerOptions,
     /// Always set; taken out only when the session is dropped, to be kept for reuse.
-    search: ManuallyDrop<Planned>,
+    search: ManuallyDrop<Box<Planned>>,
     /// The cell states at the end of the complete run, once it is known (a run, or steps
     /// to the end): which cells the whole search reads, for [`Session::set_blocked`].
     end_states: Option<Vec<u8>>,
@@ -254,9 +254,9 @@ impl Session {
                     planner.restart(start, goal)?;
                     planner
                 }
-                None => plan_shared(Arc::clone(grid), start, goal, &options)?,
+                None => Box::new(plan_shared(Arc::clone(grid), start, goal, &options)?),
             },
-            None => plan_shared(Arc::clone(grid), start, goal, &options)?,
+            None => Box::new(plan_shared(Arc::clone(grid), start, goal, &options)?),
         };
         Ok(Session {
             end_states: None,
@@ -399,7 +399,7 @@ impl Session {
     /// checks the record read against `step_one`'s, event by event and read now and then.
     #[inline]
     pub fn step_lazy(&mut self, lazy: &mut LazyRecord) -> Option<Event> {
-        let (event, finished) = match &mut *self.search {
+        let (event, finished) = match &mut **self.search {
             Planned::BestFirst(b) => {
                 let e = b.next();
                 (e, StepSearch::is_finished(b))
@@ -537,7 +537,7 @@ impl Session {
 /// their memory back (done before reporting that wasm memory is exhausted).
 struct Pooled {
     options: PlannerOptions,
-    planner: Planned,
+    planner: Box<Planned>,
 }
 
 /// The most planners kept for reuse (see [`release_pool`]).
@@ -550,7 +550,7 @@ thread_local! {
     static POOL: RefCell<Vec<Pooled>> = const { RefCell::new(Vec::new()) };
 }
 
-fn take_pooled(options: &PlannerOptions) -> Option<Planned> {
+fn take_pooled(options: &PlannerOptions) -> Option<Box<Planned>> {
     POOL.with(|p| {
         let mut pool = p.borrow_mut();
         let i = pool.iter().rposition(|k| k.options == *options)?;
@@ -568,7 +568,7 @@ impl Drop for Session {
         // SAFETY: `search` is not used again: this is the session's last use.
         let planner = unsafe { ManuallyDrop::take(&mut self.search) };
         let cells = planner.grid().len();
-        let keep = matches!(planner, Planned::BestFirst(_) | Planned::Bfs(_))
+        let keep = matches!(*planner, Planned::BestFirst(_) | Planned::Bfs(_))
             && cells <= POOL_CELLS
             && POOL_SIZE > 0;
         if keep {
