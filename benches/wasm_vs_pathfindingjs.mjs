@@ -11,8 +11,10 @@
 // corners kept free. 80×80 at obstacle rates 10–35 % 4-connected, and 512×512 8-connected
 // (no corner cutting: PathFinding.js DiagonalMovement.OnlyWhenNoObstacles, octile H).
 // Timing: each search is repeated after a warm-up and the fastest repetition is kept (the
-// machine is shared, so slower repetitions measure other processes); a category's time is the
-// sum over its maps. Ours = new Search + run() + free() as called from JS (the JS ↔ wasm
+// machine is shared, so slower repetitions measure other processes): 50 repetitions on 80×80
+// (15 until 2026-12-15, too few for the fastest to settle: one case up to 40 % apart between runs), 5 on
+// 512²; native runs before and after the JS side, a case keeping its faster run. A category's
+// time is the sum over its maps. Ours = new Search + run() + free() as called from JS (the JS ↔ wasm
 // crossing and the result object included). PathFinding.js = grid.clone() + findPath (it marks
 // the grid, so a reused grid must be cloned; that is its documented use).
 // Ours runs twice: with the default tie-break (fifo: the paper's stable OPEN, which on open
@@ -75,7 +77,7 @@ const mapsPerRate = quick ? 4 : 20;
 for (const rate of rates) {
   for (let i = 0; i < mapsPerRate; i++) {
     maps.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
-      start: [0, 0], goal: [79, 79], neighborhood: 4, reps: quick ? 5 : 15 });
+      start: [0, 0], goal: [79, 79], neighborhood: 4, reps: quick ? 5 : 50 });
   }
 }
 for (let i = 0; i < (quick ? 1 : 3); i++) {
@@ -85,10 +87,13 @@ for (let i = 0; i < (quick ? 1 : 3); i++) {
 const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name,
   options: { algorithm: 'astar', neighborhood: m.neighborhood, tie } })));
 
-// ---- native, same cases, same statistic
-const native = execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
+// ---- native, same cases, same statistic. It runs once before the JS side and once after it,
+// and each case keeps the faster of the two, so that a change of the machine's load between
+// the native run and the JS run does not land on one side only.
+const runNative = () => execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
   cwd: root, input: JSON.stringify(cases), maxBuffer: 1 << 26, stdio: ['pipe', 'pipe', 'inherit'],
 }).toString().trim().split('\n').map((l) => JSON.parse(l));
+const native = runNative();
 
 // ---- wasm and PathFinding.js
 function pfLength(path) {
@@ -209,6 +214,11 @@ maps.forEach((m, k) => {
     rows.push(row);
   });
   grid.free();
+});
+
+// ---- native again: each case keeps its faster run
+runNative().forEach((again, i) => {
+  rows[i].native = Math.min(rows[i].native, again.micros);
 });
 
 // ---- report
