@@ -48,7 +48,7 @@ impl Frame {
         grid.check_endpoint(start, "start")?;
         grid.check_endpoint(goal, "goal")?;
         // Blocked is 1 and Free 0, so the flags are the initial states.
-        let state = grid.cell_bytes().to_vec();
+        let state = grid.cells().iter().map(|&b| b as u8).collect();
         Ok(Frame {
             grid,
             start,
@@ -109,7 +109,7 @@ impl Frame {
         self.start = start;
         self.goal = goal;
         self.state.clear();
-        self.state.extend_from_slice(grid.cell_bytes());
+        self.state.extend(grid.cells().iter().map(|&b| b as u8));
         self.touched.clear();
         self.counters = Counters::default();
         self.path.clear();
