@@ -27,7 +27,7 @@ const require = createRequire(join(root, 'package.json'));
 const esbuild = require('esbuild');
 const quick = process.argv.includes('--quick');
 const pkg = process.env.COSINE_ASTAR_PKG || join(root, 'www', 'pkg');
-const BATCH_MS = 3;
+const BATCH_MS = 6;
 const WARM_MS = quick ? 1000 : 3000;
 
 // ---- the cases (those of wasm_vs_pathfindingjs.mjs)
@@ -36,7 +36,7 @@ const maps = [];
 for (const rate of [0.10, 0.15, 0.20, 0.25, 0.30, 0.35]) {
   for (let i = 0; i < (quick ? 3 : 20); i++) {
     maps.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
-      start: [0, 0], goal: [79, 79], neighborhood: 4, batches: quick ? 4 : 12 });
+      start: [0, 0], goal: [79, 79], neighborhood: 4, batches: quick ? 4 : 10 });
   }
 }
 for (let i = 0; i < (quick ? 1 : 3); i++) {
@@ -149,6 +149,46 @@ await page.evaluate(({ BATCH_MS }) => {
     grid.free();
     return { pf, pfLength: pfLength(pfPath), rows, sink };
   };
+  // As the last part of wasm_vs_pathfindingjs.mjs: `n` problems between random free cells of
+  // one 80×80 map, default options; PathFinding.js, a new Search per problem and one Search
+  // reused (setEndpoints), taking turns for `rounds` rounds, the fastest round of each kept.
+  window.randomProblems = (rate, n, rounds) => {
+    const [W, H] = [80, 80];
+    const grid = Grid.random(W, H, rate, 1, 0, 0, W - 1, H - 1);
+    const free = [];
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (!grid.isBlocked(x, y)) free.push([x, y]);
+    let seed = 12345;
+    const pick = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return free[seed % free.length]; };
+    const problems = Array.from({ length: n }, () => [pick(), pick()]);
+    const pfGrid = new PF.Grid(W, H, Array.from({ length: H }, (_, y) => Array.from({ length: W }, (_, x) => (grid.isBlocked(x, y) ? 1 : 0))));
+    const f = finder(4);
+    const lengths = { pf: [], fresh: [], reused: [] };
+    const best = { pf: Infinity, fresh: Infinity, reused: Infinity };
+    const timed = (k, run) => { const t0 = performance.now(); run(); best[k] = Math.min(best[k], ((performance.now() - t0) * 1000) / n); };
+    const one = new Search(grid, 0, 0, W - 1, H - 1);
+    let expanded = 0;
+    for (let r = 0; r < rounds; r++) {
+      timed('pf', () => { lengths.pf = problems.map(([a, b]) => pfLength(f.findPath(a[0], a[1], b[0], b[1], pfGrid.clone()))); });
+      timed('fresh', () => {
+        expanded = 0;
+        lengths.fresh = problems.map(([a, b]) => {
+          const s = new Search(grid, a[0], a[1], b[0], b[1]);
+          const x = s.run();
+          s.free();
+          expanded += x.counters.expanded;
+          return x.length;
+        });
+      });
+      timed('reused', () => {
+        lengths.reused = problems.map(([a, b]) => { one.setEndpoints(a[0], a[1], b[0], b[1]); return one.run().length; });
+      });
+    }
+    one.free();
+    grid.free();
+    const same = (a, b) => (a === null && b === null) || (a !== null && b !== null && Math.abs(a - b) < 1e-6);
+    const bad = problems.filter((_, i) => !same(lengths.pf[i], lengths.fresh[i]) || !same(lengths.pf[i], lengths.reused[i])).length;
+    return { ...best, expanded: expanded / n, bad };
+  };
 }, { BATCH_MS });
 
 await page.evaluate(([cs, ms]) => window.warm(cs, ms), [[cases[0], cases[1], cases.at(-1)], WARM_MS]);
@@ -167,6 +207,10 @@ for (let k = 0; k < maps.length; k++) {
     rows.push({ group: c.group, variant: c.variant, small: c.width === 80, pf: out.pf, wasm: r.wasm, step: r.step,
       native: nat.micros, expanded: r.expanded });
   });
+}
+const randomRows = [];
+for (const rate of [0.10, 0.15, 0.20, 0.25, 0.30, 0.35]) {
+  randomRows.push({ rate, ...(await page.evaluate(([rate, n, rounds]) => window.randomProblems(rate, n, rounds), [rate, quick ? 300 : 2000, quick ? 3 : 7])) });
 }
 await browser.close();
 rmSync(dir, { recursive: true, force: true });
@@ -191,4 +235,14 @@ for (const [, variant] of variants) {
   line('all 80×80', variant, rows.filter((r) => r.small && r.variant === variant));
 }
 console.log(`path lengths: ${mismatches === 0 ? 'equal' : `${mismatches} MISMATCHES`} (wasm = PathFinding.js = native on ${rows.length} searches)`);
+console.log(`\none 80×80 map per obstacle rate, ${quick ? 300 : 2000} problems between random free cells, default options, in the browser (µs per problem, fastest of ${quick ? 3 : 7} rounds, the variants in turn):`);
+console.log(['map', 'PF µs', 'new Search µs', 'PF/new', 'reused µs', 'PF/reused', 'our exp', 'path lengths'].join(' | '));
+for (const r of randomRows) {
+  if (r.bad) mismatches++;
+  console.log([`${Math.round(r.rate * 100)} %`, f1(r.pf), f1(r.fresh), f2(r.pf / r.fresh), f1(r.reused), f2(r.pf / r.reused),
+    Math.round(r.expanded), r.bad === 0 ? 'equal' : `${r.bad} MISMATCHES`].join(' | '));
+}
+const all = (k) => sum(randomRows.map((r) => r[k]));
+console.log(['all', f1(all('pf') / randomRows.length), f1(all('fresh') / randomRows.length), f2(all('pf') / all('fresh')),
+  f1(all('reused') / randomRows.length), f2(all('pf') / all('reused')), '', ''].join(' | '));
 if (mismatches) process.exitCode = 1;
