@@ -269,6 +269,18 @@ test("§7: the corner figure filters 0 cells, and the small experiment never fir
     assert.ok(fired.every((t) => /^0 of 3$/.test(t)), `corners: 0 maps where the filter fired (${fired})`);
     const claims = await page.$$eval('figure[data-figure="experiment"] [data-claim]', (li) => li.map((l) => [l.dataset.claim, l.dataset.confirmed]));
     assert.equal(claims.length, 3);
+    // The goal is E throughout the tour (G is the cost from S).
+    const claimText = await page.textContent('figure[data-figure="experiment"] [data-role="claims"]');
+    assert.match(claimText, /deferred variant (reaches E on every map|misses some maps)/);
+    assert.doesNotMatch(claimText, /reaches G\b/);
+    // Its command line breaks between words only, here and at a phone's width.
+    for (const width of [1440, 390]) {
+      await page.setViewportSize({ width, height: 900 });
+      const split = await page.$$eval("code.command span", (spans) => spans.filter((s) => s.getClientRects().length > 1).map((s) => s.textContent));
+      assert.deepEqual(split, [], `no word of a command line broken across lines at ${width} px`);
+      assert.ok((await page.locator("code.command").count()) >= 7, "the commands of §7 and §9");
+    }
+    await page.setViewportSize({ width: 1440, height: 900 });
     assert.ok(await page.locator('figure[data-figure="experiment"] svg.chart').count() >= 4, "the charts are drawn");
     await page.locator("#s7").screenshot({ path: join(ARTIFACTS, "tour-experiment-run.png") });
     assert.deepEqual(errors, []);
@@ -316,6 +328,96 @@ test("predict mode accepts exactly the planner's next expansion (§2, §3 with e
     assert.deepEqual(errors, []);
   } finally {
     await page.close();
+  }
+});
+
+test("§1: walling E in says there is no path left, in words; a wall taken back gives the length again", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const caption = () => page.textContent('figure[data-figure="grid"] figcaption');
+    assert.match(await caption(), /is now \d+ steps\./);
+    // E's free neighbours, from the figure's own grid.
+    const around = await page.evaluate(() => {
+      const f = window.CA.figures.grid, { x, y } = f.spec.goal, out = [];
+      for (const [dx, dy] of [[1, 0], [0, 1], [-1, 0], [0, -1]]) {
+        const [nx, ny] = [x + dx, y + dy];
+        if (nx >= 0 && ny >= 0 && nx < f.spec.width && ny < f.spec.height && !f.grid.isBlocked(nx, ny)) out.push([nx, ny]);
+      }
+      return out;
+    });
+    assert.ok(around.length > 0, "E has a free neighbour");
+    for (const [x, y] of around) await clickCell(page, "grid", x, y);
+    const cut = await caption();
+    assert.match(cut, /no path is left/);
+    assert.doesNotMatch(cut, /none|steps\./, cut);
+    await clickCell(page, "grid", around[0][0], around[0][1]);
+    assert.match(await caption(), /is now \d+ steps\./);
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("§3: the note under OPEN names what really decides between the cells at its head, for every tie-break", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const box = 'figure[data-figure="open"]';
+    let sameG = 0;
+    for (const t of TIES) {
+      await page.selectOption(`${box} select[data-role="tie"]`, t);
+      for (let step = 0; step < 40; step++) {
+        const { note, head } = await page.evaluate(() => {
+          const f = window.CA.figures.open, o = f.need().openList(8);
+          return { note: f.listNote.textContent, head: o.entries.map((e) => ({ f: e.f, g: e.g, tied: e.tied })) };
+        });
+        const sameF = head.filter((e) => e.f === head[0]?.f);
+        if (t === "high-g" || t === "low-g") {
+          if (sameF.length > 1 && sameF.every((e) => e.g === head[0].g)) {
+            // Equal F and equal G: G cannot decide.
+            assert.match(note, /G cannot decide between them, so the order of entry \(first in first\) does/, `${t} step ${step}: ${note}`);
+            sameG++;
+          } else if (sameF.length > 1 && head[0].tied === 1) {
+            assert.match(note, new RegExp(`share F = .*: the ${t === "high-g" ? "larger" : "smaller"} G decides`), `${t} step ${step}: ${note}`);
+          }
+        } else if (head[0]?.tied > 1) {
+          assert.match(note, /order of entry/, `${t} step ${step}: ${note}`);
+        }
+        await page.click(`${box} button[data-role="step"]`);
+      }
+    }
+    assert.ok(sameG > 0, "some step has cells of equal F and equal G at OPEN's head");
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("every link from the tour to the workbench opens it on the figure's map with the figure's planners", async () => {
+  for (const base of [server.url, fileUrl(WWW_DIR) + "/"]) {
+    const { page, errors } = await open(base + "tour.html", 1440, 900);
+    try {
+      const links = await page.$$eval("a.workbench-link", (as) => as.map((a) => ({ href: a.getAttribute("href"), text: a.textContent })));
+      // Seven figures and the six rows of §9.
+      assert.ok(links.length >= 13, `${links.length} links to the workbench`);
+      for (const l of links) assert.match(l.href, /^index\.html#w=\d+&h=\d+&rate=[\d.]+&seed=\d+/, `“${l.text}” links to ${l.href}`);
+      // §6's link: its map and both planners arrive in the workbench.
+      const want = await page.evaluate(() => {
+        const m = window.CA.figures.fail.spec;
+        return { width: m.width, height: m.height, seed: m.seed };
+      });
+      await page.click('figure[data-figure="fail"] a.workbench-link');
+      await page.waitForFunction(() => window.CA && window.CA.app && window.CA.app.activePanes().every((p) => p.search));
+      const got = await page.evaluate(() => {
+        const a = window.CA.app, src = a.model.source;
+        return { width: src.width, height: src.height, seed: src.seed, algos: a.activePanes().map((p) => p.opts.algorithm), filter: a.activePanes()[1]?.opts.filter };
+      });
+      assert.deepEqual({ width: got.width, height: got.height, seed: got.seed }, want, "the figure's map");
+      assert.deepEqual(got.algos, ["bfs", "improved"], "the figure's planners, side by side");
+      assert.equal(got.filter, "strict");
+      assert.deepEqual(errors, []);
+    } finally {
+      await page.close();
+    }
   }
 });
 

@@ -21,7 +21,7 @@ import { CornerSection } from "../tour/figures/corner.js";
 import { ExperimentSection } from "../tour/figures/experiment.js";
 import { MilpSection } from "../tour/figures/milp.js";
 import { cliCommand } from "../tour/maps.js";
-import { workbenchLink } from "../tour/common.js";
+import { command, workbenchLink } from "../tour/common.js";
 import { markTourSeen } from "../workbench/tour-offer.js";
 
 showUncaught();
@@ -54,7 +54,7 @@ function fillTry() {
   if (!list) return;
   for (const [name, map, algo, panes] of TRY) {
     const spec = MAPS[map];
-    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, "in the workbench"), el("code", { text: cliCommand(spec, algo) })]));
+    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, "in the workbench"), command(cliCommand(spec, algo))]));
   }
 }
 

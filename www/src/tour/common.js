@@ -68,6 +68,17 @@ export function question(parent, id, text) {
 }
 
 /**
+ * A command line as code whose lines break only between words: each word (an option, its
+ * value) is kept whole, so that a command read off a projector or a phone is typed right.
+ * The text copied is the command as is.
+ * @param {string} text
+ */
+export function command(text) {
+  const words = text.split(" ");
+  return el("code", { class: "command" }, words.flatMap((w, i) => (i ? [" ", el("span", { text: w })] : [el("span", { text: w })])));
+}
+
+/**
  * A link to the workbench on a figure's map, with up to two planners.
  * @param {MapSpec} spec
  * @param {Partial<PaneOptions>[]} panes
@@ -80,6 +91,6 @@ export function workbenchLink(spec, panes, text) {
     goal: spec.goal,
   };
   const full = panes.map((p) => ({ ...defaultOptions(p.algorithm || "astar"), ...p }));
-  const hash = encodeHash(/** @type {any} */ (model), full, full.length > 1);
+  const { hash } = encodeHash(/** @type {any} */ (model), full, full.length > 1);
   return el("a", { class: "workbench-link", href: "index.html" + hash, text: text || "Open this map in the workbench →" });
 }

@@ -5,7 +5,7 @@ import { el } from "../../core/dom.js";
 import { errText, fmt } from "../../core/format.js";
 import { wasm } from "../../core/wasm.js";
 import { chartLegend, lineChart } from "../../workbench/charts.js";
-import { live } from "../common.js";
+import { command, live } from "../common.js";
 
 export const RATES = [0.1, 0.15, 0.2, 0.25, 0.3, 0.35];
 export const ALGOS = ["bfs", "astar", "improved-strict", "improved-deferred"];
@@ -153,7 +153,7 @@ export class ExperimentSection {
       claim("Deviation from the shortest path only 0.0012 % at 20 %", d20.mean_deviation !== null && Math.abs(d20.mean_deviation - 0.000012) < 0.000006,
         `Here improved A* deviates by ${pct(d20.mean_deviation, 4)} at 20 % (corners). On a 4-connected grid a detour costs at least 2 steps. The shortest corner-to-corner path on an 80×80 map at 20 % (seed 1) has ${l80} steps, so one map off by the least possible, among 100, gives a mean of 2/${l80}/100 = ${pct(least, 4)} — ${fmt(least / 0.000012, 0)} times 0.0012 %. 100 maps cannot produce 0.0012 %.`, "deviation"),
       claim("A higher success rate than plain A*", worstSuccess >= 1,
-        `With S and E anywhere, the strict filter reaches E on as few as ${pct(worstSuccess, 0)} of the maps at one rate, where BFS always does (every map has a path). The deferred variant ${deferredAll ? "reaches G on every map" : "misses some maps"}.`, "success"),
+        `With S and E anywhere, the strict filter reaches E on as few as ${pct(worstSuccess, 0)} of the maps at one rate, where BFS always does (every map has a path). The deferred variant ${deferredAll ? "reaches E on every map" : "misses some maps"}.`, "success"),
     ]);
     this.out.replaceChildren(
       el("div", { class: "table-scroll" }, [table]),
@@ -161,7 +161,7 @@ export class ExperimentSection {
       charts,
       el("h3", { text: "The paper's claims, against this run" }),
       claims,
-      el("p", { class: "exp-cli" }, ["The same run on the command line: ", el("code", { text: `cosine-astar experiment --size ${size} --maps ${maps} --algos ${ALGOS.join(",")} --pairs corners` }), " (and --pairs random)."]),
+      el("p", { class: "exp-cli" }, ["The same run on the command line: ", command(`cosine-astar experiment --size ${size} --maps ${maps} --algos ${ALGOS.join(",")} --pairs corners`), " (and ", command("--pairs random"), ")."]),
     );
   }
 }

@@ -66,7 +66,7 @@ export class GridFigure extends Figure {
     this.status.textContent = res.found
       ? `Shortest path from S to E: ${res.length} steps (found by BFS, section 2).`
       : "No path: the walls cut E off from S.";
-    live("s1-length", res.found ? res.length : "none");
+    live("s1-length", res.found ? `${res.length} steps` : "gone: no path is left");
     this.redraw();
   }
 

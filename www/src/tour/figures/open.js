@@ -66,7 +66,25 @@ export class OpenSection extends SearchFigure {
       ),
     );
     const first = ordered.entries[0];
-    this.listNote.textContent = (ordered.open > ROWS ? `… and ${ordered.open - ROWS} more. ` : "") +
-      (first && first.tied > 1 ? `${first.tied} cells share F = ${fmt(first.f, 2)}${first.tieKey === null ? "" : " and G = " + fmt(first.tieKey, 0)}: the ${TIE_NOTE[this.tie]} decides.` : "");
+    this.listNote.textContent = (ordered.open > ROWS ? `… and ${ordered.open - ROWS} more. ` : "") + (first ? tieNote(this.tie, first, ordered.entries, ordered.open) : "");
   }
+}
+
+/**
+ * What decides between the cells at the head of OPEN: with fifo or lifo the order of entry;
+ * with high-g or low-g first G, and between cells of equal F and equal G the order of entry
+ * (first in first), the planner's last key.
+ * @param {string} tie
+ * @param {{ f: number, tieKey: number | null, tied: number }} first
+ * @param {{ f: number }[]} shown the rows shown, from the head
+ * @param {number} open how many cells OPEN holds
+ */
+export function tieNote(tie, first, shown, open) {
+  const f = fmt(first.f, 2);
+  if (first.tieKey === null) return first.tied > 1 ? `${first.tied} cells share F = ${f}: the ${TIE_NOTE[tie]} decides.` : "";
+  if (first.tied > 1) {
+    return `${first.tied} cells share F = ${f} and G = ${fmt(first.tieKey, 0)}: G cannot decide between them, so the order of entry (first in first) does.`;
+  }
+  const sameF = shown.filter((c) => c.f === first.f).length;
+  return sameF > 1 ? `${sameF === shown.length && open > shown.length ? "At least " + sameF : sameF} cells share F = ${f}: the ${TIE_NOTE[tie]} decides.` : "";
 }
