@@ -13,8 +13,8 @@
 //! façade's plain-Rust layer) restarted + `step(1)` and the step-info numbers refreshed per
 //! event, as `Search.stepOne()` did; `stepone`: the same through `Session::step_one`, the
 //! view's numbers from the event, as `Search.stepOne()` did next; `lazy`: through
-//! `Session::step_lazy` into a `LazyRecord` (its lists left to be filled in when read), as
-//! `Search.stepOne()` does now. Prints the events and the time per event; under
+//! `Session::step_lazy_kind` into a `LazyRecord` (its lists left to be filled in when read,
+//! the event written straight into it), as `Search.stepOne()` does now. Prints the events and the time per event; under
 //! callgrind, `--toggle-collect='step_cost::measured'` counts the searches alone.
 
 use std::hint::black_box;
@@ -25,7 +25,7 @@ use cosine_astar::grid::{Grid, Point};
 use cosine_astar::movingai::{parse_map, parse_scen};
 use cosine_astar::planner::{plan_shared, PlannerOptions};
 use cosine_astar::search::{StepSearch, TieBreak};
-use cosine_astar::wasm::search::{lazy_step_info, step_info, EventKind};
+use cosine_astar::wasm::search::{lazy_kind_info, step_info, EventKind};
 use cosine_astar::wasm::session::{LazyRecord, Session, StepRecord};
 
 /// One measured pass over the problems; returns the events done (and a checksum).
@@ -107,9 +107,9 @@ fn measured(
                 session
                     .set_endpoints(s, g, lazy.get_mut())
                     .expect("endpoints");
-                while let Some(e) = session.step_lazy(&mut lazy) {
+                while let Some(did) = session.step_lazy_kind(&mut lazy) {
                     // What `Search.stepOne()` writes into its step-info view.
-                    info = black_box(lazy_step_info(Some(&e), &lazy).1);
+                    info = black_box(lazy_kind_info(Some(did), &lazy).1);
                     events += 1;
                     sum += u64::from(info[2]);
                 }

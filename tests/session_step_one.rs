@@ -6,6 +6,7 @@
 use cosine_astar::grid::{Grid, Neighborhood, Point};
 use cosine_astar::planner::{Algorithm, PlannerOptions};
 use cosine_astar::search::{StepSearch, TieBreak};
+use cosine_astar::wasm::search::EventKind;
 use cosine_astar::wasm::session::{Session, StepRecord};
 
 const EVERY_TIE: [TieBreak; 4] = [
@@ -86,9 +87,10 @@ fn step_one_leaves_the_record_of_step_1() {
     );
 }
 
-/// `Session::step_lazy` (what `Search.stepOne()` calls) into a `LazyRecord` gives, whenever
-/// the record is read, exactly the record `Session::step_one` leaves, and its scalars (current
-/// node, last event, end) without a read; the record is read after every step, every few steps
+/// `Session::step_lazy_kind` (what `Search.stepOne()` calls) and `Session::step_lazy` into a
+/// `LazyRecord` give, whenever the record is read, exactly the record `Session::step_one`
+/// leaves, the event's kind and cell, and the record's scalars (current node, last event,
+/// end) without a read; the record is read after every step, every few steps
 /// (lists left pending over several events) or never until the end, and an eager call
 /// (`step(n)`, `seek`) in between takes the filled record. Every planner, connectivity and
 /// tie-break, whole searches on 1×1, 1×7, 7×1, 12×9 and 30×30 grids.
@@ -116,7 +118,15 @@ fn a_lazy_record_reads_as_the_eager_one() {
                     lazy.seek(i / 2, rl.get_mut()).unwrap();
                 }
                 let e = eager.step_one(&mut re);
-                let l = lazy.step_lazy(&mut rl);
+                // `step_lazy_kind` (what `Search.stepOne()` calls) and `step_lazy` in turn:
+                // the kind and cell it tells are those of the event, which is the last.
+                let l = if i % 2 == 0 {
+                    let did = lazy.step_lazy_kind(&mut rl);
+                    assert_eq!(did, e.as_ref().map(EventKind::with_cell), "{what}: {i}");
+                    did.map(|_| *rl.last().expect("an event done is the last"))
+                } else {
+                    lazy.step_lazy(&mut rl)
+                };
                 assert_eq!(e, l, "{what}: event {i}");
                 assert_eq!(rl.current(), re.current, "{what}: {i}");
                 assert_eq!(rl.last(), re.last.as_ref(), "{what}: {i}");

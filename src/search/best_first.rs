@@ -18,12 +18,14 @@ use crate::grid::{Grid, Neighborhood, Neighbors, Point};
 use crate::heuristic::{cross_product, Cosine, Heuristic};
 
 mod config;
+mod lazy;
 mod list;
 mod plain;
 mod plain4;
 mod plain8;
 
 pub use config::{check_cosine_parameters, BestFirstConfig, FilterMode, TieBreak};
+pub use lazy::Stepped;
 use plain::{plain_loop, PlainFloors, PlainGroups};
 use plain4::{plain_buckets, plain_levels};
 use plain8::plain_loop8;
@@ -190,6 +192,74 @@ struct Around4 {
     ng: f64,
     /// The expanded cell's H.
     hq: f64,
+    /// The F of a neighbour towards the goal and of one away from it (the same with the
+    /// zero heuristic): the expanded cell's F + 0 and + 2 (+ 1 and + 1), in integers, so
+    /// the queue's level needs no cast from G + H.
+    f_closer: u32,
+    f_away: u32,
+}
+
+/// A neighbour's visit on the integer-F path ([`BestFirst::int4_visit`]): an `open` of
+/// `cell` when `opened`, else an `update`, reached from `parent` with G `g` and H `h`.
+#[derive(Debug, Clone, Copy)]
+struct Visit {
+    opened: bool,
+    cell: u32,
+    parent: u32,
+    g: f64,
+    h: f64,
+}
+
+impl Visit {
+    #[inline(always)]
+    fn event(self) -> Event {
+        let Visit {
+            opened,
+            cell,
+            parent,
+            g,
+            h,
+        } = self;
+        if opened {
+            Event::Open {
+                cell,
+                parent: Some(parent),
+                g,
+                h,
+                f: g + h,
+            }
+        } else {
+            Event::Update {
+                cell,
+                parent,
+                g,
+                h,
+                f: g + h,
+            }
+        }
+    }
+}
+
+/// An expansion on the integer-F path ([`BestFirst::int4_expand`]): `cell` with its G,
+/// H and (integer) F.
+#[derive(Debug, Clone, Copy)]
+struct Expansion {
+    cell: u32,
+    g: f64,
+    h: f64,
+    f: u32,
+}
+
+impl Expansion {
+    #[inline(always)]
+    fn event(self) -> Event {
+        Event::Expand {
+            cell: self.cell,
+            g: self.g,
+            h: self.h,
+            f: self.f as f64,
+        }
+    }
 }
 
 impl BestFirst {
@@ -634,6 +704,12 @@ impl BestFirst {
     /// `update` (the cell is open with a larger G: `todo` holds only those).
     #[inline(always)]
     fn int4_visit(&mut self) -> Event {
+        self.int4_visit_raw().event()
+    }
+
+    /// [`int4_visit`](Self::int4_visit), its event as numbers (see [`Visit`]).
+    #[inline(always)]
+    fn int4_visit_raw(&mut self) -> Visit {
         const FREE: u8 = CellState::Free as u8;
         let a = &mut self.around4;
         debug_assert!(a.todo != 0);
@@ -643,6 +719,7 @@ impl BestFirst {
             self.phase = Phase::Pop;
         }
         let (ng, hq, closer) = (a.ng, a.hq, a.closer >> d & 1 == 1);
+        let f = if closer { a.f_closer } else { a.f_away };
         let q = self.current;
         // Right (+1), down (+w), left (-1), up (-w).
         let by = if d & 1 == 0 {
@@ -671,42 +748,47 @@ impl BestFirst {
             c.open_size += 1;
             c.max_open = c.max_open.max(c.open_size);
             c.opened += 1;
-            self.push_int4(n, ng, h);
-            return Event::Open {
+            self.push_int4(n, f, h);
+            return Visit {
+                opened: true,
                 cell: n,
-                parent: Some(q),
+                parent: q,
                 g: ng,
                 h,
-                f: ng + h,
             };
         }
         debug_assert_eq!(self.frame.state[i], CellState::Open as u8);
         let h = self.h[i];
-        self.push_int4(n, ng, h);
+        self.push_int4(n, f, h);
         self.frame.counters.updated += 1;
-        Event::Update {
+        Visit {
+            opened: false,
             cell: n,
             parent: q,
             g: ng,
             h,
-            f: ng + h,
         }
     }
 
-    /// [`push_open`](Self::push_open) on the level or bucket queue of `cell`, whose G and
-    /// H are `g` and `h`.
+    /// [`push_open`](Self::push_open) on the level or bucket queue of `cell`, whose F and
+    /// H are `f` and `h`.
     #[inline(always)]
-    fn push_int4(&mut self, cell: u32, g: f64, h: f64) {
+    fn push_int4(&mut self, cell: u32, f: u32, h: f64) {
+        debug_assert_eq!(
+            f as f64,
+            self.g[cell as usize] + self.h[cell as usize],
+            "cell {cell}"
+        );
         self.seq += 1;
         match &mut self.open {
-            Open::Levels(queue) => queue.push((g + h) as u32, cell),
+            Open::Levels(queue) => queue.push(f, cell),
             Open::Buckets { queue, top } => {
                 let sub = match self.cfg.tie {
                     TieBreak::HighG => h as u32,
                     TieBreak::LowG => *top - h as u32,
                     TieBreak::Fifo | TieBreak::Lifo => 0,
                 };
-                queue.push((g + h) as u32, sub, cell);
+                queue.push(f, sub, cell);
             }
             _ => unreachable!("step_int4 serves the level and bucket queues"),
         }
@@ -722,12 +804,24 @@ impl BestFirst {
     /// is then one event, without a look at the cells that give none.
     #[inline(never)]
     fn step_int4(&mut self) -> Option<Event> {
-        const FREE: u8 = CellState::Free as u8;
-        const OPEN: u8 = CellState::Open as u8;
-        let w = self.frame.grid.width();
         if self.phase == Phase::Neighbors {
             return Some(self.int4_visit());
         }
+        match self.int4_expand() {
+            Some(x) => Some(x.event()),
+            // OPEN is empty: the general step ends the search (its pop finds nothing either).
+            None => self.step_general(),
+        }
+    }
+
+    /// The pop and expansion of [`step_int4`](Self::step_int4) (phase `Pop`), its `expand`
+    /// event as numbers; `None`, with nothing changed but stale entries dropped, when OPEN
+    /// is empty.
+    #[inline(always)]
+    fn int4_expand(&mut self) -> Option<Expansion> {
+        const FREE: u8 = CellState::Free as u8;
+        const OPEN: u8 = CellState::Open as u8;
+        let w = self.frame.grid.width();
         debug_assert!(self.phase == Phase::Pop);
         let state = &self.frame.state;
         let (g, h) = (&self.g, &self.h);
@@ -752,10 +846,7 @@ impl BestFirst {
             },
             _ => unreachable!("step_int4 serves the level and bucket queues"),
         };
-        // OPEN is empty: the general step ends the search (its pop finds nothing either).
-        let Some((f, q)) = popped else {
-            return self.step_general();
-        };
+        let (f, q) = popped?;
         let qi = q as usize;
         // `frame.set`: the cell is open (`live`), so it was touched already.
         self.frame.state[qi] = CellState::Closed as u8;
@@ -783,11 +874,14 @@ impl BestFirst {
                 | u8::from(y < goal.y) << 1
                 | u8::from(x > goal.x) << 2
                 | u8::from(y > goal.y) << 3;
+            let zero = self.cfg.heuristic == Heuristic::Zero;
             self.around4 = Around4 {
                 todo,
                 closer,
                 ng,
                 hq,
+                f_closer: if zero { f + 1 } else { f },
+                f_away: if zero { f + 1 } else { f + 2 },
             };
             self.current = q;
             self.phase = if todo != 0 {
@@ -796,11 +890,11 @@ impl BestFirst {
                 Phase::Pop
             };
         }
-        Some(Event::Expand {
+        Some(Expansion {
             cell: q,
             g: gq,
             h: hq,
-            f: f as f64,
+            f,
         })
     }
 

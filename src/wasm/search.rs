@@ -225,8 +225,18 @@ pub fn lazy_step_info(
     event: Option<&crate::search::Event>,
     lazy: &LazyRecord,
 ) -> (EventKind, [u32; StepInfo::Len as usize]) {
-    let (events, (kind, cell)) = match event {
-        Some(e) => (1, EventKind::with_cell(e)),
+    lazy_kind_info(event.map(EventKind::with_cell), lazy)
+}
+
+/// [`lazy_step_info`] from the kind and cell of the event done
+/// ([`Session::step_lazy_kind`], `None` for none), as [`Search::step_one`] calls it.
+#[inline]
+pub fn lazy_kind_info(
+    did: Option<(EventKind, u32)>,
+    lazy: &LazyRecord,
+) -> (EventKind, [u32; StepInfo::Len as usize]) {
+    let (events, (kind, cell)) = match did {
+        Some(kc) => (1, kc),
         None => (
             0,
             lazy.last()
@@ -241,14 +251,7 @@ pub fn lazy_step_info(
         u32::from(lazy.finished()),
         found_code(lazy.found()),
     ];
-    (
-        if event.is_some() {
-            kind
-        } else {
-            EventKind::None
-        },
-        info,
-    )
+    (if did.is_some() { kind } else { EventKind::None }, info)
 }
 
 /// A step-wise search over a copy of a grid (JS class `Search`).
@@ -319,8 +322,8 @@ impl Search {
     pub fn step_one(&mut self) -> EventKind {
         let lazy = &mut *self.record.borrow_mut();
         // The record's lists are filled in only if the `StepChanges` object is read.
-        let event = self.session.step_lazy(lazy);
-        let (kind, info) = lazy_step_info(event.as_ref(), lazy);
+        let did = self.session.step_lazy_kind(lazy);
+        let (kind, info) = lazy_kind_info(did, lazy);
         *self.info = info;
         debug_assert_eq!(*self.info, step_info(lazy.clone().get()));
         kind

@@ -8,9 +8,11 @@ use std::cell::RefCell;
 use std::mem::ManuallyDrop;
 use std::sync::Arc;
 
+use super::search::EventKind;
 use crate::error::Result;
 use crate::grid::{Grid, Point};
 use crate::planner::{plan_shared, Planned, PlannerOptions};
+use crate::search::best_first::Stepped;
 use crate::search::{read_round, CellInfo, Event, Outcome, StepSearch};
 
 /// What the last [`Session::step`] changed. Its buffers are reused from call to call,
@@ -394,37 +396,78 @@ impl Session {
 
     /// [`step_one`](Self::step_one) into a [`LazyRecord`]: does one event (none when the
     /// search has ended) and returns it, setting only the record's current node, last event
-    /// and end; its `events` and cell lists are filled in when it is read. The best-first
-    /// searches step without going through [`Planned`]'s dispatch. `tests/session_step_one.rs`
-    /// checks the record read against `step_one`'s, event by event and read now and then.
+    /// and end; its `events` and cell lists are filled in when it is read.
+    /// `tests/session_step_one.rs` checks the record read against `step_one`'s, event by
+    /// event and read now and then. [`step_lazy_kind`](Self::step_lazy_kind) with the
+    /// event itself.
     #[inline]
     pub fn step_lazy(&mut self, lazy: &mut LazyRecord) -> Option<Event> {
-        let (event, finished) = match &mut **self.search {
-            Planned::BestFirst(b) => {
-                let e = b.next();
-                (e, StepSearch::is_finished(b))
-            }
-            other => {
-                let e = other.next();
-                (e, other.is_finished())
-            }
-        };
+        self.step_lazy_kind(lazy)?;
+        Some(lazy.rec.last.expect("an event done is the last one"))
+    }
+
+    /// [`step_lazy`](Self::step_lazy) telling the event's kind and cell (`NO_CELL` when
+    /// none: [`EventKind::with_cell`]) instead of handing the event back; `None` when the
+    /// search had ended. What `Search.stepOne()` calls: a best-first search writes its event
+    /// straight into the record (`BestFirst::step_into`), without going through
+    /// [`Planned`]'s dispatch.
+    #[inline]
+    pub fn step_lazy_kind(&mut self, lazy: &mut LazyRecord) -> Option<(EventKind, u32)> {
+        if let Planned::BestFirst(b) = &mut **self.search {
+            let rec = &mut lazy.rec;
+            // A neighbour's visit or a pop: the search goes on (an expanded goal is found
+            // by the next event), and the current node changes on an expansion only.
+            let did = match b.step_into(&mut rec.last) {
+                Stepped::Open(cell) => (EventKind::Open, cell),
+                Stepped::Update(cell) => (EventKind::Update, cell),
+                Stepped::Expand(cell) => {
+                    rec.current = Some(cell);
+                    (EventKind::Expand, cell)
+                }
+                other => return self.lazy_other(other, lazy),
+            };
+            lazy.pending = Some(true);
+            rec.finished = false;
+            rec.found = None;
+            return Some(did);
+        }
+        self.lazy_other(Stepped::Other, lazy)
+    }
+
+    /// [`step_lazy_kind`](Self::step_lazy_kind) for every other event: of a best-first
+    /// search whose `step_into` did `stepped` (`Other`: the event is in the record;
+    /// `Nothing`: none), or of another planner (`stepped` is then ignored: its event is
+    /// done here). Out of line: the best-first visits and pops stay a small function.
+    #[inline(never)]
+    fn lazy_other(&mut self, stepped: Stepped, lazy: &mut LazyRecord) -> Option<(EventKind, u32)> {
         let rec = &mut lazy.rec;
-        match event {
-            Some(e) => {
+        let did = match &mut **self.search {
+            Planned::BestFirst(_) => match stepped {
+                Stepped::Open(_) | Stepped::Update(_) | Stepped::Expand(_) => {
+                    unreachable!("step_lazy_kind records these")
+                }
+                Stepped::Other => {
+                    let e = rec.last.as_ref().expect("step_into wrote its event");
+                    rec.current = current_after(e, rec.current);
+                    Some(EventKind::with_cell(e))
+                }
+                Stepped::Nothing => None,
+            },
+            other => other.next().map(|e| {
                 rec.current = current_after(&e, rec.current);
                 rec.last = Some(e);
-                lazy.pending = Some(true);
-            }
-            None => lazy.pending = Some(false),
-        }
+                EventKind::with_cell(&e)
+            }),
+        };
+        let finished = self.search.is_finished();
+        lazy.pending = Some(did.is_some());
         rec.finished = finished;
         if finished {
             self.note_finished(lazy);
         } else {
             rec.found = None;
         }
-        event
+        did
     }
 
     /// The end of a search in a lazy record, and its final states kept.
