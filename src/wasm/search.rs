@@ -319,6 +319,10 @@ impl Search {
     /// as well: [`stepInfo()`](Search::step_info)'s view (the event's cell, the current
     /// node, the end) and this search's `StepChanges` object.
     #[wasm_bindgen(js_name = stepOne)]
+    // Inline into the export wasm-bindgen makes for it: one call less per event (rustc
+    // reports the attribute unused on that export, where it lands too).
+    #[allow(unused_attributes)]
+    #[inline(always)]
     pub fn step_one(&mut self) -> EventKind {
         let lazy = &mut *self.record.borrow_mut();
         // The record's lists are filled in only if the `StepChanges` object is read.
