@@ -226,7 +226,7 @@ const f1 = (x) => x.toFixed(1), f2 = (x) => x.toFixed(2);
 const t = (rs, k) => sum(rs.map((r) => r[k]));
 console.log(`cosine-astar wasm (${wasmBytes.length} B .wasm from www/pkg, wasm-opt) vs PathFinding.js ${require('pathfinding/package.json').version} AStarFinder vs native (cargo --release), node ${process.version}, load average ${loadavg().map(f1).join(' ')}`);
 console.log(`µs per search (fastest of the repetitions, averaged over maps); expansions per search; ratios: PF/wasm ≥ 10, wasm/native ≤ 1.3, step/run ≤ 3 are the goals; step = one event per call, ${hasStepOne ? 'stepOne() + stepInfo() as the page steps' : 'step(1).finished (this build has no stepOne())'} (${stepSink ? 'read' : 'none'})`);
-console.log(['category', 'ours', 'maps', 'PF µs', 'wasm µs', 'native µs', 'PF exp', 'our exp', 'PF/wasm', 'PF/wasm per exp', 'wasm/native', 'step/run'].join(' | '));
+console.log(['category', 'ours', 'maps', 'PF µs', 'wasm µs', 'native µs', 'PF exp', 'our exp', 'PF/wasm', 'PF/wasm per exp', 'wasm/native', 'inside/native', 'step/run'].join(' | '));
 const groups = [...new Set(rows.map((r) => r.group))];
 const line = (label, variant, rs) => {
   const n = rs.length;
@@ -234,7 +234,7 @@ const line = (label, variant, rs) => {
     Math.round(t(rs, 'pfExpanded') / n), Math.round(t(rs, 'expanded') / n),
     f2(t(rs, 'pf') / t(rs, 'wasm')),
     f2((t(rs, 'pf') / t(rs, 'pfExpanded')) / (t(rs, 'wasm') / t(rs, 'expanded'))),
-    f2(t(rs, 'wasm') / t(rs, 'native')), rs[0].small ? f2(t(rs, 'step') / t(rs, 'wasm')) : '-'].join(' | '));
+    f2(t(rs, 'wasm') / t(rs, 'native')), f2(t(rs, 'inside') / t(rs, 'native')), rs[0].small ? f2(t(rs, 'step') / t(rs, 'wasm')) : '-'].join(' | '));
 };
 for (const [, variant] of variants) {
   for (const g of groups) line(g, variant, rows.filter((r) => r.group === g && r.variant === variant));
