@@ -41,3 +41,33 @@ export const errText = (e) => (e instanceof Error ? e.message : e && typeof e ==
  * @param {number} c
  */
 export const degrees = (c) => (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
+
+/**
+ * A count and its noun, singular for 1: "1 cell", "644 cells" (thousands separated).
+ * @param {number} n
+ * @param {string} one the singular
+ * @param {string} [many] the plural (one + "s")
+ */
+export const count = (n, one, many) => `${int(n)} ${Number(n) === 1 ? one : many || one + "s"}`;
+
+/**
+ * How B's count compares with A's, in words a student reads correctly: "the same" only when
+ * the counts are equal; "+0.5 %" (one decimal) under 1 %, "under 0.1 % more" below that;
+ * a whole percent up to ten times apart; "644 times fewer" / "12 times as many" beyond.
+ * Null when A's count is 0 or B's is 0 (nothing to divide by, or B did nothing: the counts say it).
+ * @param {number} b
+ * @param {number} a
+ * @returns {string | null}
+ */
+export function comparePercent(b, a) {
+  if (!(a > 0) || !(b > 0)) return null;
+  if (b === a) return "the same";
+  if (a >= 10 * b) return `${Math.round(a / b).toLocaleString("en-US")} times fewer`;
+  if (b >= 10 * a) return `${Math.round(b / a).toLocaleString("en-US")} times as many`;
+  const d = (100 * (b - a)) / a;
+  const sign = d < 0 ? "−" : "+";
+  const m = Math.abs(d);
+  if (m < 0.05) return `under 0.1 % ${d < 0 ? "fewer" : "more"}`;
+  if (m < 1) return `${sign}${m.toFixed(1)} %`;
+  return `${sign}${Math.round(m)} %`;
+}

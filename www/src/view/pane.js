@@ -2,7 +2,7 @@
 // and a plain-language verdict when it ends. Panes are moved along the shared timeline by
 // event index; step back is Search.seek (reset + replay in wasm), so it is exact.
 import { el } from "../core/dom.js";
-import { degrees, errText, fmt, int } from "../core/format.js";
+import { count, degrees, errText, fmt, int } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
 import { colors } from "../palette.js";
 import { checkOptions, defaultOptions, describe, filters, knownPlanner, tieName, toWasmOptions } from "../planners.js";
@@ -65,6 +65,8 @@ export class Pane {
     this.calloutHidden = false;
     this.calloutHtml = "";
     this.tipHtml = "";
+    /** walls on the map of the last build (the strict failure's note says whether there are any) */
+    this.walls = 0;
     /** @type {Record<string, HTMLElement>} */
     this.counterEls = {};
     const id = `pane-${index}`;
@@ -190,6 +192,7 @@ export class Pane {
     this.final = null;
     this.current = null;
     this.job = null;
+    this.walls = model.g.blockedCount();
     const problem = checkOptions(this.opts, model);
     try {
       if (problem) throw new Error(problem);
@@ -252,6 +255,7 @@ export class Pane {
     if (!s) return false;
     const r = s.setBlocked(wall.x, wall.y, wall.blocked);
     if (r === "rebuild") return false;
+    this.walls += wall.blocked ? 1 : -1; // editWall is called only for a wall that changed
     if (r !== "same") this.runStale = true;
     if (r === "restarted") {
       this.last = null;
@@ -504,6 +508,19 @@ export class Pane {
   }
 
   /**
+   * What the strict filter did when it left no path, in words that fit the case: it dropped
+   * every neighbour of S (OPEN ran empty after one expansion), or, on a map with no walls,
+   * the cells every way to E passes, or the ways around the walls.
+   * @param {wasm_bindgen.SearchCounters} c
+   */
+  strictFailure(c) {
+    const n = count(c.filtered, "neighbour");
+    if (c.expanded <= 1) return `The strict filter dropped every neighbour of S (${n}), so OPEN ran empty after S`;
+    if (this.walls === 0) return `The strict filter dropped ${n} and with them every way to E`;
+    return `The strict filter dropped ${n}, every way around the walls among them`;
+  }
+
+  /**
    * @param {wasm_bindgen.SearchCounters} c
    * @param {Reference | undefined} ref
    * @param {number | null} dev
@@ -523,7 +540,7 @@ export class Pane {
     if (!this.finalFound && ref && ref.found) {
       if (this.opts.algorithm === "improved" && this.opts.filter === "strict") {
         say("fail", `<strong>No path found — but one exists</strong> (${refName}: length ${fmt(ref.length, 2)}). ` +
-          `The strict filter dropped ${int(c.filtered)} neighbours, every way around the walls among them: ` +
+          `${this.strictFailure(c)}: ` +
           `the paper's filter makes A* <em>incomplete</em>. Try filter “deferred”.`);
       } else if (this.opts.algorithm === "aco") {
         say("fail", `<strong>No ant reached E</strong>, but ${refName} finds a path of length ${fmt(ref.length, 2)}. More ants or iterations, or a larger β, help.`);

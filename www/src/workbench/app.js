@@ -3,7 +3,7 @@
 // decides what to rebuild and when to redraw (at most once per animation frame). The Map
 // panel, playback and keyboard, and start-up/persistence are modules of their own.
 import { byId, el, inputById, selectById } from "../core/dom.js";
-import { errText, fmt, int } from "../core/format.js";
+import { comparePercent, count, errText, fmt, int } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
 import { Editor } from "../map/editor.js";
@@ -532,19 +532,19 @@ export class App {
     }
     line.hidden = false;
     const ca = a.search.counters(), cb = b.search.counters();
-    /** @param {number} x @param {number} y */
-    const pct = (x, y) => (y > 0 ? Math.round((100 * (x - y)) / y) : 0);
-    const d = pct(cb.expanded, ca.expanded);
+    const d = comparePercent(cb.expanded, ca.expanded);
     const done = a.finished && b.finished;
     // ACO's ants move, they expand nothing: each pane counts in its own words, and moves
     // are not compared with expansions.
     const antsA = a.opts.algorithm === "aco", antsB = b.opts.algorithm === "aco";
+    /** "<strong>1</strong> cell": the number in bold, the noun after it. @param {string} t */
+    const strong = (t) => t.replace(/^(\S+)/, "<strong>$1</strong>");
     /** @param {string} who @param {number} k @param {boolean} ants */
-    const did = (who, k, ants) => (ants ? `${who}'s ants made <strong>${int(k)}</strong> moves` : `${who} expanded <strong>${int(k)}</strong> cells`);
+    const did = (who, k, ants) => (ants ? `${who}'s ants made ${strong(count(k, "move"))}` : `${who} expanded ${strong(count(k, "cell"))}`);
     const parts = [antsA || antsB
       ? `${done ? "" : "So far "}${did("B", cb.expanded, antsB)}, ${did("A", ca.expanded, antsA)}`
-      : `${done ? "" : "So far "}B expanded <strong>${int(cb.expanded)}</strong> cells, A <strong>${int(ca.expanded)}</strong>` +
-        (ca.expanded ? ` (${d === 0 ? "the same" : (d < 0 ? "−" : "+") + Math.abs(d) + " %"})` : "")];
+      : `${done ? "" : "So far "}${did("B", cb.expanded, false)}, A <strong>${int(ca.expanded)}</strong>` +
+        (d ? ` (${d})` : "")];
     if (done) {
       if (a.finalFound && b.finalFound) {
         const dl = Number(b.finalLength) - Number(a.finalLength);

@@ -1,0 +1,78 @@
+// What the workbench says, read as a student reads it (the tester's report of 2026-12-15):
+// the strict failure's note fits the map (no walls, every neighbour of S dropped), counts
+// take the singular for 1, the comparison line says "the same" only for equal counts and
+// no "−100 %" for 1 against 644, and a lesson's pause does not say "Press Play" twice.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launchBrowser } from "./helpers/browser.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd } from "./page_helpers.mjs";
+import { comparePercent, count } from "../../www/src/core/format.js";
+
+let browser;
+before(async () => {
+  requirePkg();
+  browser = await launchBrowser();
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** Plays (Space, nothing focused) until the timeline pauses. */
+async function playToPause(page) {
+  await page.evaluate(() => document.activeElement && document.activeElement.blur());
+  await page.keyboard.press("Space");
+  await page.waitForFunction(() => !CA.app.timeline.playing, null, { timeout: 30000 });
+  await settle(page);
+  return page.evaluate(() => ({ stop: document.getElementById("lesson-say").dataset.stop, say: document.getElementById("lesson-say").textContent }));
+}
+
+test("comparePercent: 'the same' only for equal counts, one decimal under 1 %, 'times' beyond ten", () => {
+  assert.equal(comparePercent(432, 432), "the same");
+  assert.equal(comparePercent(434, 432), "+0.5 %");
+  assert.equal(comparePercent(430, 432), "−0.5 %");
+  assert.equal(comparePercent(100001, 100000), "under 0.1 % more");
+  assert.equal(comparePercent(99999, 100000), "under 0.1 % fewer");
+  assert.equal(comparePercent(1, 644), "644 times fewer");
+  assert.equal(comparePercent(644, 10), "64 times as many");
+  assert.equal(comparePercent(300, 644), "−53 %");
+  assert.equal(comparePercent(700, 644), "+9 %");
+  assert.equal(comparePercent(5, 0), null);
+  assert.equal(comparePercent(0, 5), null);
+  assert.equal(count(1, "cell"), "1 cell");
+  assert.equal(count(1234, "cell"), "1,234 cells");
+  assert.equal(count(0, "neighbour"), "0 neighbours");
+});
+
+test("lesson 1 with c_min = 1 in pane B: the note says the filter dropped every neighbour of S, not walls; the comparison reads '1 cell' and 'times fewer'", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open", { viewport: { width: 1440, height: 900 } });
+  assert.equal(await page.evaluate(() => CA.app.model.g.blockedCount()), 0, "lesson 1 has no walls");
+  await page.fill("#p1-minCos", "1");
+  await page.press("#p1-minCos", "Tab");
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.panes[1].opts.minCos), 1);
+  await toEnd(page);
+  const note = await page.textContent("#pane-1 .callout-text");
+  assert.doesNotMatch(note, /wall/, note);
+  assert.match(note, /dropped every neighbour of S \(4 neighbours\), so OPEN ran empty after S/, note);
+  const a = await page.evaluate(() => CA.app.panes[0].search.counters().expanded);
+  const line = await page.textContent("#compare-line");
+  assert.equal(line, `B expanded 1 cell, A ${a.toLocaleString("en-US")} (${a} times fewer) · only A found a path.`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("lesson 2 at its second pause: B and A differ by two cells and the line says +0.5 %, not 'the same'", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=gap", { firstVisit: true });
+  await page.$eval("#pb-speed", (s) => { s.value = "100"; s.dispatchEvent(new Event("input", { bubbles: true })); });
+  await playToPause(page);
+  const at = await playToPause(page);
+  assert.equal(at.stop, "b-empty");
+  const [ea, eb] = await page.evaluate(() => CA.app.panes.map((p) => p.search.counters().expanded));
+  assert.notEqual(ea, eb);
+  const line = await page.textContent("#compare-line");
+  assert.doesNotMatch(line, /the same/, line);
+  assert.equal(line, `So far B expanded ${eb} cells, A ${ea} (${comparePercent(eb, ea)}).`);
+  assert.match(line, /\(\+0\.5 %\)/, line);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
