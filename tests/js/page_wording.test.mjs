@@ -76,3 +76,14 @@ test("lesson 2 at its second pause: B and A differ by two cells and the line say
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("lesson 1's second pause says 'Press Play' once", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open", { firstVisit: true });
+  await page.$eval("#pb-speed", (s) => { s.value = "100"; s.dispatchEvent(new Event("input", { bubbles: true })); });
+  await playToPause(page);
+  const at = await playToPause(page);
+  assert.match(at.say, /Press Play to let A finish\.$/, at.say);
+  assert.equal(at.say.match(/Press Play/g).length, 1, at.say);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -165,7 +165,8 @@ export class Guide {
     const s = this.stops[k];
     const counters = panes.map((p) => (p.search ? p.search.counters() : /** @type {wasm_bindgen.SearchCounters} */ ({})));
     const text = s.say({ scans: this.scans, counters });
-    const more = k < this.stops.length - 1 || !atEnd ? " Press Play to go on." : "";
+    // A stop that already says what Play does next ("Press Play to let A finish") is not told it twice.
+    const more = (k < this.stops.length - 1 || !atEnd) && !/Press Play/.test(text) ? " Press Play to go on." : "";
     this.render(text + (this.pausedAt === s.t ? more : ""), s.t !== t ? "after" : atEnd ? "end" : "stop", s.id);
   }
 
