@@ -218,6 +218,17 @@ export function tieName(opts) {
 }
 
 /**
+ * A number as a refusal quotes it, in plain words where the digits say nothing: NaN (an empty
+ * field) is "nothing", ±Infinity (e.g. 1e400) "a number too large".
+ * @param {number} v
+ */
+export function shownNumber(v) {
+  if (Number.isNaN(v)) return "nothing";
+  if (v === Infinity || v === -Infinity) return `a number too ${v > 0 ? "large" : "small"} (${v > 0 ? "" : "−"}∞)`;
+  return String(v);
+}
+
+/**
  * Checks options as the controls hold them; returns an error text or null. The wasm checks
  * again (and its message is shown if it disagrees), but this names the field.
  * @param {PaneOptions} opts
@@ -227,9 +238,9 @@ export function checkOptions(opts, map) {
   const planner = plannerSpec(opts.algorithm);
   if (!planner) return `unknown planner "${opts.algorithm}"`;
   if (opts.algorithm === "improved") {
-    if (!Number.isFinite(opts.omega) || opts.omega < 0) return `ω must be a number ≥ 0 (got ${opts.omega})`;
+    if (!Number.isFinite(opts.omega) || opts.omega < 0) return `ω must be a number ≥ 0 (got ${shownNumber(opts.omega)})`;
     if (!Number.isFinite(opts.minCos) || opts.minCos < -1 || opts.minCos > 1)
-      return `c_min must be a number between −1 and 1 (got ${opts.minCos})`;
+      return `c_min must be a number between −1 and 1 (got ${shownNumber(opts.minCos)})`;
   }
   for (const k of planner.uses) {
     const spec = OPTIONS[k];
@@ -241,7 +252,7 @@ export function checkOptions(opts, map) {
     if (spec.type !== "number" || k === "omega" || k === "minCos") continue;
     const v = Number(opts[k]);
     const ok = Number.isFinite(v) && (!spec.int || Number.isInteger(v)) && (spec.min === undefined || v >= spec.min) && (spec.max === undefined || v <= spec.max);
-    if (!ok) return `${spec.label} must be ${spec.int ? "a whole number" : "a number"}${spec.min !== undefined ? " from " + spec.min : ""}${spec.max !== undefined ? " to " + spec.max : ""} (got ${v})`;
+    if (!ok) return `${spec.label} must be ${spec.int ? "a whole number" : "a number"}${spec.min !== undefined ? " from " + spec.min : ""}${spec.max !== undefined ? " to " + spec.max : ""} (got ${shownNumber(v)})`;
   }
   if (opts.algorithm === "aco" && map) {
     const walks = opts.ants * opts.iterations, most = Math.floor(MAX_ACO_WORK / (map.width + map.height));

@@ -109,7 +109,7 @@ export class MapModel {
     checkSide(width, "width");
     checkSide(height, "height");
     if (!Number.isFinite(rate) || rate < 0 || rate > 0.9) throw new Error(`obstacle rate must be between 0 and 0.9 (got ${rate})`);
-    if (!Number.isInteger(seed) || seed < 0 || seed > Number.MAX_SAFE_INTEGER) throw new Error(`seed must be a whole number ≥ 0 (got ${seed})`);
+    if (!Number.isInteger(seed) || seed < 0 || seed > Number.MAX_SAFE_INTEGER) throw new Error(`seed must be a whole number from 0 to ${Number.MAX_SAFE_INTEGER.toLocaleString("en-US")} (got ${seed})`);
     const ep = endpoints || defaultEndpoints(width, height);
     for (const [p, what] of /** @type {[XY, string][]} */ ([[ep.start, "start"], [ep.goal, "goal"]])) {
       if (p.x >= width || p.y >= height) throw new Error(`${what} (${p.x}, ${p.y}) is outside the ${width}×${height} map`);

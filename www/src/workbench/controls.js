@@ -96,6 +96,22 @@ export class PlannerControls {
   }
 
   /**
+   * After a refusal, the field shows the value in force again (it stays marked invalid, and
+   * the message stays, until a value is taken).
+   * @param {string} key "algorithm" or an option
+   */
+  showKept(key) {
+    if (key === "algorithm") {
+      this.algo.value = this.opts.algorithm;
+      return;
+    }
+    const input = this.inputs[key], v = this.opts[/** @type {OptionKey} */ (key)];
+    if (!input) return;
+    if (input instanceof HTMLInputElement && input.type === "checkbox") input.checked = !!v;
+    else input.value = String(v);
+  }
+
+  /**
    * Reads the controls; an invalid field is reported and the previous options stay.
    * @param {string} key "algorithm" or an option
    */
@@ -111,11 +127,16 @@ export class PlannerControls {
       else if (key === "neighborhood") fields[key] = Number(input.value);
       else fields[key] = input.value;
     }
-    const problem = checkOptions(next);
+    // A number field the browser cannot read (1e400 is beyond a double, "1e" is no number)
+    // has the value "" and badInput: it is not empty, so not "got nothing".
+    const unreadable = key !== "algorithm" && this.inputs[key] instanceof HTMLInputElement && /** @type {HTMLInputElement} */ (this.inputs[key]).validity.badInput;
+    let problem = checkOptions(next);
+    if (problem && unreadable) problem = problem.replace("(got nothing)", "(got something that is not a number it can hold: too large, or not a number)");
     const msgKey = `opt-${this.index}`;
     if (problem) {
       if (this.inputs[key]) this.inputs[key].setAttribute("aria-invalid", "true");
       message(`Pane ${this.letter}: ${problem}. The previous value is kept.`, "error", msgKey);
+      this.showKept(key);
       return;
     }
     if (this.inputs[key]) this.inputs[key].removeAttribute("aria-invalid");

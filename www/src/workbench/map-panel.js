@@ -10,6 +10,9 @@ import { MAX_PAGE_SIDE, MIN_SIDE } from "../map/model.js";
 /** @typedef {import("../map/model.js").MapModel} MapModel */
 /** @typedef {import("../map/model.js").ChangeKind} ChangeKind */
 
+/** The largest seed the page takes, 2⁵³ − 1 (the largest whole number a JS number holds exactly), for people. */
+const SEED_MAX_TEXT = Number.MAX_SAFE_INTEGER.toLocaleString("en-US");
+
 /** The largest .map file read (a 1024×1024 map is about 1 MB). */
 const MAX_FILE_BYTES = 20 * 1024 * 1024;
 
@@ -24,6 +27,10 @@ export class MapPanel {
       inputById(id).max = String(MAX_PAGE_SIDE);
     }
     byId("size-help").textContent = `Cells per side (${MIN_SIDE}–${MAX_PAGE_SIDE}). The paper uses 80 × 80.`;
+    inputById("map-seed").max = String(Number.MAX_SAFE_INTEGER);
+    byId("rate-help").textContent = `Share of blocked cells (0–0.9) and the random seed (a whole number from 0 to ${SEED_MAX_TEXT}): the same three numbers give the same map in the page and the CLI.`;
+    /** rate and seed of the last random map (the form's values when the map is not random) */
+    this.lastRandom = { rate: Number(inputById("map-rate").value), seed: Number(inputById("map-seed").value) };
     this.wire();
   }
 
@@ -74,13 +81,27 @@ export class MapPanel {
     /** @param {HTMLInputElement} input @param {string} text */
     const bad = (input, text) => {
       input.setAttribute("aria-invalid", "true");
-      message(text + " The current map is kept.", "error", "random");
+      message(`${text.replace(/\.$/, "")} (got ${input.value.trim() === "" ? (input.validity.badInput ? "something that is not a number it can hold" : "nothing") : input.value.trim()}). The current map is kept.`, "error", "random");
+      // The field shows the value in force again (still marked invalid).
+      const kept = this.formInForce()[/** @type {"width" | "height" | "rate" | "seed"} */ (input.id.slice(4))];
+      input.value = String(kept);
     };
     if (width.value === "" || !Number.isInteger(w) || w < MIN_SIDE || w > MAX_PAGE_SIDE) return bad(width, `Width must be a whole number from ${MIN_SIDE} to ${MAX_PAGE_SIDE}.`);
     if (height.value === "" || !Number.isInteger(h) || h < MIN_SIDE || h > MAX_PAGE_SIDE) return bad(height, `Height must be a whole number from ${MIN_SIDE} to ${MAX_PAGE_SIDE}.`);
     if (rate.value === "" || !(r >= 0 && r <= 0.9)) return bad(rate, "The obstacle rate must be a number from 0 to 0.9.");
-    if (seed.value === "" || !Number.isInteger(s) || s < 0) return bad(seed, "The seed must be a whole number ≥ 0.");
+    // Digits only, and no more than a double holds exactly (above, 2⁵³ + 1 would be read as 2⁵³).
+    if (!/^\s*\d+\s*$/.test(seed.value) || !Number.isSafeInteger(s)) return bad(seed, `The seed must be a whole number from 0 to ${SEED_MAX_TEXT}.`);
     guard("New map", () => this.model.random(w, h, r, s), "random");
+  }
+
+  /**
+   * What the random-map fields hold when no edit is pending: the map's size, and the rate
+   * and seed of the current random map (or, on a loaded or edited map, the last ones used).
+   */
+  formInForce() {
+    const src = this.model.source;
+    if (src && src.kind === "random") this.lastRandom = { rate: src.rate, seed: src.seed };
+    return { width: this.model.width, height: this.model.height, ...this.lastRandom };
   }
 
   wire() {
@@ -103,6 +124,7 @@ export class MapPanel {
         if (!p) {
           input.setAttribute("aria-invalid", "true");
           message(`${which === "start" ? "Start" : "Goal"}: write the cell as “x, y” (e.g. 3, 7). It stays at (${cur.x}, ${cur.y}).`, "error", "endpoint");
+          input.value = `${cur.x}, ${cur.y}`; // the field shows where it stays (still marked)
           return;
         }
         try {
@@ -111,6 +133,7 @@ export class MapPanel {
         } catch (e) {
           input.setAttribute("aria-invalid", "true");
           message(`${errText(e)}; it stays at (${cur.x}, ${cur.y}).`, "error", "endpoint");
+          input.value = `${cur.x}, ${cur.y}`;
         }
       };
       input.addEventListener("change", apply);
