@@ -5,7 +5,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
-import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd } from "./page_helpers.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd, cellPoint } from "./page_helpers.mjs";
 import { comparePercent, count } from "../../www/src/core/format.js";
 
 let browser;
@@ -84,6 +84,27 @@ test("lesson 1's second pause says 'Press Play' once", async () => {
   const at = await playToPause(page);
   assert.match(at.say, /Press Play to let A finish\.$/, at.say);
   assert.equal(at.say.match(/Press Play/g).length, 1, at.say);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("the inspector at E: θ is undefined (cos θ = 1 used), and H₁ is the −ω the planner uses there", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open", { viewport: { width: 1440, height: 900 } });
+  await toEnd(page);
+  const goal = await page.evaluate(() => CA.app.model.goal);
+  const p = await cellPoint(page, 1, goal.x, goal.y);
+  await page.mouse.move(p.x, p.y);
+  await settle(page);
+  const rows = await page.$$eval("#inspector table.insp tbody tr", (trs) => Object.fromEntries(trs.map((tr) => [tr.querySelector("th").textContent, [...tr.querySelectorAll("td")].map((td) => td.textContent)])));
+  assert.deepEqual(rows["cos θ"], ["θ undefined (1 used)", "θ undefined (1 used)"]);
+  // What the core computes at E (cos θ = 1 where the angle is undefined): H₁ = 0 − ω·1.
+  const core = await page.evaluate(([x, y]) => { const i = CA.app.panes[1].search.inspect(x, y); return { h: i.h, cosTerm: i.cosTerm, omega: CA.app.panes[1].opts.omega }; }, [goal.x, goal.y]);
+  assert.equal(core.h, 0);
+  assert.equal(core.cosTerm, core.omega);
+  assert.equal(rows["H₁"][1], String(-core.omega));
+  const why = await page.textContent("#inspector .why-line");
+  assert.match(why, /The goal is never filtered\. At E the angle θ is undefined \(A→E has length 0\); the planner takes cos θ = 1 there, so H₁ = H − ω = -1\./, why);
+  assert.doesNotMatch(await page.textContent("#inspector"), /0\.0°/);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -48,8 +48,11 @@ export function stateWord(state, algorithm) {
  * @param {boolean} isGoal
  */
 export function whyText(info, opts, isGoal) {
-  if (!filters(opts)) return opts.algorithm === "improved" ? "Filter off: every neighbour is kept." : "This planner has no cosine filter.";
-  if (isGoal) return "The goal is never filtered.";
+  const atGoal = isGoal && opts.algorithm === "improved"
+    ? ` At E the angle θ is undefined (A→E has length 0); the planner takes cos θ = 1 there, so H₁ = H − ω = ${fmt(info.h - info.cosTerm, 3)}.`
+    : "";
+  if (!filters(opts)) return (opts.algorithm === "improved" ? "Filter off: every neighbour is kept." : "This planner has no cosine filter.") + atGoal;
+  if (isGoal) return "The goal is never filtered." + atGoal;
   if (info.state === "blocked") return "A wall: never a neighbour.";
   const c = info.cos, cmin = opts.minCos;
   const angle = `θ = ${deg(c).toFixed(1)}°`;
@@ -116,7 +119,10 @@ export class Inspector {
         row("state", (i, o) => stateWord(i.state, o.algorithm)),
         row("G", (i) => fmt(i.g, 3), "G: the cost from S to this cell so far, along its parent links (G is never the goal: that is E)"),
         row("H", (i) => fmt(i.h, 3), "The base estimate of the distance to the goal E"),
-        row("cos θ", (i) => `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`, "Cosine of the angle between A→E and S→E (Eq. 6)"),
+        // At E the vector A→E is 0: θ is undefined. The core takes cos θ = 1 there (so E is
+        // never filtered), and that 1 is what ω·cos θ, H₁ and F below use.
+        row("cos θ", (i) => (isGoal ? "θ undefined (1 used)" : `${fmt(i.cos, 3)} (${deg(i.cos).toFixed(1)}°)`),
+          isGoal ? "At E the vector A→E has length 0, so θ is undefined; the planner takes cos θ = 1 there" : "Cosine of the angle between A→E and S→E (Eq. 6)"),
         row("ω·cos θ", (i, o) => (improved(o) ? fmt(i.cosTerm, 3) : "not used"), "Subtracted from H by improved A* (Eq. 7)"),
         row("H₁", (i, o) => (improved(o) ? fmt(i.h - i.cosTerm, 3) : "not used"), "H₁ = H − ω·cos θ: improved A*'s estimate (Eq. 7)"),
         row("F", (i) => fmt(i.f, 3), "The priority in OPEN: G + H (improved A*: G + H₁)"),
