@@ -50,22 +50,40 @@ test("390×844: no horizontal overflow, stacked panes, text ≥ 14 px, every les
   await context.close();
 });
 
-test("a tap inspects a cell; a touch drag draws a wall", async () => {
+test("with the Toggle tool a tap toggles a wall (as in the tour), a touch held still inspects, a touch drag draws; the hints say so", async () => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
   await page.fill("#map-rate", "0");
   await page.click("#new-map");
   await settle(page);
+  assert.match(await page.textContent("#tool-help"), /^Tap a cell to toggle a wall .*touch and hold a cell to inspect it/);
+  assert.match(await page.textContent("#inspector"), /Touch and hold a cell \(a tap toggles a wall\)/);
   await page.$eval("#pane-0 canvas", (c) => c.scrollIntoView({ block: "center" }));
   const p = await cellPoint(page, 0, 6, 7);
   await page.touchscreen.tap(p.x, p.y);
   await settle(page);
-  assert.deepEqual(await page.evaluate(() => CA.app.hover), { x: 6, y: 7 });
-  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(6, 7)), false, "a tap does not draw");
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(6, 7)), true, "a tap draws a wall");
+  await page.touchscreen.tap(p.x, p.y);
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(6, 7)), false, "a second tap takes it off");
+  const cdp = await context.newCDPSession(page);
+  // Held still past LONG_PRESS_MS: inspected (inspector and hover card), not toggled.
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: p.x, y: p.y }] });
+  await page.waitForFunction(() => CA.app.hover && CA.app.hover.x === 6 && CA.app.hover.y === 7, null, { timeout: 5000 });
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(6, 7)), false, "a hold does not draw");
+  assert.match(await page.textContent("#inspector"), /\(6, 7\)/);
   assert.match(await page.$eval("#pane-0 .tip", (t) => t.textContent), /\(6, 7\)/);
+  // A tap on E inspects it (and moves nothing).
+  const goal = await page.evaluate(() => CA.app.model.goal);
+  const gp = await cellPoint(page, 0, goal.x, goal.y);
+  await page.touchscreen.tap(gp.x, gp.y);
+  await settle(page);
+  assert.deepEqual(await page.evaluate(() => CA.app.hover), goal);
+  assert.deepEqual(await page.evaluate(() => CA.app.model.goal), goal);
   // A drag draws (CDP touch events: down, move across cells, up).
   const q = await cellPoint(page, 0, 10, 7);
-  const cdp = await context.newCDPSession(page);
   await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: p.x, y: p.y }] });
   for (let k = 1; k <= 6; k++) await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: p.x + ((q.x - p.x) * k) / 6, y: p.y }] });
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });

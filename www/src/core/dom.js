@@ -90,3 +90,9 @@ export function download(text, name, type) {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10000);
 }
+
+/**
+ * Whether the page is used with a finger first (a phone or tablet): the edit and inspector
+ * hints then speak of taps and holds instead of the pointer.
+ */
+export const touchFirst = () => (typeof matchMedia === "function" && matchMedia("(pointer: coarse)").matches) || (typeof navigator !== "undefined" && navigator.maxTouchPoints > 0 && typeof matchMedia === "function" && !matchMedia("(pointer: fine)").matches);

@@ -11,9 +11,12 @@ import { clearMessage, message } from "../core/messages.js";
 /** @typedef {import("../view/render.js").Renderer} Renderer */
 /** @typedef {"auto" | "draw" | "erase"} Tool */
 /**
- * @typedef {{ mode: "wall", blocked: boolean, last: XY, pointerId: number, pending?: boolean }
+ * @typedef {{ mode: "wall", blocked: boolean, last: XY, pointerId: number, pending?: boolean, inspect?: boolean, timer?: ReturnType<typeof setTimeout> }
  *   | { mode: "start" | "goal", last: XY, pointerId: number }} Drag
  */
+
+/** How long a finger held still on a cell (Toggle tool) inspects it instead of toggling it, ms. */
+export const LONG_PRESS_MS = 450;
 
 /** @type {Record<string, [number, number]>} */
 const MOVES = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
@@ -43,7 +46,7 @@ export class Editor {
     canvas.addEventListener("pointerdown", (e) => this.down(e, canvas, renderer));
     canvas.addEventListener("pointermove", (e) => this.move(e, renderer));
     canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
-    canvas.addEventListener("pointercancel", () => { this.drag = null; });
+    canvas.addEventListener("pointercancel", () => { this.endDrag(); });
     // A finger lifted leaves the canvas at once: what it tapped stays inspected.
     canvas.addEventListener("pointerleave", (e) => { if (!this.drag && e.pointerType !== "touch") this.onHover(null); });
     canvas.addEventListener("keydown", (e) => this.key(e));
@@ -83,6 +86,13 @@ export class Editor {
     this.onHover(this.cursor);
   }
 
+  /** Ends the drag (lifted, cancelled, or a new one), and its hold timer. */
+  endDrag() {
+    const d = this.drag;
+    if (d && d.mode === "wall") clearTimeout(d.timer);
+    this.drag = null;
+  }
+
   /**
    * @param {PointerEvent} e
    * @param {HTMLCanvasElement} canvas
@@ -95,16 +105,30 @@ export class Editor {
     e.preventDefault();
     canvas.setPointerCapture(e.pointerId);
     const m = this.model;
-    if (m.isStart(c.x, c.y)) this.drag = { mode: "start", last: c, pointerId: e.pointerId };
-    else if (m.isGoal(c.x, c.y)) this.drag = { mode: "goal", last: c, pointerId: e.pointerId };
-    else {
+    this.endDrag();
+    if (m.isStart(c.x, c.y) || m.isGoal(c.x, c.y)) {
+      this.drag = { mode: m.isStart(c.x, c.y) ? "start" : "goal", last: c, pointerId: e.pointerId };
+      // A finger has no hover: touching S or E inspects it too (a drag moves it).
+      if (e.pointerType === "touch") this.onHover(c, e);
+    } else {
       const tool = this.tool();
       const blocked = tool === "draw" ? true : tool === "erase" ? false : !m.g.isBlocked(c.x, c.y);
-      // Touch with the Toggle tool: a tap inspects the cell, a drag draws (from its first cell).
+      // Touch with the Toggle tool, as in the tour: a tap toggles the cell, a drag draws
+      // (from its first cell), and a finger held still on it inspects it (a finger has no hover).
       const pending = e.pointerType === "touch" && tool === "auto";
-      this.drag = { mode: "wall", blocked, last: c, pointerId: e.pointerId, pending };
-      if (pending) this.onHover(c, e);
-      else m.setWall(c.x, c.y, blocked);
+      /** @type {Drag} */
+      const d = { mode: "wall", blocked, last: c, pointerId: e.pointerId, pending };
+      this.drag = d;
+      if (pending) {
+        // Where the finger is, for the hover card (the event's currentTarget is gone by then).
+        const at = /** @type {PointerEvent} */ (/** @type {unknown} */ ({ currentTarget: canvas, clientX: e.clientX, clientY: e.clientY }));
+        d.timer = setTimeout(() => {
+          if (this.drag !== d || !d.pending) return;
+          d.pending = false;
+          d.inspect = true;
+          this.onHover(d.last, at);
+        }, LONG_PRESS_MS);
+      } else m.setWall(c.x, c.y, blocked);
     }
     canvas.classList.toggle("dragging-endpoint", this.drag.mode !== "wall");
   }
@@ -122,9 +146,12 @@ export class Editor {
     if (!c || e.pointerId !== this.drag.pointerId) return;
     const d = this.drag, m = this.model;
     if (c.x === d.last.x && c.y === d.last.y) return;
-    if (d.mode === "wall") {
+    if (d.mode === "wall" && d.inspect) {
+      // Held, then moved: the finger inspects the cells it passes, it draws nothing.
+    } else if (d.mode === "wall") {
       if (d.pending) {
         d.pending = false;
+        clearTimeout(d.timer);
         m.setWall(d.last.x, d.last.y, d.blocked);
       }
       for (const p of lineCells(d.last, c)) m.setWall(p.x, p.y, d.blocked);
@@ -142,8 +169,10 @@ export class Editor {
    */
   up(e, r) {
     const d = this.drag;
-    this.drag = null;
+    this.endDrag();
     if (e.target instanceof Element) e.target.classList.remove("dragging-endpoint");
+    // A tap (lifted before the hold inspects, without moving to another cell) toggles it.
+    if (d && d.mode === "wall" && d.pending && e.pointerId === d.pointerId) this.model.setWall(d.last.x, d.last.y, d.blocked);
     if (!d || d.mode === "wall") return;
     const c = r.cellAt(e.clientX, e.clientY);
     if (c && this.model.g.isBlocked(c.x, c.y)) {

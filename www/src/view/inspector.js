@@ -1,7 +1,7 @@
 // The cell inspector: for the hovered cell (or, when not hovering, the node being expanded)
 // every number the planners use — G, H, cos θ, ω·cos θ, F, parent, state — one column per
 // pane, and in words why a cell was filtered.
-import { el } from "../core/dom.js";
+import { el, touchFirst } from "../core/dom.js";
 import { degrees as deg, fmt } from "../core/format.js";
 import { filters, knownPlanner } from "../planners.js";
 
@@ -86,7 +86,7 @@ export class Inspector {
     if (!cell) {
       if (this.key === null) return;
       this.key = null;
-      this.root.replaceChildren(el("p", { class: "help", text: "Hover a cell (or step the search: the current node is shown)." }));
+      this.root.replaceChildren(el("p", { class: "help", text: touchFirst() ? "Touch and hold a cell (a tap toggles a wall), or step the search: the current node is shown." : "Hover a cell (or step the search: the current node is shown)." }));
       return;
     }
     const live = panes.filter((p) => p.search);

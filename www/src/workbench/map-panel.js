@@ -1,7 +1,7 @@
 // The Map panel: the random-map form (size, obstacle rate, seed), start and goal as text,
 // clear, load and save Moving AI .map files, and the line saying what the map is. It works on
 // the map model alone; the panes follow the model's change events.
-import { byId, download, inputById } from "../core/dom.js";
+import { byId, download, inputById, touchFirst } from "../core/dom.js";
 import { errText, int, parseXY } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { catalog } from "../catalog.js";
@@ -27,6 +27,7 @@ export class MapPanel {
       inputById(id).max = String(MAX_PAGE_SIDE);
     }
     byId("size-help").textContent = `Cells per side (${MIN_SIDE}–${MAX_PAGE_SIDE}). The paper uses 80 × 80.`;
+    if (touchFirst()) byId("tool-help").textContent = "Tap a cell to toggle a wall (as in the tour), drag to draw a line of them (Toggle: start on a wall to erase); touch and hold a cell to inspect it; drag S and E to move them.";
     inputById("map-seed").max = String(Number.MAX_SAFE_INTEGER);
     byId("rate-help").textContent = `Share of blocked cells (0–0.9) and the random seed (a whole number from 0 to ${SEED_MAX_TEXT}): the same three numbers give the same map in the page and the CLI.`;
     /** rate and seed of the last random map (the form's values when the map is not random) */
