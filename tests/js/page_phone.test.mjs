@@ -106,3 +106,45 @@ test("1024×768: the panes side by side, no horizontal overflow", async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("390×844: pane B's OPEN table fits its pane with the tie column in view; H₁ and F cut to 3 decimals (“…”, full value in the title); 1440 keeps every digit", async () => {
+  // Events where the deciding digits of F run to 12 decimals (lesson 1) and F passes 100 (lesson 5).
+  const cases = [["open", 672], ["corners", 1063]];
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const desk = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  for (const [lesson, t] of cases) {
+    for (const [ctx, narrow] of [[phone, true], [desk, false]]) {
+      const { page, errors } = await openPage(browser, `${PAGE_FILE_URL}#lesson=${lesson}`, { context: ctx });
+      await page.$eval("#pb-scrub", (s, t) => { s.value = String(t); s.dispatchEvent(new Event("input")); }, t);
+      await settle(page);
+      const r = await page.evaluate(() => {
+        const sc = document.querySelector("#pane-1 .open-scroll"), tb = document.querySelector("#pane-1 .open-table");
+        const box = sc.getBoundingClientRect();
+        const tie = [...tb.querySelectorAll("tr > :last-child")].map((c) => c.getBoundingClientRect());
+        const fCells = [...tb.querySelectorAll("tbody tr")].map((tr) => tr.children[tr.children.length - 2]);
+        return {
+          scrollW: sc.scrollWidth, clientW: sc.clientWidth, tieInside: tie.every((c) => c.left >= box.left - 0.5 && c.right <= box.right + 0.5),
+          head: tb.querySelector("th:last-child").textContent,
+          f: fCells.map((c) => ({ text: c.textContent, title: c.getAttribute("title") })),
+        };
+      });
+      const where = `${lesson} at ${t}, ${narrow ? "390" : "1440"}`;
+      assert.ok(r.scrollW <= r.clientW, `${where}: table ${r.scrollW} px in ${r.clientW} px`);
+      assert.ok(r.tieInside, `${where}: the tie column is inside the pane`);
+      assert.equal(r.head, "tie: oldest");
+      const long = r.f.filter((c) => /\.\d{4,}/.test(c.title || c.text));
+      assert.ok(long.length > 0, `${where}: F needs more than 3 decimals here`);
+      for (const c of r.f) {
+        const decimals = (c.text.split(".")[1] || "").replace("…", "").length;
+        if (narrow) {
+          assert.ok(decimals <= 3, `${where}: ${c.text}`);
+          if (c.title) assert.ok(c.text.endsWith("…") && c.title.startsWith(c.text.slice(0, -1)), `${where}: ${c.text} / ${c.title}`);
+        } else assert.equal(c.title, null, `${where}: ${c.text} is not cut`);
+      }
+      assert.deepEqual(errors, []);
+      await page.close();
+    }
+  }
+  await phone.close();
+  await desk.close();
+});

@@ -22,6 +22,25 @@ function digitsFor(values) {
   return d;
 }
 
+/** Decimals of H₁ and F at most on a narrow screen (phone): a longer value is cut, marked “…”. */
+export const NARROW_DIGITS = 3;
+/** What "narrow" is: the width under which the panes stack (www/css/page.css, 600 px). */
+const NARROW = "(max-width: 600px)";
+
+/**
+ * A value of the H₁ or F column: `digits` decimals, at most `cap`; a value cut there (not
+ * rounded) ends in “…” and keeps its full digits in its title, so the row says the digits go on.
+ * @param {number} x
+ * @param {number} digits
+ * @param {number} cap
+ */
+function cell(x, digits, cap) {
+  const full = fmt(x, digits);
+  if (digits <= cap || !Number.isFinite(x) || Number.isInteger(x)) return `<td>${full}</td>`;
+  // Cut, not rounded: the digits shown are the full value's first ones.
+  return `<td title="${full}">${full.slice(0, full.indexOf(".") + 1 + cap)}…</td>`;
+}
+
 /** @param {number} k 0-based */
 const ordinal = (k) => {
   const n = k + 1, s = n % 100 >= 11 && n % 100 <= 13 ? "th" : ["th", "st", "nd", "rd"][n % 10] || "th";
@@ -67,6 +86,7 @@ export class OpenListView {
       const df = digitsFor(e.map((r) => r.f));
       const dh = cosine ? digitsFor(e.map((r) => r.h1)) : 2;
       const byArrival = list.order === "arrival";
+      const cap = typeof matchMedia === "function" && matchMedia(NARROW).matches ? NARROW_DIGITS : Infinity;
       const tieHead = byArrival ? "order" : list.tie === "high-g" ? "tie: G ↓" : list.tie === "low-g" ? "tie: G ↑" : list.tie === "lifo" ? "tie: newest" : "tie: oldest";
       head = `<tr><th scope="col">#</th><th scope="col">cell</th><th scope="col" title="Cost from S so far">G</th>` +
         (byArrival ? "" : `<th scope="col" title="Estimate of the cost to E">H</th>`) +
@@ -75,12 +95,12 @@ export class OpenListView {
         `<th scope="col" title="What decides among equal F">${tieHead}</th></tr>`;
       html = e.map((r, k) => {
         const tie = byArrival ? (k === 0 ? "oldest" : ordinal(k))
-          : r.tied > 1 ? `${ordinal(r.tieRank)} of ${r.tied}` : "—";
+          : r.tied > 1 ? `${ordinal(r.tieRank)} of&nbsp;${r.tied}` : "—"; // wraps (narrow) as "2nd / of 4"
         return `<tr data-cell="${r.cell}" data-x="${r.x}" data-y="${r.y}" class="${k === 0 ? "next" : ""}">` +
           `<td>${k === 0 ? "▶" : k + 1}</td><td>(${r.x}, ${r.y})</td><td>${fmt(r.g, 2)}</td>` +
           (byArrival ? "" : `<td>${fmt(r.h, 2)}</td>`) +
-          (cosine ? `<td>${fmt(r.h1, dh)}</td>` : "") +
-          (byArrival ? "" : `<td>${fmt(r.f, df)}</td>`) +
+          (cosine ? cell(r.h1, dh, cap) : "") +
+          (byArrival ? "" : cell(r.f, df, cap)) +
           `<td>${tie}</td></tr>`;
       }).join("");
       summary = `OPEN: ${int(list.open)} cell${list.open === 1 ? "" : "s"}` + (list.open ? (byArrival ? " — first in, first out" : ` — lowest F first, ties: ${list.tie}`) : " — empty");
