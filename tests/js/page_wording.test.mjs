@@ -108,3 +108,19 @@ test("the inspector at E: θ is undefined (cos θ = 1 used), and H₁ is the −
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("lesson 1 with c_min = 0.9 in pane B: no walls, many cells expanded: the note says the dropped neighbours cut every way to E", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open", { viewport: { width: 1440, height: 900 } });
+  await page.fill("#p1-minCos", "0.9");
+  await page.press("#p1-minCos", "Tab");
+  await settle(page);
+  await toEnd(page);
+  const c = await page.evaluate(() => CA.app.panes[1].search.counters());
+  assert.equal(c.found, false);
+  assert.ok(c.expanded > 1);
+  const note = await page.textContent("#pane-1 .callout-text");
+  assert.match(note, new RegExp(`The strict filter dropped ${c.filtered} neighbours and with them every way to E: the paper's filter makes A\\* incomplete`), note);
+  assert.doesNotMatch(note, /wall/, note);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
