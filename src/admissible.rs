@@ -182,6 +182,16 @@ pub fn tie_breaker_cross_weight(
     (cross > 0.0).then(|| nice_floor(min_cost_gap(grid, neighborhood) / cross * (1.0 - 1e-6)))
 }
 
+/// A weight as the reasons write it: plain decimals (`1`, `0.5`, `0.002`) unless it is below
+/// 0.001, then in e-notation (`5e-4`), which a student reads more easily than `1e0`.
+fn plain_number(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1e-3 {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Whether a spread of `spread` keeps F ordered on a grid with gap `gap` (with a margin
 /// for rounding).
 fn below(spread: f64, gap: f64) -> bool {
@@ -252,13 +262,20 @@ pub fn admissibility(
             let cross = max_cross(grid, start, goal);
             let spread = w * cross;
             if below(spread, gap) {
+                // Two clauses: what the term reaches, and the least gap it stays under.
+                let least_gap = if eight {
+                    "the least difference between two path costs to one cell on this 8-connected grid"
+                } else {
+                    "the least difference between two path lengths to one cell on a 4-connected grid"
+                };
                 return Admissibility::yes(format!(
-                    "the cross-product term {w}·|cross| stays below {spread:.4} on this grid, {grid_kind} {gap_text}, so it only breaks ties"
+                    "the cross-product term {w}·|cross| is at most {spread:.4} on this grid, below {gap_text} ({least_gap}), so it only breaks ties"
                 ));
             }
             let alternative = match tie_breaker_cross_weight(grid, start, goal, nb) {
                 Some(t) => format!(
-                    "--cross-weight auto ({t:e} on this grid) keeps the cross product a pure tie-breaker (CP-A* as a tie-breaker); --algo astar is optimal"
+                    "--cross-weight auto ({} on this grid) keeps the cross product a pure tie-breaker (CP-A* as a tie-breaker); --algo astar is optimal",
+                    plain_number(t)
                 ),
                 None => "--algo astar is optimal".into(),
             };
@@ -281,7 +298,7 @@ pub fn admissibility(
                 f64::INFINITY
             };
             let keep = if safe_omega.is_finite() {
-                format!("--filter off with --omega {safe_omega:e} or less keeps improved A* optimal on this grid; --algo astar is optimal")
+                format!("--filter off with --omega {} or less keeps improved A* optimal on this grid; --algo astar is optimal", plain_number(safe_omega))
             } else {
                 "--filter off keeps improved A* optimal on this grid; --algo astar is optimal"
                     .to_string()
@@ -322,7 +339,7 @@ pub fn admissibility(
                     "ω·cos θ spreads over up to {spread_off:.3} on this grid (ω {omega}, cos θ down to {least:.3}), and {grid_kind} {gap_text}: it can change which path wins"
                 ),
                 if safe_omega.is_finite() {
-                    format!("--omega {safe_omega:e} or less keeps it optimal on this grid; --algo astar is optimal")
+                    format!("--omega {} or less keeps it optimal on this grid; --algo astar is optimal", plain_number(safe_omega))
                 } else {
                     "--algo astar is optimal".to_string()
                 },
@@ -339,6 +356,44 @@ pub fn admissibility(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn weights_are_written_in_plain_decimals_unless_tiny() {
+        assert_eq!(plain_number(1.0), "1");
+        assert_eq!(plain_number(0.5), "0.5");
+        assert_eq!(plain_number(0.002), "0.002");
+        assert_eq!(plain_number(0.001), "0.001");
+        assert_eq!(plain_number(5.0e-4), "5e-4");
+        assert_eq!(plain_number(2.0e-5), "2e-5");
+        assert_eq!(plain_number(20.0), "20");
+    }
+
+    #[test]
+    fn the_reasons_read_as_sentences_a_student_reads() {
+        // Lesson 1's open field: strict improved A* (c_min 0.5) and the weight offered.
+        let grid = Grid::new(48, 48).unwrap();
+        let (s, g) = (Point::new(10, 36), Point::new(37, 14));
+        let v = admissibility(&grid, s, g, &PlannerOptions::new(Algorithm::Improved));
+        assert!(!v.admissible);
+        let alt = v.alternative.unwrap();
+        assert!(
+            alt.starts_with("--filter off with --omega 1 or less"),
+            "{alt}"
+        );
+        assert!(!alt.contains("e0") && !alt.contains("e-1"), "{alt}");
+        // CP-A* as a tie-breaker on a small grid: what the term reaches, then the gap.
+        let grid = Grid::new(20, 20).unwrap();
+        let (s, g) = (Point::new(0, 0), Point::new(19, 12));
+        let v = admissibility(&grid, s, g, &PlannerOptions::new(Algorithm::CpAstar));
+        assert!(v.admissible, "{v:?}");
+        assert_eq!(
+            v.reason,
+            format!(
+                "the cross-product term 0.001·|cross| is at most {:.4} on this grid, below 2 (the least difference between two path lengths to one cell on a 4-connected grid), so it only breaks ties",
+                0.001 * max_cross(&grid, s, g)
+            )
+        );
+    }
 
     #[test]
     fn nice_floor_picks_one_two_five() {

@@ -38,3 +38,23 @@ test("each pane says whether its path is guaranteed shortest, and why", async ()
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("the optimality notes write weights in plain decimals and the CP-A* note as one clear sentence", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open");
+  // Strict improved A* on lesson 1's open field: the weight offered is 1, not 1e0.
+  const b = await notice(page, 1);
+  assert.match(b.text, /--filter off with --omega 1 or less keeps improved A\* optimal on this grid/, b.text);
+  assert.doesNotMatch(b.text, /\de-?\d/, b.text);
+  // CP-A* on a 20×20 open field: the term's reach, then the gap it stays under.
+  await page.fill("#map-width", "20");
+  await page.fill("#map-height", "20");
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  await page.selectOption("#p0-algorithm", "cp-astar");
+  await settle(page);
+  const a = await notice(page, 0);
+  assert.match(a.text, /^Shortest path guaranteed: the cross-product term 0\.001·\|cross\| is at most [0-9.]+ on this grid, below 2 \(the least difference between two path lengths to one cell on a 4-connected grid\), so it only breaks ties\.$/, a.text);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
