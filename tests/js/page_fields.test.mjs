@@ -5,7 +5,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
-import { openPage, settle, PAGE_FILE_URL, requirePkg } from "./page_helpers.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, cellPoint } from "./page_helpers.mjs";
 
 let browser;
 before(async () => {
@@ -58,6 +58,28 @@ test("a refused width, rate or seed: the field shows the value in force, the mes
   }
   assert.match(await page.textContent("#rate-help"), /seed \(a whole number from 0 to 9,007,199,254,740,991\)/);
   assert.deepEqual(await page.evaluate(() => CA.app.model.source), before.src, "the map is kept");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("on a map edited from a lesson's random map, a refused rate or seed shows that map's rate and seed again", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open");
+  await settle(page);
+  const src = await page.evaluate(() => CA.app.model.source);
+  assert.equal(src.kind, "random");
+  // Lesson 1's rate (0) differs from the page's default (0.2), which the fields held first.
+  assert.equal(src.rate, 0);
+  const p = await cellPoint(page, 0, 2, 2);
+  await page.mouse.click(p.x, p.y);
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.source.kind), "edited");
+  for (const [id, shown] of [["#map-rate", String(src.rate)], ["#map-seed", String(src.seed)]]) {
+    await page.fill(id, "");
+    await page.click("#new-map");
+    await settle(page);
+    assert.match(await messages(page), /got nothing/);
+    assert.equal(await page.inputValue(id), shown, `${id} shows the last random map's value`);
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });

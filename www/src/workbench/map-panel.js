@@ -52,6 +52,8 @@ export class MapPanel {
     if (src && src.kind === "random") {
       inputById("map-rate").value = String(src.rate);
       inputById("map-seed").value = String(src.seed);
+      // The last random map's recipe: what a refused field shows again once the map is edited.
+      this.lastRandom = { rate: src.rate, seed: src.seed };
     }
   }
 
