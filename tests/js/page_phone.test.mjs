@@ -94,6 +94,28 @@ test("with the Toggle tool a tap toggles a wall (as in the tour), a touch held s
   await context.close();
 });
 
+test("two fingers: the first finger's tap toggles its cell, a second finger touching and lifting meanwhile changes nothing", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await page.fill("#map-rate", "0");
+  await page.click("#new-map");
+  await settle(page);
+  await page.$eval("#pane-0 canvas", (c) => c.scrollIntoView({ block: "center" }));
+  const a = await cellPoint(page, 0, 6, 7), b = await cellPoint(page, 0, 12, 9);
+  const blocked = () => page.evaluate(() => [CA.app.model.grid.isBlocked(6, 7), CA.app.model.grid.isBlocked(12, 9)]);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points });
+  // A down, B down, B up, A up: A's tap.
+  await touch("touchStart", [{ x: a.x, y: a.y, id: 1 }]);
+  await touch("touchStart", [{ x: a.x, y: a.y, id: 1 }, { x: b.x, y: b.y, id: 2 }]);
+  await touch("touchEnd", [{ x: a.x, y: a.y, id: 1 }]);
+  await touch("touchEnd", []);
+  await settle(page);
+  assert.deepEqual(await blocked(), [true, false], "A toggled, B untouched");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("1024×768: the panes side by side, no horizontal overflow", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1024, height: 768 } });
   await page.click("#lesson-open");

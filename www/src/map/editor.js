@@ -46,7 +46,14 @@ export class Editor {
     canvas.addEventListener("pointerdown", (e) => this.down(e, canvas, renderer));
     canvas.addEventListener("pointermove", (e) => this.move(e, renderer));
     canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
-    canvas.addEventListener("pointercancel", () => { this.endDrag(); });
+    canvas.addEventListener("pointercancel", (e) => {
+      if (!this.drag || e.pointerId === this.drag.pointerId) this.endDrag();
+    });
+    // A finger held on the map inspects the cell: no context menu on top (a mouse's right
+    // button starts no drag, so its menu stays).
+    canvas.addEventListener("contextmenu", (e) => {
+      if (this.drag) e.preventDefault();
+    });
     // A finger lifted leaves the canvas at once: what it tapped stays inspected.
     canvas.addEventListener("pointerleave", (e) => { if (!this.drag && e.pointerType !== "touch") this.onHover(null); });
     canvas.addEventListener("keydown", (e) => this.key(e));
@@ -100,6 +107,8 @@ export class Editor {
    */
   down(e, canvas, r) {
     if (e.button !== 0 && e.pointerType === "mouse") return;
+    // One pointer at a time: a second finger neither ends the first one's tap or drag nor starts its own.
+    if (this.drag && e.pointerId !== this.drag.pointerId) return;
     const c = r.cellAt(e.clientX, e.clientY);
     if (!c) return;
     e.preventDefault();
@@ -169,6 +178,8 @@ export class Editor {
    */
   up(e, r) {
     const d = this.drag;
+    // Another finger's lift leaves this pointer's tap or drag alone.
+    if (d && e.pointerId !== d.pointerId) return;
     this.endDrag();
     if (e.target instanceof Element) e.target.classList.remove("dragging-endpoint");
     // A tap (lifted before the hold inspects, without moving to another cell) toggles it.
