@@ -11,8 +11,10 @@
 // the batches is kept (the machine is shared: slower batches measure other processes). Ours =
 // new Search + run() + free(); PathFinding.js = grid.clone() + findPath; step = the same
 // search driven by stepOne(), reading stepInfo()'s cell for each expansion, as the page steps.
-// Native = plan + run_to_end (examples/native_timings.rs), run before and after the browser, a
-// case keeping its faster run.
+// Native = plan + run_to_end (examples/native_timings.rs), the fastest of 50 repetitions on
+// 80×80 and 5 on 512² as in wasm_vs_pathfindingjs.mjs, run before and after the browser, a case
+// keeping its faster run. That is the fastest single call, where the browser's figures are the
+// mean of the fastest batch, so wasm/native here leans against wasm.
 
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -43,7 +45,7 @@ for (let i = 0; i < (quick ? 1 : 3); i++) {
   maps.push({ group: '512×512 20 % 8-conn', width: 512, height: 512, rate: 0.2, seed: 7 + i,
     start: [0, 0], goal: [511, 511], neighborhood: 8, batches: quick ? 2 : 4 });
 }
-const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name, reps: m.batches,
+const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name, reps: m.width === 80 ? 50 : 5,
   options: { algorithm: 'astar', neighborhood: m.neighborhood, tie } })));
 
 const runNative = () => execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
