@@ -65,8 +65,8 @@ export class Pane {
     this.calloutHidden = false;
     this.calloutHtml = "";
     this.tipHtml = "";
-    /** walls on the map of the last build (the strict failure's note says whether there are any) */
-    this.walls = 0;
+    /** @type {MapModel | null} the map of the last build (the strict failure's note asks it whether it has walls) */
+    this.model = null;
     /** @type {Record<string, HTMLElement>} */
     this.counterEls = {};
     const id = `pane-${index}`;
@@ -192,7 +192,7 @@ export class Pane {
     this.final = null;
     this.current = null;
     this.job = null;
-    this.walls = model.g.blockedCount();
+    this.model = model;
     const problem = checkOptions(this.opts, model);
     try {
       if (problem) throw new Error(problem);
@@ -255,7 +255,6 @@ export class Pane {
     if (!s) return false;
     const r = s.setBlocked(wall.x, wall.y, wall.blocked);
     if (r === "rebuild") return false;
-    this.walls += wall.blocked ? 1 : -1; // editWall is called only for a wall that changed
     if (r !== "same") this.runStale = true;
     if (r === "restarted") {
       this.last = null;
@@ -516,7 +515,7 @@ export class Pane {
   strictFailure(c) {
     const n = count(c.filtered, "neighbour");
     if (c.expanded <= 1) return `The strict filter dropped every neighbour of S (${n}), so OPEN ran empty after S`;
-    if (this.walls === 0) return `The strict filter dropped ${n} and with them every way to E`;
+    if (this.model && this.model.g.blockedCount() === 0) return `The strict filter dropped ${n} and with them every way to E`;
     return `The strict filter dropped ${n}, every way around the walls among them`;
   }
 
