@@ -71,3 +71,13 @@ export function comparePercent(b, a) {
   if (m < 1) return `${sign}${m.toFixed(1)} %`;
   return `${sign}${Math.round(m)} %`;
 }
+
+/** What a refusal calls a number field the browser cannot read (validity.badInput: "1e400", "1e"). */
+export const UNREADABLE = "something that is not a number it can hold: too large, or not a number";
+
+/**
+ * A number field's text as a refusal quotes it: "nothing" when empty, {@link UNREADABLE} when
+ * the browser could not read it (its value is "" then too), else the text typed.
+ * @param {HTMLInputElement} input
+ */
+export const fieldText = (input) => (input.value.trim() !== "" ? input.value.trim() : input.validity.badInput ? UNREADABLE : "nothing");

@@ -2,6 +2,7 @@
 // control and a one-line explanation for each option; only the options the chosen planner
 // reads are shown. An invalid value is reported and not applied.
 import { el } from "../core/dom.js";
+import { UNREADABLE } from "../core/format.js";
 import { clearMessage, message } from "../core/messages.js";
 import { checkOptions, defaultOptions, options, planners, knownPlanner } from "../planners.js";
 import { DEFERRED_NOTE, OMEGA_TIES, reason } from "./reasons.js";
@@ -131,7 +132,7 @@ export class PlannerControls {
     // has the value "" and badInput: it is not empty, so not "got nothing".
     const unreadable = key !== "algorithm" && this.inputs[key] instanceof HTMLInputElement && /** @type {HTMLInputElement} */ (this.inputs[key]).validity.badInput;
     let problem = checkOptions(next);
-    if (problem && unreadable) problem = problem.replace("(got nothing)", "(got something that is not a number it can hold: too large, or not a number)");
+    if (problem && unreadable) problem = problem.replace("(got nothing)", `(got ${UNREADABLE})`);
     const msgKey = `opt-${this.index}`;
     if (problem) {
       if (this.inputs[key]) this.inputs[key].setAttribute("aria-invalid", "true");

@@ -2,7 +2,7 @@
 // clear, load and save Moving AI .map files, and the line saying what the map is. It works on
 // the map model alone; the panes follow the model's change events.
 import { byId, download, inputById, touchFirst } from "../core/dom.js";
-import { errText, int, parseXY } from "../core/format.js";
+import { errText, fieldText, int, parseXY } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { catalog } from "../catalog.js";
 import { MAX_PAGE_SIDE, MIN_SIDE } from "../map/model.js";
@@ -84,7 +84,7 @@ export class MapPanel {
     /** @param {HTMLInputElement} input @param {string} text */
     const bad = (input, text) => {
       input.setAttribute("aria-invalid", "true");
-      message(`${text.replace(/\.$/, "")} (got ${input.value.trim() === "" ? (input.validity.badInput ? "something that is not a number it can hold" : "nothing") : input.value.trim()}). The current map is kept.`, "error", "random");
+      message(`${text.replace(/\.$/, "")} (got ${fieldText(input)}). The current map is kept.`, "error", "random");
       // The field shows the value in force again (still marked invalid).
       const kept = this.formInForce()[/** @type {"width" | "height" | "rate" | "seed"} */ (input.id.slice(4))];
       input.value = String(kept);
