@@ -16,13 +16,13 @@
 // keeping its faster run. That is the fastest single call, where the browser's figures are the
 // mean of the fastest batch, so wasm/native here leans against wasm.
 
-import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { loadavg, tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { fileUrl, launchBrowser } from '../tests/js/helpers/browser.mjs';
+import { benchCases, pfLength, randomProblems, runNative, VARIANTS } from './lib/cases.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(join(root, 'package.json'));
@@ -32,26 +32,10 @@ const pkg = process.env.COSINE_ASTAR_PKG || join(root, 'www', 'pkg');
 const BATCH_MS = 6;
 const WARM_MS = quick ? 1000 : 3000;
 
-// ---- the cases (those of wasm_vs_pathfindingjs.mjs)
-const variants = [['fifo', 'A* fifo (default)'], ['lifo', 'A* lifo']];
-const maps = [];
-for (const rate of [0.10, 0.15, 0.20, 0.25, 0.30, 0.35]) {
-  for (let i = 0; i < (quick ? 3 : 20); i++) {
-    maps.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
-      start: [0, 0], goal: [79, 79], neighborhood: 4, batches: quick ? 4 : 10 });
-  }
-}
-for (let i = 0; i < (quick ? 1 : 3); i++) {
-  maps.push({ group: '512×512 20 % 8-conn', width: 512, height: 512, rate: 0.2, seed: 7 + i,
-    start: [0, 0], goal: [511, 511], neighborhood: 8, batches: quick ? 2 : 4 });
-}
-const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name, reps: m.width === 80 ? 50 : 5,
-  options: { algorithm: 'astar', neighborhood: m.neighborhood, tie } })));
-
-const runNative = () => execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
-  cwd: root, input: JSON.stringify(cases), maxBuffer: 1 << 26, stdio: ['pipe', 'pipe', 'inherit'],
-}).toString().trim().split('\n').map((l) => JSON.parse(l));
-const native = runNative();
+// ---- the cases and their native side (benches/lib/cases.mjs, shared with wasm_vs_pathfindingjs.mjs)
+const variants = VARIANTS;
+const { maps, cases } = benchCases(quick);
+const native = runNative(root, cases);
 
 // ---- the page: our build as the page loads it, PathFinding.js bundled for the browser
 const dir = mkdtempSync(join(tmpdir(), 'cosine-astar-bench-'));
@@ -65,6 +49,8 @@ const browser = await launchBrowser();
 const page = await browser.newPage();
 page.on('pageerror', (e) => { console.error(`page error: ${e.message}`); process.exitCode = 1; });
 await page.goto(fileUrl(dir, 'bench.html'));
+// The helpers shared with the Node side, by their source (they use nothing outside themselves).
+await page.addScriptTag({ content: `${pfLength}\n${randomProblems}` });
 const version = await browser.version();
 const pfVersion = JSON.parse(readFileSync(require.resolve('pathfinding/package.json'), 'utf8')).version;
 
@@ -88,14 +74,6 @@ await page.evaluate(({ BATCH_MS }) => {
       best = Math.min(best, ((performance.now() - t0) * 1000) / size);
     }
     return best;
-  };
-  const pfLength = (path) => {
-    let len = 0;
-    for (let i = 1; i < path.length; i++) {
-      const dx = Math.abs(path[i][0] - path[i - 1][0]), dy = Math.abs(path[i][1] - path[i - 1][1]);
-      len += dx && dy ? Math.SQRT2 : 1;
-    }
-    return path.length ? len : null;
   };
   const finder = (nb) => nb === 8
     ? new PF.AStarFinder({ diagonalMovement: PF.DiagonalMovement.OnlyWhenNoObstacles, heuristic: PF.Heuristic.octile })
@@ -154,14 +132,12 @@ await page.evaluate(({ BATCH_MS }) => {
   // As the last part of wasm_vs_pathfindingjs.mjs: `n` problems between random free cells of
   // one 80×80 map, default options; PathFinding.js, a new Search per problem and one Search
   // reused (setEndpoints), taking turns for `rounds` rounds, the fastest round of each kept.
-  window.randomProblems = (rate, n, rounds) => {
+  window.timeRandomProblems = (rate, n, rounds) => {
     const [W, H] = [80, 80];
     const grid = Grid.random(W, H, rate, 1, 0, 0, W - 1, H - 1);
     const free = [];
     for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (!grid.isBlocked(x, y)) free.push([x, y]);
-    let seed = 12345;
-    const pick = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return free[seed % free.length]; };
-    const problems = Array.from({ length: n }, () => [pick(), pick()]);
+    const problems = randomProblems(free, n);
     const pfGrid = new PF.Grid(W, H, Array.from({ length: H }, (_, y) => Array.from({ length: W }, (_, x) => (grid.isBlocked(x, y) ? 1 : 0))));
     const f = finder(4);
     const lengths = { pf: [], fresh: [], reused: [] };
@@ -212,11 +188,11 @@ for (let k = 0; k < maps.length; k++) {
 }
 const randomRows = [];
 for (const rate of [0.10, 0.15, 0.20, 0.25, 0.30, 0.35]) {
-  randomRows.push({ rate, ...(await page.evaluate(([rate, n, rounds]) => window.randomProblems(rate, n, rounds), [rate, quick ? 300 : 2000, quick ? 3 : 7])) });
+  randomRows.push({ rate, ...(await page.evaluate(([rate, n, rounds]) => window.timeRandomProblems(rate, n, rounds), [rate, quick ? 300 : 2000, quick ? 3 : 7])) });
 }
 await browser.close();
 rmSync(dir, { recursive: true, force: true });
-runNative().forEach((again, i) => { rows[i].native = Math.min(rows[i].native, again.micros); });
+runNative(root, cases).forEach((again, i) => { rows[i].native = Math.min(rows[i].native, again.micros); });
 
 // ---- report
 const sum = (xs) => xs.reduce((a, b) => a + b, 0);

@@ -23,13 +23,13 @@
 // (PathFinding.js: nodes it marked closed), so throughput can be read next to work done.
 // Native = plan + run_to_end in Rust. Equal path lengths are checked for every map.
 
-import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { loadavg } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import vm from 'node:vm';
+import { benchCases, pfLength, randomProblems, RATES, runNative, VARIANTS } from './lib/cases.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(join(root, 'package.json'));
@@ -69,42 +69,16 @@ function timeIt(reps, f) {
   return min(t);
 }
 
-// ---- the cases: one per map and tie-break
-const variants = [['fifo', 'A* fifo (default)'], ['lifo', 'A* lifo']];
-const maps = [];
-const rates = [0.10, 0.15, 0.20, 0.25, 0.30, 0.35];
-const mapsPerRate = quick ? 4 : 20;
-for (const rate of rates) {
-  for (let i = 0; i < mapsPerRate; i++) {
-    maps.push({ group: `80×80 ${Math.round(rate * 100)} % 4-conn`, width: 80, height: 80, rate, seed: 1000 + i,
-      start: [0, 0], goal: [79, 79], neighborhood: 4, reps: quick ? 5 : 50 });
-  }
-}
-for (let i = 0; i < (quick ? 1 : 3); i++) {
-  maps.push({ group: '512×512 20 % 8-conn', width: 512, height: 512, rate: 0.2, seed: 7 + i,
-    start: [0, 0], goal: [511, 511], neighborhood: 8, reps: quick ? 2 : 5 });
-}
-const cases = maps.flatMap((m) => variants.map(([tie, name]) => ({ ...m, variant: name,
-  options: { algorithm: 'astar', neighborhood: m.neighborhood, tie } })));
+// ---- the cases: one per map and tie-break (benches/lib/cases.mjs, shared with the browser's)
+const variants = VARIANTS, rates = RATES;
+const { maps, cases } = benchCases(quick);
 
 // ---- native, same cases, same statistic. It runs once before the JS side and once after it,
 // and each case keeps the faster of the two, so that a change of the machine's load between
 // the native run and the JS run does not land on one side only.
-const runNative = () => execFileSync('cargo', ['run', '--quiet', '--release', '--example', 'native_timings'], {
-  cwd: root, input: JSON.stringify(cases), maxBuffer: 1 << 26, stdio: ['pipe', 'pipe', 'inherit'],
-}).toString().trim().split('\n').map((l) => JSON.parse(l));
-const native = runNative();
+const native = runNative(root, cases);
 
 // ---- wasm and PathFinding.js
-function pfLength(path) {
-  let len = 0;
-  for (let i = 1; i < path.length; i++) {
-    const dx = Math.abs(path[i][0] - path[i - 1][0]), dy = Math.abs(path[i][1] - path[i - 1][1]);
-    len += dx && dy ? Math.SQRT2 : 1;
-  }
-  return path.length ? len : null;
-}
-
 // ---- warm-up: V8 compiles wasm with its baseline compiler (Liftoff) first and optimises hot
 // functions with TurboFan in the background, which here takes seconds of searching: a search
 // measured early runs partly on baseline code (in one process the same 80×80 search took 578
@@ -217,7 +191,7 @@ maps.forEach((m, k) => {
 });
 
 // ---- native again: each case keeps its faster run
-runNative().forEach((again, i) => {
+runNative(root, cases).forEach((again, i) => {
   rows[i].native = Math.min(rows[i].native, again.micros);
 });
 
@@ -261,9 +235,7 @@ process.exitCode = mismatches ? 1 : 0;
     const grid = Grid.random(W, H, rate, 1, 0, 0, W - 1, H - 1);
     const free = [];
     for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) if (!grid.isBlocked(x, y)) free.push([x, y]);
-    let seed = 12345;
-    const pick = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return free[seed % free.length]; };
-    const problems = Array.from({ length: N }, () => [pick(), pick()]);
+    const problems = randomProblems(free, N);
     const matrix = [];
     for (let y = 0; y < H; y++) matrix.push(Array.from({ length: W }, (_, x) => (grid.isBlocked(x, y) ? 1 : 0)));
     const pfGrid = new PF.Grid(W, H, matrix);
