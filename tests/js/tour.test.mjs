@@ -374,7 +374,7 @@ test("§3: the note under OPEN names what really decides between the cells at it
         if (t === "high-g" || t === "low-g") {
           if (sameF.length > 1 && sameF.every((e) => e.g === head[0].g)) {
             // Equal F and equal G: G cannot decide.
-            assert.match(note, /G cannot decide between them, so the order of entry \(first in first\) does/, `${t} step ${step}: ${note}`);
+            assert.match(note, /G cannot decide between them, so the order of entry \(first in, first out\) does/, `${t} step ${step}: ${note}`);
             sameG++;
           } else if (sameF.length > 1 && head[0].tied === 1) {
             assert.match(note, new RegExp(`share F = .*: the ${t === "high-g" ? "larger" : "smaller"} G decides`), `${t} step ${step}: ${note}`);
@@ -538,6 +538,108 @@ test("check yourself §6: tapping a wall away so that strict finds a path answer
     assert.equal(await strictRow(), "true", `after taking (${fixing}) away strict finds a path`);
     assert.match(await page.textContent('figure[data-figure="fail"] caption'), /your map/);
     assert.equal(await done(), true, "the question is answered");
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("a figure's link follows what the reader changed: §4 E and ω, §5 c_min, §6 walls; §8's opens the Exact panel", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const href = (fig) => page.getAttribute(`figure[data-figure="${fig}"] a.workbench-link`, "href");
+    const slide = (fig, role, value) =>
+      page.$eval(`figure[data-figure="${fig}"] input[data-role="${role}"]`, (input, value) => {
+        input.value = String(value);
+        input.dispatchEvent(new Event("input"));
+      }, value);
+    // §4: ω = 64 (the slider's last stop), then E put on another free cell with the keyboard.
+    assert.match(await href("cosine"), /&b\.w=1(&|$)/);
+    await slide("cosine", "omega", 8);
+    assert.match(await href("cosine"), /&b\.w=64(&|$)/, "the link carries the figure's ω");
+    const cell = await page.evaluate(() => {
+      const f = window.CA.figures.cosine;
+      for (let x = f.mapW - 1; x > 0; x--) if (!f.grid.isBlocked(x, 1) && !(x === f.start.x && f.start.y === 1)) return [x, 1];
+      return null;
+    });
+    assert.ok(cell, "a free cell in row 1");
+    await page.focus('figure[data-figure="cosine"] canvas');
+    await page.evaluate(([x, y]) => (window.CA.figures.cosine.cursor = { x, y }), cell);
+    await page.keyboard.press("e");
+    assert.deepEqual(await page.evaluate(() => window.CA.figures.cosine.goal), { x: cell[0], y: cell[1] });
+    assert.match(await href("cosine"), new RegExp(`&g=${cell[0]}%2C${cell[1]}&`), "the link carries the moved E");
+    // §5: c_min 0.75.
+    assert.doesNotMatch(await href("filter"), /b\.c=0\.75/);
+    await slide("filter", "mincos", 0.75);
+    assert.match(await href("filter"), /&b\.c=0\.75(&|$)/, "the link carries the figure's c_min");
+    // §8: the Exact panel is named.
+    assert.match(await href("milp"), /&show=exact$/);
+    // §6: a wall tapped away: the link carries the cells, and the workbench opens on them.
+    const wall = await page.evaluate(() => {
+      const f = window.CA.figures.fail;
+      for (let y = 0; y < f.mapH; y++) for (let x = 0; x < f.mapW; x++) if (f.grid.isBlocked(x, y)) return [x, y];
+      return null;
+    });
+    assert.match(await href("fail"), /seed=/);
+    await clickCell(page, "fail", wall[0], wall[1]);
+    const edited = await href("fail");
+    assert.match(edited, /[#&]map=/, edited);
+    assert.doesNotMatch(edited, /seed=/, "no longer the random map's recipe");
+    assert.deepEqual(errors, []);
+    await page.click('figure[data-figure="fail"] a.workbench-link');
+    await page.waitForFunction(() => window.CA && window.CA.app && window.CA.app.activePanes().every((p) => p.search));
+    assert.equal(await page.evaluate(([x, y]) => window.CA.app.model.grid.isBlocked(x, y), wall), false, `(${wall}) is free in the workbench too`);
+  } finally {
+    await page.close();
+  }
+});
+
+test("§8's Clear takes the answer away with the solution; §4 explains the cell tapped, E included; the cone's shading has a legend", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const result = 'figure[data-figure="milp"] [data-role="milp-result"]';
+    await page.click('figure[data-figure="milp"] button[data-role="solve"]');
+    assert.match(await page.textContent(result), /The exact path has \d+ moves/);
+    await page.click('figure[data-figure="milp"] button[data-role="clear"]');
+    assert.equal(await page.textContent(result), "", "no answer is left once the solution is cleared");
+    const goal = await page.evaluate(() => window.CA.figures.cosine.goal);
+    await clickCell(page, "cosine", goal.x, goal.y);
+    assert.match(await page.textContent('figure[data-figure="cosine"] .cos-detail'), /At E the angle is undefined/);
+    for (const fig of ["filter", "fail", "corner"]) {
+      assert.match(await page.textContent(`figure[data-figure="${fig}"] .fig-legend`), /shaded: outside the cone/, `§${fig}'s legend names the shading`);
+    }
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test("the tour's wording: the filter quote's source, no claim of the paper's placement of S and E, §1 stops asking once E is cut off, §9 has a command for every figure with a map", async () => {
+  const { page, errors } = await open(server.url + "tour.html", 1440, 900);
+  try {
+    const text = await page.textContent("main");
+    assert.doesNotMatch(text, /Algorithm 1, step 2/, "the filter sentence is in §IV-B's list, not Algorithm 1");
+    assert.match(text, /§IV-B, the second item of its list/);
+    assert.doesNotMatch(text, /suggests S and E/);
+    assert.match(text, /It does not say where S and E are/);
+    assert.doesNotMatch(text, /first in first[^,]/, "FIFO/LIFO spelled out");
+    const rows = await page.$$eval("#try-list li", (lis) => lis.map((li) => li.textContent));
+    assert.ok(rows.some((r) => /^5 The 60° filter: .*--filter strict/.test(r)), rows.join("\n"));
+    assert.ok(rows.some((r) => /ω = 64 .*--omega 64/.test(r)), "§4's command says why ω = 64");
+    // §1: wall E in (as in the test above), then the caption no longer asks.
+    const around = await page.evaluate(() => {
+      const f = window.CA.figures.grid, { x, y } = f.spec.goal, out = [];
+      for (const [dx, dy] of [[1, 0], [0, 1], [-1, 0], [0, -1]]) {
+        const [nx, ny] = [x + dx, y + dy];
+        if (nx >= 0 && ny >= 0 && nx < f.spec.width && ny < f.spec.height && !f.grid.isBlocked(nx, ny)) out.push([nx, ny]);
+      }
+      return out;
+    });
+    const caption = () => page.textContent('figure[data-figure="grid"] figcaption');
+    assert.match(await caption(), /Can you cut E off\?/);
+    for (const [x, y] of around) await clickCell(page, "grid", x, y);
+    assert.doesNotMatch(await caption(), /Can you cut E off\?/);
+    assert.match(await caption(), /You cut E off/);
     assert.deepEqual(errors, []);
   } finally {
     await page.close();

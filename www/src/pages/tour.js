@@ -43,7 +43,9 @@ const FIGURES = {
 const TRY = [
   ["2 Searching", "search", "astar", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
   ["3 Ties", "ties", "astar --tie high-g", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "astar", tie: "high-g" }]],
-  ["4 The cosine term", "cosine", "improved --filter off --omega 64", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 64 }]],
+  // ω = 64, not the figure's first 1: the weight at which the path gets longer (the section's question).
+  ["4 The cosine term, ω = 64 (a longer path than A*'s)", "cosine", "improved --filter off --omega 64", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 64 }]],
+  ["5 The 60° filter", "ties", "improved --filter strict", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]],
   ["6 When the filter fails", "fail", "improved --filter strict", [{ algorithm: "bfs" }, { algorithm: "improved", filter: "strict" }]],
   ["7 Corner to corner", "corner", "improved", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]],
   ["8 The exact model", "milp", "milp", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
@@ -54,7 +56,7 @@ function fillTry() {
   if (!list) return;
   for (const [name, map, algo, panes] of TRY) {
     const spec = MAPS[map];
-    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, "in the workbench"), command(cliCommand(spec, algo))]));
+    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, { text: "in the workbench" }), command(cliCommand(spec, algo))]));
   }
 }
 

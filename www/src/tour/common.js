@@ -24,19 +24,19 @@ export function live(key, value, digits) {
 /** @typedef {import("../palette.js").ColorRole} ColorRole */
 
 /**
- * A legend of the given colour roles.
+ * A legend of the given colour roles; `shade` names the light shading outside a cone when the
+ * figure draws one (pale pink, like the filtered cells: the legend tells the two apart).
  * @param {[ColorRole, string][]} items
+ * @param {{ shade?: string }} [opts]
  */
-export function legend(items) {
-  return el(
-    "p",
-    { class: "fig-legend" },
-    items.map(([key, label]) => {
-      const sw = el("span", { class: "swatch", "aria-hidden": "true" });
-      sw.style.setProperty("--c", colors()[key]);
-      return el("span", { class: "legend-item" }, [sw, label]);
-    }),
-  );
+export function legend(items, opts = {}) {
+  const entries = items.map(([key, label]) => {
+    const sw = el("span", { class: "swatch", "aria-hidden": "true" });
+    sw.style.setProperty("--c", colors()[key]);
+    return el("span", { class: "legend-item" }, [sw, label]);
+  });
+  if (opts.shade) entries.push(el("span", { class: "legend-item" }, [el("span", { class: "swatch swatch-cone", "aria-hidden": "true" }), opts.shade]));
+  return el("p", { class: "fig-legend" }, entries);
 }
 
 /**
@@ -79,18 +79,49 @@ export function command(text) {
 }
 
 /**
- * A link to the workbench on a figure's map, with up to two planners.
+ * @typedef {{ start: import("./maps.js").XY, goal: import("./maps.js").XY, panes?: Partial<PaneOptions>[], grid?: wasm_bindgen.Grid | null }} LinkState
+ * what a figure shows now: its endpoints, its planners (kept from the last call when left out),
+ * and its grid when the reader changed walls (the link then carries the cells themselves
+ * instead of the random map's recipe)
+ */
+
+/**
+ * A link to the workbench on a figure's map, with up to two planners, that follows what the
+ * reader changes: call `update` with the figure's state whenever it moves (S, E, a weight, a
+ * wall), so the workbench opens on what the figure shows, not on how it first appeared.
  * @param {MapSpec} spec
  * @param {Partial<PaneOptions>[]} panes
- * @param {string} [text]
+ * @param {{ text?: string, show?: string[] }} [opts] `show`: the workbench sections to open (`show=`)
+ * @returns {HTMLAnchorElement & { update: (now: LinkState) => void }}
  */
-export function workbenchLink(spec, panes, text) {
-  const model = {
-    source: { kind: "random", width: spec.width, height: spec.height, rate: spec.rate, seed: spec.seed, keep: { start: spec.start, goal: spec.goal } },
-    start: spec.start,
-    goal: spec.goal,
+export function workbenchLink(spec, panes, opts = {}) {
+  const a = /** @type {HTMLAnchorElement & { update: (now: LinkState) => void }} */ (
+    el("a", { class: "workbench-link", text: opts.text || "Open this map in the workbench →" })
+  );
+  let planners = panes;
+  a.update = (now) => {
+    if (now.panes) planners = now.panes;
+    a.href = "index.html" + linkHash(spec, { ...now, panes: planners }, opts.show);
   };
-  const full = panes.map((p) => ({ ...defaultOptions(p.algorithm || "astar"), ...p }));
+  a.update({ start: spec.start, goal: spec.goal });
+  return a;
+}
+
+/**
+ * The workbench hash of a figure's state.
+ * @param {MapSpec} spec
+ * @param {LinkState} now
+ * @param {string[]} [show]
+ */
+export function linkHash(spec, now, show) {
+  const model = now.grid
+    ? { source: null, grid: now.grid, start: now.start, goal: now.goal }
+    : {
+        source: { kind: "random", width: spec.width, height: spec.height, rate: spec.rate, seed: spec.seed, keep: { start: spec.start, goal: spec.goal } },
+        start: now.start,
+        goal: now.goal,
+      };
+  const full = (now.panes || []).map((p) => ({ ...defaultOptions(p.algorithm || "astar"), ...p }));
   const { hash } = encodeHash(/** @type {any} */ (model), full, full.length > 1);
-  return el("a", { class: "workbench-link", href: "index.html" + hash, text: text || "Open this map in the workbench →" });
+  return show && show.length ? `${hash}&show=${show.join(",")}` : hash;
 }

@@ -8,8 +8,8 @@ import { fmt } from "../core/format.js";
 /** @typedef {import("./maps.js").XY} XY */
 
 const TIE_WORDS = {
-  fifo: "FIFO takes the one that entered OPEN first",
-  lifo: "LIFO takes the one that entered OPEN last",
+  fifo: "FIFO (first in, first out; section 3 is about ties) takes the one that entered OPEN first",
+  lifo: "LIFO (last in, first out) takes the one that entered OPEN last",
   "high-g": "“high G first” takes the one with the larger G",
   "low-g": "“low G first” takes the one with the smaller G",
 };

@@ -14,9 +14,10 @@ export class CornerSection extends SearchFigure {
   constructor(root) {
     super(root, MAPS.corner, "Strict improved A* from corner to corner of a 16 by 16 map");
     this.summary = el("p", { class: "corner-summary", "data-role": "summary" });
-    this.side.prepend(legend([["open", "OPEN"], ["closed", "CLOSED"], ["filtered", "filtered"], ["cone", "cone edge"]]), this.summary);
+    this.side.prepend(legend([["open", "OPEN"], ["closed", "CLOSED"], ["filtered", "filtered (dropped)"], ["cone", "cone edge"]], { shade: "shaded: outside the cone" }), this.summary);
     this.qMove = question(this.side, "s7-move", "Drag S or E away from its corner until the filter drops a cell.");
-    this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }])]));
+    this.link = workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]);
+    this.side.append(el("p", {}, [this.link]));
     dragEndpoints(this, this, () => this.run());
     this.run();
   }
@@ -24,6 +25,7 @@ export class CornerSection extends SearchFigure {
   /** Strict improved A* from S to E, and the smallest cos θ of a free cell (from the planner). */
   run() {
     const s = this.use({ algorithm: "improved", filter: "strict", tie: "fifo" });
+    this.link.update({ start: this.start, goal: this.goal });
     const probe = new wasm.Search(this.grid, this.start.x, this.start.y, this.goal.x, this.goal.y, { algorithm: "improved" });
     let min = 1;
     for (let y = 0; y < this.mapH; y++) for (let x = 0; x < this.mapW; x++) if (!this.grid.isBlocked(x, y)) min = Math.min(min, probe.inspect(x, y).cos);

@@ -94,12 +94,19 @@ export class CosineSection extends Figure {
     dragEndpoints(this, this, () => {
       this.touched = true;
       this.rebuild();
-    }, (cell) => this.onHover && this.onHover(cell));
+    });
+    // A press explains the cell pressed, S and E included (a tap is a phone's only pointer).
+    const drag = this.onPick;
+    this.onPick = (/** @type {XY} */ cell, /** @type {PointerEvent | KeyboardEvent} */ ev) => {
+      if (drag) drag(cell, ev);
+      if (this.onHover) this.onHover(cell);
+    };
     this.qLonger = question(this.side, "s4-longer", "Find a ω for which improved A* returns a longer path than A*.");
     this.qMore = question(this.side, "s4-more", "Find a ω for which improved A* expands more cells than A*.");
     /** Whether the reader changed something (questions are checked only then). */
     this.touched = false;
-    this.side.append(el("p", {}, [workbenchLink(spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 1 }])]));
+    this.link = workbenchLink(spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: 1 }]);
+    this.side.append(el("p", {}, [this.link]));
     this.rebuild();
   }
 
@@ -132,6 +139,7 @@ export class CosineSection extends Figure {
     const a = runOne({ algorithm: "astar", tie: "fifo" });
     const b = runOne({ algorithm: "improved", filter: "off", omega: this.omega, tie: "fifo" });
     this.improvedPath = b.path;
+    this.link.update({ start, goal, panes: [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "off", omega: this.omega, tie: "fifo" }] });
     const row = (/** @type {string} */ name, /** @type {typeof a} */ r, /** @type {string} */ role) =>
       el("tr", { "data-run": role }, [el("th", { text: name }), el("td", { text: r.found ? `path ${fmt(r.length, 0)}` : "no path" }), el("td", { text: `${r.expanded} expanded` })]);
     this.result.replaceChildren(
@@ -147,7 +155,8 @@ export class CosineSection extends Figure {
     this.parity.dataset.sameParity = String(same);
     live("s4-astar-expanded", a.expanded);
     live("s4-improved-expanded", b.expanded);
-    live("s4-omega", this.omega);
+    // As the slider writes it (0.5, not 0.50).
+    live("s4-omega", String(this.omega));
     if (this.touched && a.found && b.found && b.length !== null && a.length !== null) {
       this.qLonger.check(b.length > a.length);
       this.qMore.check(b.expanded > a.expanded);

@@ -35,9 +35,10 @@ export class FailSection extends SearchFigure {
       this.use(RUNS[this.run]);
     }, "reset-map");
     this.table = el("table", { class: "fail-table", "data-role": "results" });
-    this.side.prepend(legend([["filtered", "filtered"], ["open", "OPEN"], ["closed", "CLOSED"], ["path", "path"]]), this.table);
+    this.side.prepend(legend([["filtered", "filtered (dropped)"], ["open", "OPEN"], ["closed", "CLOSED"], ["path", "path"]], { shade: "shaded: outside the cone (strict and deferred)" }), this.table);
     this.qFix = question(this.side, "s6-fix", "Tap walls away (or add some) until strict improved A* finds a path.");
-    this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "bfs" }, { algorithm: "improved", filter: "strict" }])]));
+    this.link = workbenchLink(this.spec, [{ algorithm: "bfs" }, { algorithm: "improved", filter: "strict" }]);
+    this.side.append(el("p", {}, [this.link]));
     this.edited = false;
     this.results();
     this.use(RUNS.strict);
@@ -55,6 +56,8 @@ export class FailSection extends SearchFigure {
         el("td", { text: `${r[k].steps} expanded` }),
         el("td", { text: k === "bfs" ? "" : `${r[k].final.filtered} filtered` }),
       ]);
+    // Edited walls go into the link as cells; the untouched map as its recipe.
+    this.link.update({ start: this.start, goal: this.goal, grid: this.edited ? this.grid : null });
     this.table.replaceChildren(
       el("caption", { text: this.edited ? "On your map" : "On this map" }),
       row("strict", "strict (paper)"),

@@ -23,7 +23,7 @@ export class FilterSection extends SearchFigure {
     });
     this.cOut = c.out;
     this.summary = el("p", { class: "filter-summary", "data-role": "summary" });
-    this.side.prepend(legend([["filtered", "filtered (dropped)"], ["open", "OPEN"], ["closed", "CLOSED"], ["cone", "cone edge"]]), this.summary);
+    this.side.prepend(legend([["filtered", "filtered (dropped)"], ["open", "OPEN"], ["closed", "CLOSED"], ["cone", "cone edge"]], { shade: "shaded: outside the cone, where neighbours are dropped" }), this.summary);
     dragEndpoints(this, this, () => this.run());
     const drag = /** @type {((cell: import("../maps.js").XY, ev: PointerEvent | KeyboardEvent) => void) | null} */ (this.onPick);
     this.onPick = (/** @type {import("../maps.js").XY} */ cell, /** @type {PointerEvent | KeyboardEvent} */ ev) => {
@@ -32,7 +32,8 @@ export class FilterSection extends SearchFigure {
     };
     this.qNone = question(this.side, "s5-none", "Move the slider until the filter drops no cell on this map.");
     this.qFail = question(this.side, "s5-fail", "Find a c_min at which strict improved A* finds no path, though one exists.");
-    this.side.append(el("p", {}, [workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }])]));
+    this.link = workbenchLink(this.spec, [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]);
+    this.side.append(el("p", {}, [this.link]));
     this.run();
   }
 
@@ -42,6 +43,7 @@ export class FilterSection extends SearchFigure {
     this.summary.textContent = `Keeps a neighbour only when cos θ ≥ ${this.minCos.toFixed(2)}, i.e. θ ≤ ${fmt(degrees(this.minCos), 0)}°. ` +
       `Over the whole search it drops ${s.final.filtered} cell${s.final.filtered === 1 ? "" : "s"} and ` +
       (s.found ? `finds a path of length ${fmt(s.length, 0)}.` : "finds no path.");
+    this.link.update({ start: this.start, goal: this.goal, panes: [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict", minCos: this.minCos, tie: "fifo" }] });
     this.summary.dataset.filtered = String(s.final.filtered);
     this.summary.dataset.found = String(s.found);
     if (this.minCos === 0.5 && this.start.x === this.spec.start.x && this.goal.x === this.spec.goal.x) live("s5-filtered", cells(s.final.filtered));

@@ -67,6 +67,8 @@ export class GridFigure extends Figure {
       ? `Shortest path from S to E: ${res.length} steps (found by BFS, section 2).`
       : "No path: the walls cut E off from S.";
     live("s1-length", res.found ? `${res.length} steps` : "gone: no path is left");
+    // The caption's question, answered once E is cut off.
+    live("s1-ask", res.found ? "Can you cut E off?" : "You cut E off: tap a wall to open a way again.");
     this.redraw();
   }
 

@@ -39,6 +39,10 @@ export class MilpSection extends Figure {
       this.chosen.clear();
       this.milp.reset();
       this.status.textContent = this.sizeText();
+      // The answer goes with the solution it described.
+      this.result.textContent = "";
+      delete this.result.dataset.length;
+      delete this.result.dataset.bfs;
       this.redraw();
     }, "clear");
     const info = this.milp.milp();
@@ -54,7 +58,7 @@ export class MilpSection extends Figure {
     exact.free();
     this.status.textContent = this.sizeText();
     this.result = el("p", { class: "milp-result", "data-role": "milp-result" });
-    this.side.append(this.result, el("p", {}, [workbenchLink(spec, [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }], "Open this map in the workbench (Exact pane) →")]));
+    this.side.append(this.result, el("p", {}, [workbenchLink(spec, [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }], { text: "Open this map in the workbench (Exact pane) →", show: ["exact"] })]));
   }
 
   sizeText() {

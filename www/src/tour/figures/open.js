@@ -9,10 +9,10 @@ import { SearchFigure } from "../search-figure.js";
 import { Stepper } from "../stepper.js";
 
 /** @type {[string, string][]} */
-export const TIES = [["fifo", "FIFO: first in first"], ["lifo", "LIFO: last in first"], ["high-g", "high G first"], ["low-g", "low G first"]];
+export const TIES = [["fifo", "FIFO (first in, first out)"], ["lifo", "LIFO (last in, first out)"], ["high-g", "high G first"], ["low-g", "low G first"]];
 
 /** @type {Record<string, string>} */
-const TIE_NOTE = { fifo: "order of entry (first in first)", lifo: "order of entry (last in first)", "high-g": "larger G", "low-g": "smaller G" };
+const TIE_NOTE = { fifo: "order of entry (first in, first out)", lifo: "order of entry (last in, first out)", "high-g": "larger G", "low-g": "smaller G" };
 
 /** Rows of the OPEN list shown. */
 const ROWS = 8;
@@ -73,7 +73,7 @@ export class OpenSection extends SearchFigure {
 /**
  * What decides between the cells at the head of OPEN: with fifo or lifo the order of entry;
  * with high-g or low-g first G, and between cells of equal F and equal G the order of entry
- * (first in first), the planner's last key.
+ * (first in, first out), the planner's last key.
  * @param {string} tie
  * @param {{ f: number, tieKey: number | null, tied: number }} first
  * @param {{ f: number }[]} shown the rows shown, from the head
@@ -83,7 +83,7 @@ export function tieNote(tie, first, shown, open) {
   const f = fmt(first.f, 2);
   if (first.tieKey === null) return first.tied > 1 ? `${first.tied} cells share F = ${f}: the ${TIE_NOTE[tie]} decides.` : "";
   if (first.tied > 1) {
-    return `${first.tied} cells share F = ${f} and G = ${fmt(first.tieKey, 0)}: G cannot decide between them, so the order of entry (first in first) does.`;
+    return `${first.tied} cells share F = ${f} and G = ${fmt(first.tieKey, 0)}: G cannot decide between them, so the order of entry (first in, first out) does.`;
   }
   const sameF = shown.filter((c) => c.f === first.f).length;
   return sameF > 1 ? `${sameF === shown.length && open > shown.length ? "At least " + sameF : sameF} cells share F = ${f}: the ${TIE_NOTE[tie]} decides.` : "";
