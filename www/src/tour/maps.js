@@ -15,9 +15,9 @@ export const MAPS = {
   grid: { width: 12, height: 7, rate: 0.15, seed: 3, start: { x: 1, y: 3 }, goal: { x: 10, y: 3 } },
   // §2: BFS 172 expansions, A* 83 (fifo), path 22 (cosine-astar plan --random 20x12 --rate 0.2 --seed 1 --start 1,6 --goal 18,5).
   search: { width: 20, height: 12, rate: 0.2, seed: 1, start: { x: 1, y: 6 }, goal: { x: 18, y: 5 } },
-  // §3 and §5: few walls, S and G on a diagonal: many ties (A*: fifo 82, lifo 51, high-g 26 expansions).
+  // §3 and §5: few walls, S and E on a diagonal: many ties (A*: fifo 82, lifo 51, high-g 26 expansions).
   ties: { width: 20, height: 12, rate: 0.1, seed: 2, start: { x: 1, y: 9 }, goal: { x: 18, y: 2 } },
-  // §4: S and G movable; ω = 1 expands 62 cells against A*'s 71, ω = 64 gives a longer path (21 vs 19).
+  // §4: S and E movable; ω = 1 expands 62 cells against A*'s 71, ω = 64 gives a longer path (21 vs 19).
   cosine: { width: 20, height: 12, rate: 0.15, seed: 5, start: { x: 2, y: 8 }, goal: { x: 16, y: 3 } },
   // §6: strict improved A* filters one cell, the only way in, and reports no path; BFS and deferred find length 30.
   fail: { width: 20, height: 12, rate: 0.25, seed: 44, start: { x: 1, y: 6 }, goal: { x: 18, y: 5 } },

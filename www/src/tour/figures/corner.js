@@ -1,5 +1,5 @@
-// §7, first figure: S and G in opposite corners of a square map, as the paper's experiment
-// appears to place them. The cone covers the whole map, the filter drops nothing (shown:
+// §7, first figure: S and E in opposite corners of a square map, an assumption (the paper
+// does not say where they are). The cone covers the whole map, the filter drops nothing (shown:
 // counted by the planner), and the smallest cos θ on the map is cos 45°.
 import { el } from "../../core/dom.js";
 import { wasm } from "../../core/wasm.js";

@@ -1,5 +1,5 @@
 // §4 The cosine term (Eq. 6–7): θ between A→E and S→E for the cell under the pointer, cos θ
-// as a heat map, H₁ = H − ω·cos θ; S and G can be dragged. The ω slider runs A* and improved
+// as a heat map, H₁ = H − ω·cos θ; S and E can be dragged. The ω slider runs A* and improved
 // A* (filter off, so only the term acts) to the end and compares them; the F values of A* are
 // checked for their parity, the reason ω = 1 only breaks ties.
 import { el } from "../../core/dom.js";
@@ -110,7 +110,7 @@ export class CosineSection extends Figure {
     this.rebuild();
   }
 
-  /** S or G moved: new searches. */
+  /** S or E moved: new searches. */
   rebuild() {
     this.compare();
   }

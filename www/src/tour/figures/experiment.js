@@ -1,5 +1,5 @@
 // §7, second figure: the paper's experiment, small (the same runner as `cosine-astar
-// experiment`), run in the page a map at a time between frames, for S and G in the corners
+// experiment`), run in the page a map at a time between frames, for S and E in the corners
 // and anywhere. Then the paper's claims next to what this run measured.
 import { el } from "../../core/dom.js";
 import { errText, fmt } from "../../core/format.js";

@@ -1,4 +1,4 @@
-// §1 The grid: free and blocked cells, S and G, the four neighbours of a cell. The reader
+// §1 The grid: free and blocked cells, S and E, the four neighbours of a cell. The reader
 // draws walls (tap or drag; Enter on the keyboard) and the shortest path, found by BFS on
 // every change, follows.
 import { wasm } from "../../core/wasm.js";
