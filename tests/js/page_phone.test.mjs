@@ -57,7 +57,7 @@ test("with the Toggle tool a tap toggles a wall (as in the tour), a touch held s
   await page.click("#new-map");
   await settle(page);
   assert.match(await page.textContent("#tool-help"), /^Tap a cell to toggle a wall .*touch and hold a cell to inspect it/);
-  assert.match(await page.textContent("#inspector"), /Touch and hold a cell \(a tap toggles a wall\)/);
+  assert.match(await page.textContent("#inspector"), /Tap a cell to toggle a wall \(Map & walls is shown\), touch and hold it to inspect it/);
   await page.$eval("#pane-0 canvas", (c) => c.scrollIntoView({ block: "center" }));
   const p = await cellPoint(page, 0, 6, 7);
   await page.touchscreen.tap(p.x, p.y);
@@ -90,6 +90,38 @@ test("with the Toggle tool a tap toggles a wall (as in the tour), a touch held s
   await settle(page);
   const walls = await page.evaluate(() => [6, 7, 8, 9, 10].map((x) => CA.app.model.grid.isBlocked(x, 7)));
   assert.deepEqual(walls, [true, true, true, true, true]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("390×844, Map & walls hidden (a first visit): a tap on pane B during a lesson inspects the cell, draws nothing, and the lesson goes on; the hints are a finger's", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, `${PAGE_FILE_URL}#lesson=2`, { context, firstVisit: true });
+  assert.match(await page.textContent("#lesson-say"), /^Tap Play/);
+  assert.doesNotMatch(await page.textContent("#lesson-say"), /Space|→/);
+  const keys = await page.textContent("#keys");
+  assert.match(keys, /Tap a cell to inspect it; to draw walls, show Map & walls/);
+  assert.doesNotMatch(keys, /hover|Space/i);
+  assert.match(await page.textContent("#inspector"), /Tap a cell to inspect it/);
+  await page.tap("#pb-step");
+  await settle(page);
+  await page.$eval("#pane-1 canvas", (c) => c.scrollIntoView({ block: "center" }));
+  const p = await cellPoint(page, 1, 20, 20);
+  await page.touchscreen.tap(p.x, p.y);
+  await settle(page);
+  const r = await page.evaluate(() => ({ wall: CA.app.model.grid.isBlocked(20, 20), hover: CA.app.hover, intact: CA.app.guide.intact, source: CA.app.model.source.kind }));
+  assert.deepEqual(r, { wall: false, hover: { x: 20, y: 20 }, intact: true, source: "file" });
+  assert.match(await page.$eval("#pane-1 .tip", (t) => t.textContent), /\(20, 20\)/);
+  assert.doesNotMatch(await page.textContent("#lesson-say"), /no longer pauses/);
+  // The rule's other half: with Map & walls shown, the same tap draws.
+  await page.tap("#show-map");
+  assert.match(await page.textContent("#keys"), /Tap a cell to toggle a wall/);
+  await page.$eval("#pane-1 canvas", (c) => c.scrollIntoView({ block: "center" }));
+  const q = await cellPoint(page, 1, 20, 20);
+  await page.touchscreen.tap(q.x, q.y);
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(20, 20)), true);
+  await screenshot(page, "phone-tap-inspects.png");
   assert.deepEqual(errors, []);
   await context.close();
 });

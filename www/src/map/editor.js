@@ -3,6 +3,8 @@
 // filled in with a line so it leaves no gaps. Hover reports the cell for the inspector.
 // With the keyboard, on a focused map: arrows move a cursor cell (Shift: 5 cells), Enter
 // toggles a wall there, S and G move the start or the goal to it.
+// A finger edits only while the map is being edited (the Map & walls panel shown): otherwise
+// a tap inspects the cell, and a swipe scrolls the page (css: body:not(.show-map) canvas.map).
 import { errText } from "../core/format.js";
 import { clearMessage, message } from "../core/messages.js";
 
@@ -18,6 +20,16 @@ import { clearMessage, message } from "../core/messages.js";
 /** How long a finger held still on a cell (Toggle tool) inspects it instead of toggling it, ms. */
 export const LONG_PRESS_MS = 450;
 
+/**
+ * What a finger does on a map, said where the page shows its hints.
+ * @param {boolean} edits whether touch edits the map (the Map & walls panel is shown)
+ */
+export function touchHint(edits) {
+  return edits
+    ? "Tap a cell to toggle a wall (Map & walls is shown), touch and hold it to inspect it; hide Map & walls and a tap inspects."
+    : "Tap a cell to inspect it; to draw walls, show Map & walls.";
+}
+
 /** @type {Record<string, [number, number]>} */
 const MOVES = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
@@ -26,11 +38,13 @@ export class Editor {
    * @param {MapModel} model
    * @param {() => string} tool "auto" | "draw" | "erase"
    * @param {(cell: XY | null, e?: PointerEvent) => void} onHover
+   * @param {() => boolean} touchEdits whether a finger edits the map (else it only inspects)
    */
-  constructor(model, tool, onHover) {
+  constructor(model, tool, onHover, touchEdits) {
     this.model = model;
     this.tool = tool;
     this.onHover = onHover;
+    this.touchEdits = touchEdits;
     /** @type {Drag | null} */
     this.drag = null;
     /** @type {XY | null} the keyboard cursor */
@@ -115,7 +129,11 @@ export class Editor {
     canvas.setPointerCapture(e.pointerId);
     const m = this.model;
     this.endDrag();
-    if (m.isStart(c.x, c.y) || m.isGoal(c.x, c.y)) {
+    if (e.pointerType === "touch" && !this.touchEdits()) {
+      // Looking, not editing: the finger inspects the cell and the cells it moves over.
+      this.drag = { mode: "wall", blocked: false, last: c, pointerId: e.pointerId, inspect: true };
+      this.onHover(c, e);
+    } else if (m.isStart(c.x, c.y) || m.isGoal(c.x, c.y)) {
       this.drag = { mode: m.isStart(c.x, c.y) ? "start" : "goal", last: c, pointerId: e.pointerId };
       // A finger has no hover: touching S or E inspects it too (a drag moves it).
       if (e.pointerType === "touch") this.onHover(c, e);

@@ -2,6 +2,7 @@
 // every number the planners use — G, H, cos θ, ω·cos θ, F, parent, state — one column per
 // pane, and in words why a cell was filtered.
 import { el, touchFirst } from "../core/dom.js";
+import { touchHint } from "../map/editor.js";
 import { degrees as deg, fmt } from "../core/format.js";
 import { filters, knownPlanner } from "../planners.js";
 
@@ -69,9 +70,14 @@ export function whyText(info, opts, isGoal) {
 
 export class Inspector {
   /** @param {HTMLElement} root */
-  constructor(root) {
+  /**
+   * @param {HTMLElement} root
+   * @param {() => boolean} touchEdits whether a finger edits the map (the hint says what a tap does)
+   */
+  constructor(root, touchEdits) {
     this.root = root;
-    /** @type {string | null | undefined} what is shown (null: the hint) */
+    this.touchEdits = touchEdits;
+    /** @type {string | undefined} what is shown (the cell's numbers, or which hint) */
     this.key = undefined;
   }
 
@@ -84,9 +90,10 @@ export class Inspector {
    */
   show(cell, source, panes, model) {
     if (!cell) {
-      if (this.key === null) return;
-      this.key = null;
-      this.root.replaceChildren(el("p", { class: "help", text: touchFirst() ? "Touch and hold a cell (a tap toggles a wall), or step the search: the current node is shown." : "Hover a cell (or step the search: the current node is shown)." }));
+      const hint = touchFirst() ? `${touchHint(this.touchEdits())} Or step the search: the current node is shown.` : "Hover a cell (or step the search: the current node is shown).";
+      if (this.key === "hint|" + hint) return;
+      this.key = "hint|" + hint;
+      this.root.replaceChildren(el("p", { class: "help", text: hint }));
       return;
     }
     const live = panes.filter((p) => p.search);

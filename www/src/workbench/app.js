@@ -2,11 +2,11 @@
 // panels, the Exact and Experiment panels. Everything heavy happens in wasm; this class
 // decides what to rebuild and when to redraw (at most once per animation frame). The Map
 // panel, playback and keyboard, and start-up/persistence are modules of their own.
-import { byId, el, inputById, selectById } from "../core/dom.js";
+import { byId, el, inputById, selectById, touchFirst } from "../core/dom.js";
 import { comparePercent, count, errText, fmt, int } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
-import { Editor } from "../map/editor.js";
+import { Editor, touchHint } from "../map/editor.js";
 import { MapModel } from "../map/model.js";
 import { buildLegend } from "../palette.js";
 import { defaultOptions, plannerSpec, referenceOptions } from "../planners.js";
@@ -83,9 +83,11 @@ export class App {
     /** @type {{ id: string, title: string, hash: string } | null} the lesson on screen, as its link names it */
     this.lessonMark = null;
     this.timeline = new Timeline(() => this.activePanes(), () => this.requestDraw(), () => this.completeRuns());
-    this.editor = new Editor(this.model, currentTool, (c, e) => this.setHover(c, e));
+    // A finger edits the map only while its panel is shown: else a tap inspects (editor.js).
+    const touchEdits = () => this.disclosure.open.has("map");
+    this.editor = new Editor(this.model, currentTool, (c, e) => this.setHover(c, e), touchEdits);
     for (const p of this.panes) this.editor.attach(p.canvas, p.renderer);
-    this.inspector = new Inspector(byId("inspector-body"));
+    this.inspector = new Inspector(byId("inspector-body"), touchEdits);
     this.pseudo = new Pseudocode(byId("pseudo-code"), byId("pseudo-note"));
     buildLegend(byId("legend"));
     this.guide = new Guide(byId("lesson-bar"), (l) => this.applyLesson(l));
@@ -97,6 +99,8 @@ export class App {
     this.experiment.onOpenMap = (f, config) => this.openFailure(f, config);
     this.mapPanel = new MapPanel(this.model);
     this.disclosure = new Disclosure(byId("more-bar"), () => {
+      this.showTouchKeys();
+      this.requestDraw(); // the inspector's hint says what a tap does now
       this.layoutSoon();
       this.persistSoon();
     });
@@ -109,6 +113,13 @@ export class App {
     ro.observe(byId("panes"));
     window.addEventListener("resize", () => this.layoutSoon());
     restore(this);
+    this.showTouchKeys();
+  }
+
+  /** On a touch screen the keys line says what fingers do instead (no keyboard, no hover). */
+  showTouchKeys() {
+    if (!touchFirst()) return;
+    byId("keys").textContent = `Tap Play, or Step for one event at a time. ${touchHint(this.disclosure.open.has("map"))}`;
   }
 
   activePanes() { return this.compare ? this.panes : [this.panes[0]]; }

@@ -78,6 +78,8 @@ export class Disclosure {
       const on = this.open.has(p.id);
       this.buttons[p.id].setAttribute("aria-expanded", on ? "true" : "false");
       for (const t of p.targets) byId(t).classList.toggle("collapsed", !on);
+      // What else depends on a section being shown (a finger edits the map only with "map") reads this class.
+      document.body.classList.toggle("show-" + p.id, on);
     }
     document.body.classList.toggle("no-side", !SIDE.some((i) => this.open.has(i)));
   }

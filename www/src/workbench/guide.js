@@ -4,7 +4,7 @@
 // The stops are event indices found by scanning each pane's search once when the lesson is put
 // on screen; they hold while the panes are as the lesson put them (any change turns them off,
 // and the sentence says so).
-import { byId, el } from "../core/dom.js";
+import { byId, el, touchFirst } from "../core/dom.js";
 import { wasm } from "../core/wasm.js";
 import { LESSONS } from "./lessons.js";
 
@@ -12,6 +12,14 @@ import { LESSONS } from "./lessons.js";
 /** @typedef {import("./lessons.js").PaneScan} PaneScan */
 /** @typedef {import("../view/pane.js").Pane} Pane */
 /** @typedef {{ t: number, id: string, say: Lesson["stops"][number]["say"] }} Stop */
+
+/**
+ * A sentence in a touch screen's words: fingers tap buttons, and have no Space or → key.
+ * @param {string} text
+ */
+export function forTouch(text) {
+  return text.replace(/Press Play \(Space\)/g, "Tap Play").replace(/, or step with →/g, ", or tap Step").replace(/Press Play/g, "Tap Play");
+}
 
 /**
  * Every event of a pane's search, stepped once from the start (then reset): what the stops
@@ -179,7 +187,7 @@ export class Guide {
     const key = kind + "|" + stop + "|" + text;
     if (key === this.shown) return;
     this.shown = key;
-    this.say.textContent = text;
+    this.say.textContent = touchFirst() ? forTouch(text) : text;
     this.say.dataset.kind = kind;
     this.say.dataset.stop = stop;
   }

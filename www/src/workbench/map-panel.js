@@ -27,7 +27,7 @@ export class MapPanel {
       inputById(id).max = String(MAX_PAGE_SIDE);
     }
     byId("size-help").textContent = `Cells per side (${MIN_SIDE}–${MAX_PAGE_SIDE}). The paper uses 80 × 80.`;
-    if (touchFirst()) byId("tool-help").textContent = "Tap a cell to toggle a wall (as in the tour), drag to draw a line of them (Toggle: start on a wall to erase); touch and hold a cell to inspect it; drag S and E to move them.";
+    if (touchFirst()) byId("tool-help").textContent = "Tap a cell to toggle a wall (as in the tour), drag to draw a line of them (Toggle: start on a wall to erase); touch and hold a cell to inspect it; drag S and E to move them. Hide this panel and a tap only inspects.";
     inputById("map-seed").max = String(Number.MAX_SAFE_INTEGER);
     byId("rate-help").textContent = `Share of blocked cells (0–0.9) and the random seed (a whole number from 0 to ${SEED_MAX_TEXT}): the same three numbers give the same map in the page and the CLI.`;
     /** rate and seed of the last random map (the form's values when the map is not random) */
