@@ -227,6 +227,43 @@ test("a shared link does not silently replace the user's own map: it is kept and
   await context.close();
 });
 
+test("a lesson button keeps a drawn map as a link does: message, “Your previous map”, kept in storage, put back", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
+  await page.fill("#map-width", "20");
+  await page.fill("#map-height", "12");
+  await page.fill("#map-rate", "0.2");
+  await page.fill("#map-seed", "9");
+  await page.click("#new-map");
+  await settle(page);
+  for (let y = 2; y < 10; y++) await page.evaluate((y) => CA.app.model.setWall(10, y, true), y);
+  await settle(page);
+  const mine = await pageState(page);
+  assert.match(await page.textContent("#map-info"), /edited/);
+  await page.click("#lesson-gap");
+  await settle(page);
+  assert.match((await pageState(page)).mapText, /height 31\nwidth 31/);
+  const ms = await messages(page);
+  assert.ok(ms.some((m) => m.kind === "warning" && /The lesson “2 · A wall with a gap: strict fails” replaced your map\. Your own map \(20 × 12\) is kept/.test(m.text)), JSON.stringify(ms));
+  assert.equal(await page.isVisible(".msg >> text=Restore my map"), true);
+  assert.match(await page.textContent("#previous-map"), /Your previous map \(20 × 12\)/);
+  // Kept for the next visit where the link test above finds it after a reload (reloads of
+  // file:// pages sometimes start with empty storage in headless Chromium: read it here).
+  assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text), mine.mapText);
+  await page.click("#previous-map");
+  await settle(page);
+  const back = await pageState(page);
+  assert.equal(back.mapText, mine.mapText);
+  assert.deepEqual([back.start, back.goal], [mine.start, mine.goal]);
+  // A lesson over a lesson's (or a random) map keeps nothing: there is nothing of the user's to lose.
+  await page.click("#lesson-open");
+  await settle(page);
+  await page.click("#lesson-gap");
+  await settle(page);
+  assert.equal((await messages(page)).filter((m) => /replaced your map/.test(m.text)).length, 1, "only the drawn map was kept");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("a lesson link opens the lesson in a fresh browser; Copy link in a changed lesson carries its map", async () => {
   const { Grid } = wasmInNode();
   // By number and by name.

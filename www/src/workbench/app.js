@@ -23,7 +23,7 @@ import { Guide } from "./guide.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
 import { ViewsPanel } from "./views.js";
-import { currentTool, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
+import { currentTool, keepUsersMap, mapOnScreen, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../view/pane.js").Reference} Reference */
@@ -297,10 +297,13 @@ export class App {
   }
 
   /**
-   * Puts a lesson on screen: its map, its planners, side by side, at event 0.
+   * Puts a lesson on screen: its map, its planners, side by side, at event 0. The user's own
+   * map it replaces is kept retrievable, as a link does.
    * @param {Lesson} l
+   * @param {"button" | "link"} [by] what opened it, for the message
    */
-  applyLesson(l) {
+  applyLesson(l, by = "button") {
+    const before = mapOnScreen(this);
     const ok = guard(`Lesson “${l.title}”`, () => {
       this.compare = true;
       inputById("compare").checked = true;
@@ -329,6 +332,7 @@ export class App {
       return true;
     }, "lesson");
     if (ok) {
+      keepUsersMap(this, before, by === "link" ? `This link opened the lesson “${l.title}”` : `The lesson “${l.title}” replaced your map`);
       this.guide.update(0, this.activePanes(), false);
       requestAnimationFrame(() => this.scrollToPlayback());
     }

@@ -57,6 +57,34 @@ function putMap(app, map) {
 }
 
 /**
+ * The map on screen, as it is saved (null before the first map).
+ * @param {App} app
+ * @returns {SavedMap | null}
+ */
+export function mapOnScreen(app) {
+  const m = app.model;
+  return m.grid ? { text: m.toText(), start: { ...m.start }, goal: { ...m.goal }, source: m.source } : null;
+}
+
+/**
+ * Another map replaced `before` (a link, a lesson): when that was the user's own map, keep it
+ * retrievable (“Your previous map”, kept across visits) and say so.
+ * @param {App} app
+ * @param {SavedMap | null} before
+ * @param {string} opened what put the new map on screen, as a sentence ("This link opened …")
+ */
+export function keepUsersMap(app, before, opened) {
+  const m = app.model;
+  if (!before || !isUsersOwn(before) || !m.grid || before.text === m.toText()) return;
+  if (!savePrevious(before)) return;
+  const size = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(before.text);
+  const mine = [before.source && before.source.kind === "file" ? before.source.name : "", size ? `${size[2]} × ${size[1]}` : ""].filter(Boolean).join(", ");
+  message(`${opened}. Your own map${mine ? ` (${mine})` : ""} is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
+    { label: "Restore my map", run: () => restorePrevious(app) });
+  showPreviousButton(app);
+}
+
+/**
  * The "Your previous map" button of the Map panel: shown while a map the user made is kept
  * aside (a link replaced it); a click puts it back.
  * @param {App} app
@@ -190,15 +218,7 @@ export function restore(app) {
     }, "hash");
     replacedBy = "a random map";
   }
-  if (done && saved && isUsersOwn(saved) && m.grid && saved.text !== m.toText()) {
-    // A link replaced the user's own map: keep it retrievable, and say so.
-    if (savePrevious(saved)) {
-      const size = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(saved.text);
-      const mine = [saved.source && saved.source.kind === "file" ? saved.source.name : "", size ? `${size[2]} × ${size[1]}` : ""].filter(Boolean).join(", ");
-      message(`This link opened ${replacedBy}. Your own map${mine ? ` (${mine})` : ""} is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
-        { label: "Restore my map", run: () => restorePrevious(app) });
-    }
-  }
+  if (done && saved) keepUsersMap(app, saved, `This link opened ${replacedBy}`);
   if (!done && saved) {
     const note = guard("Saved map", () => putMap(app, saved), "saved");
     done = note !== undefined;
