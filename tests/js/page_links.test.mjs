@@ -264,6 +264,42 @@ test("a lesson button keeps a drawn map as a link does: message, “Your previou
   await context.close();
 });
 
+test("the page follows its address: a hash set in the same tab opens that lesson or map, the user's map kept as a fresh link keeps it", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=1");
+  assert.match((await pageState(page)).mapText, /height 48\nwidth 48/);
+  await page.evaluate(() => { location.hash = "#lesson=2"; });
+  await page.waitForFunction(() => CA.app.guide.lesson && CA.app.guide.lesson.id === "gap");
+  await settle(page);
+  let st = await pageState(page);
+  assert.match(st.mapText, /height 31\nwidth 31/);
+  assert.equal(st.t, 0);
+  assert.equal(new URL(page.url()).hash, "#lesson=gap");
+  // Edited, the lesson's map is the user's: a shared link pasted in the same tab keeps it.
+  await page.evaluate(() => CA.app.model.setWall(3, 3, true));
+  await settle(page);
+  const mine = (await pageState(page)).mapText;
+  await page.evaluate(() => { location.hash = "#w=30&h=20&rate=0.3&seed=11&a=bfs&b=improved"; });
+  await page.waitForFunction(() => CA.app.model.width === 30);
+  await settle(page);
+  st = await pageState(page);
+  assert.match(st.mapText, /height 20\nwidth 30/);
+  assert.deepEqual(st.panes.map((p) => p.opts.algorithm), ["bfs", "improved"]);
+  const ms = await messages(page);
+  assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map \(31 × 31\) is kept/.test(m.text)), JSON.stringify(ms));
+  assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text), mine);
+  // The page's own writes (replaceState) and a hash naming what is on screen change nothing.
+  const hash = new URL(page.url()).hash;
+  await page.selectOption("#p0-algorithm", "astar");
+  await settle(page);
+  assert.notEqual(new URL(page.url()).hash, hash, "the page wrote its hash");
+  assert.equal((await pageState(page)).panes[0].opts.algorithm, "astar");
+  await page.evaluate(() => { location.hash = "#lesson=nine"; });
+  await page.waitForSelector(".msg.error >> text=there is no lesson");
+  assert.match((await pageState(page)).mapText, /height 20\nwidth 30/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("a lesson link opens the lesson in a fresh browser; Copy link in a changed lesson carries its map", async () => {
   const { Grid } = wasmInNode();
   // By number and by name.

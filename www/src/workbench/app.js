@@ -23,7 +23,7 @@ import { Guide } from "./guide.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
 import { ViewsPanel } from "./views.js";
-import { currentTool, keepUsersMap, mapOnScreen, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
+import { currentTool, followHash, keepUsersMap, mapOnScreen, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../view/pane.js").Reference} Reference */
@@ -113,6 +113,7 @@ export class App {
     ro.observe(byId("panes"));
     window.addEventListener("resize", () => this.layoutSoon());
     restore(this);
+    followHash(this);
     this.showTouchKeys();
   }
 

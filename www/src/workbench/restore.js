@@ -198,25 +198,9 @@ export function restore(app) {
     app.timeline.seek(0); // the first build found an empty timeline "at its end"
     done = !!m.grid;
     replacedBy = `the lesson “${l.title}”`;
-  } else if (link.map) {
-    const lm = link.map;
-    done = !!guard("Link", () => {
-      m.loadText(lm.text, "link");
-      const note = m.placeEndpoints(lm.start, lm.goal);
-      m.source = { kind: "edited" };
-      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
-      return true;
-    }, "hash");
-    replacedBy = "the map it carries";
-  } else if (link.random) {
-    const r = link.random;
-    done = !!guard("Link", () => {
-      m.random(r.width, r.height, r.rate, r.seed, r.keep || undefined);
-      const note = m.placeEndpoints(r.start, r.goal);
-      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
-      return true;
-    }, "hash");
-    replacedBy = "a random map";
+  } else {
+    replacedBy = openLinkMap(app, link);
+    done = replacedBy !== "";
   }
   if (done && saved) keepUsersMap(app, saved, `This link opened ${replacedBy}`);
   if (!done && saved) {
@@ -232,6 +216,97 @@ export function restore(app) {
   showPreviousButton(app);
   app.mapPanel.fillMapForm();
   if (!lesson) app.rebuildNow();
+}
+
+/**
+ * Puts the map a link carries (packed, or a random recipe) on screen; returns what it is, for
+ * the messages ("" when the link has no map or it could not be used: that is reported).
+ * @param {App} app
+ * @param {LinkState} link
+ */
+function openLinkMap(app, link) {
+  const m = app.model;
+  if (link.map) {
+    const lm = link.map;
+    const ok = guard("Link", () => {
+      m.loadText(lm.text, "link");
+      const note = m.placeEndpoints(lm.start, lm.goal);
+      m.source = { kind: "edited" };
+      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
+      return true;
+    }, "hash");
+    return ok ? "the map it carries" : "";
+  }
+  if (link.random) {
+    const r = link.random;
+    const ok = guard("Link", () => {
+      m.random(r.width, r.height, r.rate, r.seed, r.keep || undefined);
+      const note = m.placeEndpoints(r.start, r.goal);
+      if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
+      return true;
+    }, "hash");
+    return ok ? "a random map" : "";
+  }
+  return "";
+}
+
+/**
+ * The page follows its address: a hash set by hand, by a script or by a link clicked in the
+ * same tab is opened as a link opened fresh is, the user's own map kept retrievable. The page
+ * writes its own hash with history.replaceState, which fires no hashchange; a hash that
+ * already says what is on screen changes nothing.
+ * @param {App} app
+ */
+export function followHash(app) {
+  window.addEventListener("hashchange", (e) => {
+    // The hash as it was set (a save may have written the page's own since: it does not win).
+    const hash = new URL(e.newURL).hash;
+    if (hash === currentLink(app).hash) return;
+    openHash(app, hash);
+  });
+}
+
+/**
+ * @param {App} app
+ * @param {string} hash
+ */
+function openHash(app, hash) {
+  /** @type {LinkState} */
+  let link;
+  try {
+    link = decodeHash(hash);
+  } catch (e) {
+    message(errText(e) + " — the link is ignored.", "error", "hash");
+    return;
+  }
+  clearMessage("hash");
+  if (link.panels) app.disclosure.set(link.panels);
+  if (link.lesson !== undefined) {
+    const l = lessonByName(link.lesson);
+    if (l) app.applyLesson(l, "link");
+    else message(`link: there is no lesson “${link.lesson.slice(0, 40)}” (lessons: ${lessonNames()}) — the link is ignored.`, "error", "hash");
+    return;
+  }
+  const before = mapOnScreen(app);
+  if (link.compare !== undefined) {
+    app.compare = link.compare;
+    inputById("compare").checked = app.compare;
+  }
+  app.panes.forEach((p, i) => {
+    const opts = link.panes[i];
+    if (!opts) return;
+    p.setOptions(opts);
+    app.controls[i].set(opts);
+  });
+  app.applyCompare();
+  app.lessonMark = null;
+  app.timeline.pause();
+  app.timeline.t = Infinity; // as a link opened fresh: at the end of the search
+  const replacedBy = openLinkMap(app, link);
+  app.mapPanel.fillMapForm();
+  app.rebuildNow();
+  if (replacedBy) keepUsersMap(app, before, `This link opened ${replacedBy}`);
+  app.persistSoon();
 }
 
 /**
