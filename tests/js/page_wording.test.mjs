@@ -77,13 +77,21 @@ test("lesson 2 at its second pause: B and A differ by two cells and the line say
   await context.close();
 });
 
-test("lesson 1's second pause says 'Press Play' once", async () => {
+test("lesson 1's second pause says 'Press Play' once, and what the maps show", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open", { firstVisit: true });
   await page.$eval("#pb-speed", (s) => { s.value = "100"; s.dispatchEvent(new Event("input", { bubbles: true })); });
   await playToPause(page);
   const at = await playToPause(page);
   assert.match(at.say, /Press Play to let A finish\.$/, at.say);
   assert.equal(at.say.match(/Press Play/g).length, 1, at.say);
+  // It says what the maps show: the counts on screen, and B filled the rectangle as A did
+  // (not "A is still filling" when B closed nearly as many cells).
+  const shown = await page.evaluate(() => [0, 1].map((i) => Number(document.querySelector(`#pane-${i} [data-counter=expanded]`).textContent.replace(/\D/g, ""))));
+  const said = /after ([\d,]+) expansions .*A has expanded ([\d,]+)/.exec(at.say).slice(1).map((x) => Number(x.replace(/,/g, "")));
+  assert.deepEqual(said, [shown[1], shown[0]], at.say);
+  assert.ok(shown[1] >= 0.75 * shown[0], `B ${shown[1]} against A ${shown[0]}: the case this sentence is about`);
+  assert.match(at.say, /B too has filled most of the S–E rectangle/, at.say);
+  assert.doesNotMatch(at.say, /still filling/, at.say);
   assert.deepEqual(errors, []);
   await context.close();
 });

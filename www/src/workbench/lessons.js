@@ -70,7 +70,7 @@ export const LESSONS = [
     id: "open",
     short: "Open field",
     title: "1 · Open field",
-    explain: "No walls. FIFO A* fills the whole S–E rectangle (all F tie); the cosine term pulls improved A* along S→E.",
+    explain: "No walls. FIFO A* fills the whole S–E rectangle (all F tie); the cosine term first pulls improved A* along S→E, then it fills most of the rectangle too.",
     random: { width: 48, height: 48, rate: 0, seed: 1 },
     panes: [{ algorithm: "astar" }, { algorithm: "improved" }],
     intro: "Press Play (Space), or step with →: both planners start from S; watch which cells each one takes out of OPEN.",
@@ -78,7 +78,11 @@ export const LESSONS = [
       { id: "spread", at: nthExpansion(1, 60),
         say: ({ counters: c }) => `After ${n0(c[1].expanded)} expansions B (improved A*) has run along the line S→E while A grows from S into the S–E rectangle: in A's OPEN list the cells towards E all have the same F, so FIFO takes the oldest; in B's, H₁ = H − ω·cos θ tells them apart.` },
       { id: "b-found", at: endOf(1, true),
-        say: ({ counters: c, scans: s }) => `B reached E after ${n0(c[1].expanded)} expansions (path length ${len(s[1].length)}); A has expanded ${n0(c[0].expanded)} and is still filling the rectangle. Press Play to let A finish.` },
+        say: ({ counters: c, scans: s }) => `B reached E after ${n0(c[1].expanded)} expansions (path length ${len(s[1].length)}); A has expanded ${n0(c[0].expanded)} so far` +
+          // Said from the numbers on screen: on this field B ends up filling most of the rectangle too.
+          (c[1].expanded >= 0.75 * c[0].expanded
+            ? `: B too has filled most of the S–E rectangle. Its run along the line S→E was only the start — every cell of the rectangle ties on G + H, and the cosine term only orders them. Press Play to let A finish.`
+            : ` and is still filling the rectangle. Press Play to let A finish.`) },
       { id: "a-found", at: endOf(0, true),
         say: ({ counters: c, scans: s }) => `A found E too, with the same length ${len(s[0].length)}: A expanded ${n0(c[0].expanded)} cells, B ${n0(c[1].expanded)}. On an open field the cosine term is a tie-breaker — lesson 4 gives A a better one.` },
     ],
