@@ -197,3 +197,34 @@ test("defect 8: lesson 3's panes are told apart by their titles; lesson 5's S, G
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+/** The playback controls another element covers (the element at each one's centre is not it). */
+const coveredControls = (page) => page.evaluate(() => ["pb-reset", "pb-back", "pb-play", "pb-step", "pb-end", "pb-scrub"].filter((id) => {
+  const e = document.getElementById(id), r = e.getBoundingClientRect();
+  if (r.bottom <= 0 || r.top >= innerHeight) return false; // scrolled away: covered by nothing
+  const at = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+  return !(at && (at === e || e.contains(at)));
+}));
+
+test("1024×768, Large type: the messages (“Link copied”, the lesson's note keeping a map) never cover the playback controls", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=1", { viewport: { width: 1024, height: 768 }, firstVisit: true });
+  await page.click("#share-link");
+  await page.waitForSelector(".msg[data-key=share]");
+  await page.check("#large-type");
+  await page.waitForTimeout(300);
+  assert.deepEqual(await coveredControls(page), []);
+  await page.$eval("#playback", (p) => p.scrollIntoView({ block: "start" }));
+  assert.equal(await page.isVisible(".msg[data-key=share]"), true, "the note is still there");
+  assert.deepEqual(await coveredControls(page), [], "scrolled to the playback, the note does not sit on it");
+  await screenshot(page, "class-copied-1024-large.png");
+  // A note that stays (a warning: the lesson kept the user's map) and the lesson's scroll to the playback.
+  await page.evaluate(() => { CA.app.model.setWall(3, 3, true); });
+  await settle(page);
+  await page.click("#lesson-gap");
+  await settle(page);
+  await page.waitForSelector(".msg.warning >> text=replaced your map");
+  await page.waitForTimeout(200);
+  assert.deepEqual(await coveredControls(page), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

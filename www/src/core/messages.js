@@ -36,6 +36,23 @@ export function message(text, kind, key, action) {
 }
 
 /**
+ * Keeps --messages-h (on the root) at the height the message area takes while it stays in view
+ * (it holds an error or a warning: css .messages:has(…)), 0 otherwise, so what is scrolled to
+ * or sticks at the top goes below it instead of under it.
+ */
+export function reserveMessageRoom() {
+  const box = document.getElementById("messages");
+  if (!box) return;
+  const update = () => {
+    const h = getComputedStyle(box).position === "sticky" ? box.getBoundingClientRect().height : 0;
+    document.documentElement.style.setProperty("--messages-h", `${Math.ceil(h)}px`);
+  };
+  new MutationObserver(update).observe(box, { childList: true });
+  new ResizeObserver(update).observe(box);
+  update();
+}
+
+/**
  * Removes the messages with `key`.
  * @param {string} key
  */

@@ -4,7 +4,7 @@
 // panel, playback and keyboard, and start-up/persistence are modules of their own.
 import { byId, el, inputById, selectById, touchFirst } from "../core/dom.js";
 import { comparePercent, count, errText, fmt, int } from "../core/format.js";
-import { clearMessage, guard, message } from "../core/messages.js";
+import { clearMessage, guard, message, reserveMessageRoom } from "../core/messages.js";
 import { wasm } from "../core/wasm.js";
 import { Editor, touchHint } from "../map/editor.js";
 import { MapModel } from "../map/model.js";
@@ -109,6 +109,7 @@ export class App {
     this.model.onChange((kind, wall) => this.mapChanged(kind, wall));
     this.wireSettings();
     wireShareLink(this);
+    reserveMessageRoom();
     const ro = new ResizeObserver(() => this.layoutSoon());
     ro.observe(byId("panes"));
     window.addEventListener("resize", () => this.layoutSoon());
