@@ -228,3 +228,31 @@ test("1024×768, Large type: the messages (“Link copied”, the lesson's note 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("1024×768, Large type, lesson 2's first pause: every highlighted pseudo-code line is inside its box, the page not scrolled by it", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=2", { viewport: { width: 1024, height: 768 }, firstVisit: true });
+  await page.check("#large-type");
+  await settle(page);
+  const t = await page.evaluate(() => CA.app.guide.stops[0].t);
+  await page.$eval("#pb-scrub", (s, t) => { s.value = String(t); s.dispatchEvent(new Event("input")); }, t);
+  await settle(page);
+  const y = await page.evaluate(() => scrollY);
+  await page.evaluate(() => CA.app.requestDraw());
+  await settle(page);
+  const r = await page.evaluate(() => {
+    const list = document.getElementById("pseudo-code"), box = list.getBoundingClientRect();
+    const lit = [...list.querySelectorAll("li.hl")];
+    return {
+      scrolls: list.scrollHeight > list.clientHeight,
+      lines: lit.map((li) => li.textContent.slice(0, 40)),
+      outside: lit.filter((li) => { const b = li.getBoundingClientRect(); return b.top < box.top - 0.5 || b.bottom > box.bottom + 0.5; }).map((li) => li.textContent.slice(0, 40)),
+    };
+  });
+  assert.ok(r.scrolls, "the box is shorter than the code here (the case at hand)");
+  assert.ok(r.lines.some((l) => /if cos θ < c_min then drop neighbor/.test(l)), JSON.stringify(r.lines));
+  assert.deepEqual(r.outside, []);
+  assert.equal(await page.evaluate(() => scrollY), y, "the page stays where it is");
+  await screenshot(page, "class-pseudo-1024-large.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});

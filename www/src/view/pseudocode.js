@@ -176,13 +176,22 @@ export class Pseudocode {
   }
 
   /**
-   * Scrolls the list (only the list, never the page) so that `li` is visible.
-   * @param {HTMLElement} li
+   * Scrolls the list (only the list, never the page) so that the highlighted lines are in
+   * view, all of them when they fit (a filtered cell lights "compute F" and the filter's line
+   * under it), else the last one, the most specific. Called after every draw: the list's
+   * height changes with the layout (Large type, the window) while the lines stay the same.
    */
-  reveal(li) {
-    const lr = this.list.getBoundingClientRect(), r = li.getBoundingClientRect();
-    if (r.top < lr.top) this.list.scrollTop -= lr.top - r.top;
-    else if (r.bottom > lr.bottom) this.list.scrollTop += r.bottom - lr.bottom;
+  keepInView() {
+    const list = this.list;
+    const lit = this.items.filter((it) => it.li.classList.contains("hl"));
+    if (!lit.length || list.scrollHeight <= list.clientHeight) return;
+    const box = list.getBoundingClientRect(), st = list.scrollTop, view = list.clientHeight;
+    const top = lit[0].li.getBoundingClientRect().top - box.top - list.clientTop + st - 4;
+    const bottom = lit[lit.length - 1].li.getBoundingClientRect().bottom - box.top - list.clientTop + st + 4;
+    let want = st;
+    if (bottom - top > view || bottom > st + view) want = bottom - view;
+    else if (top < st) want = top;
+    if (Math.abs(want - st) >= 1) list.scrollTop = Math.max(0, want);
   }
 
   /**
@@ -202,19 +211,17 @@ export class Pseudocode {
     this.key = key;
     const improved = opts && opts.algorithm === "improved";
     const a0 = opts ? opts.algorithm : "";
-    let current = null;
     const own = plannerLines(opts);
     for (const it of this.items) {
       const text = own[it.num] || it.code;
       if (it.codeEl.textContent !== text) it.codeEl.textContent = text;
       const on = kind !== null && it.events.includes(kind);
       it.li.classList.toggle("hl", on);
-      if (on && !current) current = it.li;
       const off = a0 === "aco" || (it.only === "cos" && !(improved && opts.filter !== "off")) || (it.only === "deferred" && !(improved && opts.filter === "deferred"));
       it.li.classList.toggle("unused", off);
       it.li.setAttribute("aria-current", on ? "step" : "false");
     }
-    if (current) this.reveal(current);
+    this.keepInView();
     const a = opts ? opts.algorithm : "";
     let n = "";
     if (a === "aco") n = "ACO does not follow Algorithm 1: ants walk from S choosing neighbours by τ^α·η^β; the shortest ant path wins.";

@@ -595,7 +595,7 @@ export class App {
     if (cell && !this.model.contains(cell.x, cell.y)) cell = null;
     this.inspector.show(cell, src, this.activePanes(), this.model);
     this.pseudo.show(fp.last, fp.opts, fp.finished, fp.finalFound);
-    keepInView(byId("pseudo-code"));
+    this.pseudo.keepInView();
     const line = `${fp.letter}: ` + narrate(fp, this.model.width);
     const eventLine = byId("event-line");
     if (eventLine.textContent !== line) eventLine.textContent = line;
@@ -738,14 +738,3 @@ export class App {
   }
 }
 
-/**
- * Scrolls a list (itself, not the page) so that its highlighted line is in view.
- * @param {HTMLElement} list
- */
-function keepInView(list) {
-  const hl = list.querySelector("li.hl");
-  if (!(hl instanceof HTMLElement) || list.scrollHeight <= list.clientHeight) return;
-  const top = hl.offsetTop - list.offsetTop, bottom = top + hl.offsetHeight;
-  if (top < list.scrollTop) list.scrollTop = Math.max(0, top - 4);
-  else if (bottom > list.scrollTop + list.clientHeight) list.scrollTop = bottom - list.clientHeight + 4;
-}
