@@ -126,6 +126,33 @@ test("390×844, Map & walls hidden (a first visit): a tap on pane B during a les
   await context.close();
 });
 
+test("390×844: while pane B's map is in view, Play and Step stay on screen (a compact bar stuck at the top), and the bar leaves with the panes", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, `${PAGE_FILE_URL}#lesson=2`, { context, firstVisit: true });
+  const reachable = (id) => page.evaluate((id) => {
+    const e = document.getElementById(id), r = e.getBoundingClientRect();
+    if (r.top < 0 || r.bottom > innerHeight) return false;
+    const at = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+    return !!at && (at === e || e.contains(at));
+  }, id);
+  await page.$eval("#pane-1 canvas", (c) => c.scrollIntoView({ block: "end" }));
+  await page.waitForTimeout(100);
+  for (const id of ["pb-play", "pb-step", "pb-back", "pb-scrub"]) assert.ok(await reachable(id), `${id} on screen with pane B's map`);
+  const bar = await box(page, "#playback"), map = await box(page, "#pane-1 canvas");
+  assert.ok(bar.bottom - bar.top <= 130, `the bar is ${bar.bottom - bar.top} px tall`);
+  assert.ok(map.top >= bar.bottom - 1, "the whole map is below the bar");
+  await screenshot(page, "phone-playback-with-pane-b.png");
+  await page.tap("#pb-step");
+  await settle(page);
+  assert.equal(await page.evaluate(() => CA.app.timeline.t), 1);
+  // Past the panes (the pseudo-code) the bar has gone: it covers nothing there.
+  await page.$eval("#pseudo", (e) => e.scrollIntoView({ block: "start" }));
+  await page.waitForTimeout(100);
+  assert.ok(await page.evaluate(() => { const h = document.getElementById("pseudo-h").getBoundingClientRect(); const at = document.elementFromPoint(h.left + 5, h.top + h.height / 2); return !!at && document.getElementById("pseudo").contains(at); }), "the pseudo-code's heading is not under the bar");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("two fingers: the first finger's tap toggles its cell, a second finger touching and lifting meanwhile changes nothing", async () => {
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
   const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
