@@ -258,3 +258,22 @@ test("an ACO pane at the end stays at the end after an edit: it is planned anew 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("the keyboard's S and E on a wall are refused with the sentence the fields give: what is wrong and where it stays", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=2");
+  const shown = () => page.$$eval(".msg[data-key=endpoint]", (ms) => ms.map((m) => [[...m.classList].find((c) => c !== "msg"), m.querySelector(".msg-text").textContent]));
+  await page.focus("#pane-1 canvas");
+  for (let i = 0; i < 10; i++) await page.keyboard.press("ArrowRight"); // from S (5, 28) to the wall at x = 15
+  assert.equal(await page.evaluate(() => CA.app.model.grid.isBlocked(15, 28)), true);
+  await page.keyboard.press("e");
+  const byKey = await shown();
+  assert.deepEqual(byKey, [["error", "goal (15, 28) is on a wall; it stays at (25, 28)."]]);
+  await page.keyboard.press("s");
+  assert.deepEqual(await shown(), [["error", "start (15, 28) is on a wall; it stays at (5, 28)."]]);
+  assert.deepEqual(await page.evaluate(() => [CA.app.model.start, CA.app.model.goal]), [{ x: 5, y: 28 }, { x: 25, y: 28 }]);
+  await page.fill("#goal-xy", "15, 28");
+  await page.press("#goal-xy", "Enter");
+  assert.deepEqual(await shown(), byKey, "the field says the same");
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -95,11 +95,12 @@ export class Editor {
       } else m.setWall(at.x, at.y, !m.g.isBlocked(at.x, at.y));
     } else if (key === "s" || key === "e" || key === "g") {
       this.cursor = at;
+      const which = key === "s" ? "start" : "goal";
       try {
-        m.moveEndpoint(key === "s" ? "start" : "goal", at.x, at.y);
+        m.moveEndpoint(which, at.x, at.y);
         clearMessage("endpoint");
       } catch (err) {
-        message(`${errText(err)}; it stays where it was.`, "warning", "endpoint");
+        message(m.stays(which, errText(err)), "error", "endpoint");
       }
     } else return;
     e.preventDefault();
@@ -204,10 +205,8 @@ export class Editor {
     if (d && d.mode === "wall" && d.pending && e.pointerId === d.pointerId) this.model.setWall(d.last.x, d.last.y, d.blocked);
     if (!d || d.mode === "wall") return;
     const c = r.cellAt(e.clientX, e.clientY);
-    if (c && this.model.g.isBlocked(c.x, c.y)) {
-      const p = this.model[d.mode];
-      message(`The ${d.mode} cannot be on a wall; it stays at (${p.x}, ${p.y}).`, "warning", "endpoint");
-    }
+    const problem = c && this.model.endpointProblem(d.mode, c);
+    if (problem) message(this.model.stays(d.mode, problem), "error", "endpoint");
   }
 }
 

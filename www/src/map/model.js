@@ -209,6 +209,17 @@ export class MapModel {
   }
 
   /**
+   * The sentence for a move of `which` refused for reason `why`: where it stays. One wording
+   * for the field, the keyboard and a drag.
+   * @param {"start" | "goal"} which
+   * @param {string} why
+   */
+  stays(which, why) {
+    const p = this[which];
+    return `${why}; it stays at (${p.x}, ${p.y}).`;
+  }
+
+  /**
    * Moves start or goal; throws with a clear message when it cannot. Returns whether it moved.
    * @param {"start" | "goal"} which
    * @param {number} x

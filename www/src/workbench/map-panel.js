@@ -135,7 +135,7 @@ export class MapPanel {
           clearMessage("endpoint");
         } catch (e) {
           input.setAttribute("aria-invalid", "true");
-          message(`${errText(e)}; it stays at (${cur.x}, ${cur.y}).`, "error", "endpoint");
+          message(this.model.stays(which, errText(e)), "error", "endpoint");
           input.value = `${cur.x}, ${cur.y}`;
         }
       };
