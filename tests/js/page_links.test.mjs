@@ -5,7 +5,7 @@
 // file://, lessons by name, drawn maps packed into the link.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launchBrowser } from "./helpers/browser.mjs";
+import { launchBrowser, serveDir, WWW_DIR } from "./helpers/browser.mjs";
 import { PAGE_FILE_URL, requirePkg, openPage, settle, pageState, loadMapText, mapText, screenshot, toEnd, wasmInNode, ALL_PANELS } from "./page_helpers.mjs";
 
 let browser;
@@ -298,6 +298,33 @@ test("the page follows its address: a hash set in the same tab opens that lesson
   assert.match((await pageState(page)).mapText, /height 20\nwidth 30/);
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+test("a tour figure's link opens its map and planners at event 0, and the lesson bar says what they are", async () => {
+  const server = await serveDir(WWW_DIR);
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const tour = await context.newPage();
+  const errors = [];
+  tour.on("pageerror", (e) => errors.push(String(e)));
+  await tour.goto(server.url + "tour.html");
+  const link = tour.locator("a.workbench-link").first();
+  const href = await link.getAttribute("href");
+  await link.click();
+  await tour.waitForURL(/index\.html/);
+  await settle(tour);
+  const st = await pageState(tour);
+  const q = new URLSearchParams(href.split("#")[1]);
+  assert.match(st.mapText, new RegExp(`height ${q.get("h")}\nwidth ${q.get("w")}`));
+  assert.equal(st.t, 0, "at event 0, not at the end");
+  assert.ok(st.total > 0);
+  assert.match(await tour.textContent("#pb-pos"), /^event 0 \//);
+  const say = await tour.textContent("#lesson-say");
+  assert.match(say, new RegExp(`^The tour's figure, opened here: a random ${q.get("w")} × ${q.get("h")} map .* with A: .*, B: .*\\. It starts at event 0: press Play`), say);
+  assert.doesNotMatch(say, /Pick a lesson/);
+  await screenshot(tour, "page-links-from-tour-1440.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+  await server.close();
 });
 
 test("a lesson link opens the lesson in a fresh browser; Copy link in a changed lesson carries its map", async () => {

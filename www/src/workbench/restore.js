@@ -216,6 +216,32 @@ export function restore(app) {
   showPreviousButton(app);
   app.mapPanel.fillMapForm();
   if (!lesson) app.rebuildNow();
+  if (!lesson && replacedBy) openedAtStart(app);
+}
+
+/**
+ * A link's map is on screen: it starts at event 0 (what the reader clicked is to be watched,
+ * not its end), and the lesson bar says what it is.
+ * @param {App} app
+ */
+function openedAtStart(app) {
+  app.timeline.seek(0);
+  app.guide.other(linkSentence(app));
+}
+
+/**
+ * What a link (not a lesson) put on screen, for the lesson bar's sentence: the map, the
+ * planners, and that it starts at event 0. A link from the tour says so.
+ * @param {App} app
+ */
+function linkSentence(app) {
+  const m = app.model, src = m.source;
+  const map = src && src.kind === "random"
+    ? `a random ${m.width} × ${m.height} map (${Math.round(src.rate * 1000) / 10} % walls, seed ${src.seed})`
+    : `a ${m.width} × ${m.height} map with ${m.grid ? m.grid.blockedCount().toLocaleString("en") : 0} walls`;
+  const panes = app.activePanes().map((p) => `${p.letter}: ${p.title.textContent.replace(/^\S+ · /, "")}`).join(", ");
+  const from = /(^|\/)tour\.html/.test(document.referrer.split(/[?#]/)[0]) ? "The tour's figure, opened here: " : "This link opened ";
+  return `${from}${map}, S (${m.start.x}, ${m.start.y}), E (${m.goal.x}, ${m.goal.y}), with ${panes}. It starts at event 0: press Play (Space) to watch both searches, or pick a lesson.`;
 }
 
 /**
@@ -301,10 +327,11 @@ function openHash(app, hash) {
   app.applyCompare();
   app.lessonMark = null;
   app.timeline.pause();
-  app.timeline.t = Infinity; // as a link opened fresh: at the end of the search
+  app.timeline.t = Infinity;
   const replacedBy = openLinkMap(app, link);
   app.mapPanel.fillMapForm();
   app.rebuildNow();
+  if (replacedBy) openedAtStart(app);
   if (replacedBy) keepUsersMap(app, before, `This link opened ${replacedBy}`);
   app.persistSoon();
 }
