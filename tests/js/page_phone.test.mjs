@@ -103,6 +103,7 @@ test("390×844, Map & walls hidden (a first visit): a tap on pane B during a les
   assert.match(keys, /Tap a cell to inspect it; to draw walls, show Map & walls/);
   assert.doesNotMatch(keys, /hover|Space/i);
   assert.match(await page.textContent("#inspector"), /Tap a cell to inspect it/);
+  assert.match(await page.textContent("#event-line"), /Tap Step or Play\./);
   await page.tap("#pb-step");
   await settle(page);
   await page.$eval("#pane-1 canvas", (c) => c.scrollIntoView({ block: "center" }));

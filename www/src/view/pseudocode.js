@@ -1,6 +1,6 @@
 // The paper's Algorithm 1, line by line, with the line of the current event highlighted.
 // Where the paper's text cannot be run as written, the line says how we read it.
-import { el } from "../core/dom.js";
+import { el, touchFirst } from "../core/dom.js";
 import { degrees, fmt, int } from "../core/format.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
@@ -86,7 +86,7 @@ export function narrate(pane, width) {
   const e = pane.last;
   const search = pane.search;
   if (!search) return "";
-  if (!e) return "Event 0: nothing has happened yet. Step forward (→) or press Play.";
+  if (!e) return `Event 0: nothing has happened yet. ${touchFirst() ? "Tap Step or Play." : "Step forward (→) or press Play."}`;
   /** @param {number | null | undefined} id */
   const at = (id) => (id === null || id === undefined ? "?" : `(${id % width}, ${Math.floor(id / width)})`);
   const n = `Event ${int(pane.eventIndex)}: `;
