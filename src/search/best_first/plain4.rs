@@ -832,7 +832,7 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     const CLOSED: u8 = CellState::Closed as u8;
     let (w, height) = (frame.grid.width(), frame.grid.height());
     // A grid has a column at least.
-    let w_nonzero = std::num::NonZeroU32::new(w).unwrap_or(std::num::NonZeroU32::MIN);
+    let w_nonzero = std::num::NonZeroU32::new(w).expect("a grid has a column");
     let goal_point = frame.goal;
     let gx = goal_point.x;
     let goal = frame.grid.id(goal_point);
