@@ -857,7 +857,9 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
         &mut parent[..cells],
         &mut opened_cells[..cells],
     );
-    let mut t = 0usize;
+    // Where the next cell opened goes: a pointer moved along `opened_cells`, one value
+    // in the loop where an index would add the array's start.
+    let mut out = opened_cells.as_mut_ptr();
     let mut c = *counters;
     let open_before = c.open_size;
     let (mut open, mut max_open) = (open_before, c.max_open);
@@ -904,15 +906,16 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
                         }
                         .estimate(Point::new(n % w, n / w), goal_point)
                     );
-                    // SAFETY: `i < cells` (see `visit!`); `t < cells`: `t` counts the
-                    // cells this run turned from free to open, each once at most (no
-                    // cell goes back to free), and `opened_cells` is `cells` long.
+                    // SAFETY: `i < cells` (see `visit!`); `out` is at most `cells`
+                    // entries into `opened_cells`, which is `cells` long: it has moved
+                    // one entry for each cell this run turned from free to open, each
+                    // once at most (no cell goes back to free).
                     unsafe {
                         *h.get_unchecked_mut(i) = hn;
                         *state.get_unchecked_mut(i) = OPEN;
-                        *opened_cells.get_unchecked_mut(t) = n;
+                        out.write(n);
+                        out = out.add(1);
                     }
-                    t += 1;
                     open += 1;
                 } else {
                     debug_assert_eq!(hn, h[i]);
@@ -963,6 +966,8 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
             visit!(q - w, q >= row_below);
         }
     };
+    // SAFETY: `out` points into `opened_cells` (or one past its end), after its start.
+    let t = unsafe { out.offset_from(opened_cells.as_ptr()) } as usize;
     touched_list.extend_from_slice(&opened_cells[..t]);
     let opened = t as u64;
     let expanded = open_before + opened - open;
