@@ -831,7 +831,8 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     const FREE: u8 = CellState::Free as u8;
     const CLOSED: u8 = CellState::Closed as u8;
     let (w, height) = (frame.grid.width(), frame.grid.height());
-    // A grid has a column at least.
+    // A grid has a column at least. (`expect` rather than a fallback to 1: `w_nonzero`
+    // is then `w` itself to the compiler, one value in the loop where it kept two.)
     let w_nonzero = std::num::NonZeroU32::new(w).expect("a grid has a column");
     let goal_point = frame.goal;
     let gx = goal_point.x;
@@ -858,8 +859,10 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
         &mut opened_cells[..cells],
     );
     // Where the next cell opened goes: a pointer moved along `opened_cells`, one value
-    // in the loop where an index would add the array's start.
-    let mut out = opened_cells.as_mut_ptr();
+    // in the loop where an index needs the array's start too (V8 then kept the index,
+    // its byte offset and the start: wasm runs took 1.1x the time).
+    let start = opened_cells.as_mut_ptr();
+    let mut out = start;
     let mut c = *counters;
     let open_before = c.open_size;
     let (mut open, mut max_open) = (open_before, c.max_open);
@@ -906,10 +909,11 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
                         }
                         .estimate(Point::new(n % w, n / w), goal_point)
                     );
-                    // SAFETY: `i < cells` (see `visit!`); `out` is at most `cells`
+                    // SAFETY: `i < cells` (see `visit!`); `out` is less than `cells`
                     // entries into `opened_cells`, which is `cells` long: it has moved
-                    // one entry for each cell this run turned from free to open, each
-                    // once at most (no cell goes back to free).
+                    // one entry for each cell this run turned from free to open before
+                    // `n`, each once at most (no cell goes back to free), and `n` is
+                    // none of them.
                     unsafe {
                         *h.get_unchecked_mut(i) = hn;
                         *state.get_unchecked_mut(i) = OPEN;
@@ -966,8 +970,9 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
             visit!(q - w, q >= row_below);
         }
     };
-    // SAFETY: `out` points into `opened_cells` (or one past its end), after its start.
-    let t = unsafe { out.offset_from(opened_cells.as_ptr()) } as usize;
+    // SAFETY: `out` is `start` moved forward within `opened_cells` (or to one past its
+    // end).
+    let t = unsafe { out.offset_from(start) } as usize;
     touched_list.extend_from_slice(&opened_cells[..t]);
     let opened = t as u64;
     let expanded = open_before + opened - open;
