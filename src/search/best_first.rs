@@ -114,7 +114,13 @@ impl Open {
                 top: 0,
             }
         } else if cfg.heuristic != Heuristic::Euclidean && cfg.cross == 0.0 && cfg.omega == 0.0 {
-            Open::Groups(GroupQueue::new(cfg.tie == TieBreak::Lifo, !keyless))
+            // High-g's pushes into the group being popped come first: the layout that
+            // makes them appends.
+            Open::Groups(if cfg.tie == TieBreak::HighG {
+                GroupQueue::keyed_from_back()
+            } else {
+                GroupQueue::new(cfg.tie == TieBreak::Lifo, !keyless)
+            })
         } else {
             Open::Floors(FloorQueue::default())
         }

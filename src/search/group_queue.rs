@@ -10,11 +10,13 @@
 //! follow (in a search, the neighbours whose F is that of the cell just expanded: close
 //! to half of the pushes) go straight to it. Inside a group, without a tie key (fifo, lifo) the cells
 //! keep their insertion order: a push is an append and a pop a read. With a tie key
-//! (high-g, low-g) a group is a double-ended array of (tie key, insertion number, cell)
-//! appended to as long as nothing was popped from it, sorted once on its first pop, and
-//! kept sorted after: a push that comes first or last is put at that end (with high-g
-//! every push into the group being popped comes first, its G being the largest; with
-//! low-g last), another one inserted in its place.
+//! (high-g, low-g) a group is an array of (tie key, insertion number, cell) appended to
+//! as long as nothing was popped from it, sorted once on its first pop, and kept sorted
+//! after, laid out so that the tie-break's usual push is an append: with high-g every
+//! push into the group being popped comes first (its G is the largest), so the array
+//! runs from the last to pop to the next (popped from its end); with low-g such a push
+//! comes last, so the array runs from the next to pop (at a head index) to the last.
+//! Another push is inserted in its place.
 //!
 //! Keys are order-preserving integer images (`f`, `tie`), so the pops come in exactly the
 //! order of one binary heap on `(f, tie, insertion number)` (fifo, keyed) or
@@ -87,8 +89,6 @@ pub fn group_floor(f: f64) -> u32 {
     group_floor_bits(crate::search::best_first::order_bits(f))
 }
 
-use std::collections::VecDeque;
-
 /// No slot (the end of the free list).
 pub(crate) const NIL: u32 = u32::MAX;
 
@@ -104,74 +104,122 @@ pub(crate) fn keyed_entry(tie: u64, seq: u32, cell: u32) -> u128 {
 pub(crate) struct Group {
     /// A free slot: the next free one, or [`NIL`].
     pub(crate) next: u32,
-    /// Next cell to pop (first in first out); unused otherwise.
+    /// Next cell ([`FIFO`]) or entry ([`KEYED`]) to pop; unused otherwise.
     pub(crate) head: u32,
-    /// Keyed: whether `keyed` is sorted (from the smallest key, the next to pop, to the
-    /// largest); set by the first pop.
+    /// Keyed: whether `keyed` is sorted; set by the first pop.
     pub(crate) sorted: bool,
     /// The cells, without tie key.
     pub(crate) cells: Vec<u32>,
-    /// The entries, with a tie key ([`keyed_entry`]): a double-ended array, so that an
-    /// entry that comes before all others (high-g: a push into the group being popped,
-    /// whose G is the largest) or after all others (low-g: likewise, the smallest G
-    /// first) costs no move.
-    pub(crate) keyed: VecDeque<u128>,
+    /// The entries, with a tie key ([`keyed_entry`]). [`KEYED`]: from the smallest (at
+    /// `head`) to the largest, so that an entry that comes after all others (low-g: a
+    /// push into the group being popped, whose G is the largest) is an append;
+    /// [`KEYED_BACK`]: from the largest to the smallest (popped from the end), so that an
+    /// entry that comes before all others (high-g: likewise) is an append.
+    pub(crate) keyed: Vec<u128>,
 }
 
 impl Group {
-    /// Queues a keyed entry, keeping the order once the group is sorted.
+    /// Queues a keyed entry ([`KEYED`] or [`KEYED_BACK`]), keeping the order once the
+    /// group is sorted.
     #[inline(always)]
-    pub(crate) fn add_keyed(&mut self, key: u128) {
-        if !self.sorted {
-            self.keyed.push_back(key);
-            return;
+    pub(crate) fn add_keyed<const MODE: u8>(&mut self, key: u128) {
+        debug_assert!(is_keyed(MODE));
+        let v = &self.keyed;
+        // An append while unsorted, or when it comes last (`KEYED`) or first
+        // (`KEYED_BACK`): the end of the array is its place.
+        let append = !self.sorted
+            || match v.last() {
+                None => true,
+                Some(&end) if MODE == KEYED => key > end,
+                Some(&end) => key < end,
+            }
+            || (MODE == KEYED && self.head as usize == v.len());
+        if append {
+            self.keyed.push(key);
+        } else {
+            self.insert_keyed::<MODE>(key);
         }
-        match self.keyed.front() {
-            Some(&first) if key < first => self.keyed.push_front(key),
-            Some(_) => match self.keyed.back() {
-                Some(&last) if key < last => {
-                    // Neither first nor last: its place (keys are distinct: the
-                    // insertion numbers are).
-                    let at = self.keyed.partition_point(|&x| x < key);
-                    self.keyed.insert(at, key);
-                }
-                _ => self.keyed.push_back(key),
-            },
-            None => self.keyed.push_back(key),
+    }
+
+    /// [`add_keyed`](Self::add_keyed) into a sorted group, not at its end: its place
+    /// (keys are distinct: the insertion numbers are).
+    #[cold]
+    #[inline(never)]
+    fn insert_keyed<const MODE: u8>(&mut self, key: u128) {
+        if MODE == KEYED {
+            let head = self.head as usize;
+            if head > 0 && key < self.keyed[head] {
+                // Before every entry left: the slot of the last one popped.
+                self.head -= 1;
+                self.keyed[head - 1] = key;
+            } else {
+                let at = head + self.keyed[head..].partition_point(|&x| x < key);
+                self.keyed.insert(at, key);
+            }
+        } else {
+            let at = self.keyed.partition_point(|&x| x > key);
+            self.keyed.insert(at, key);
+        }
+    }
+
+    /// Whether the keyed group holds no entry.
+    #[inline(always)]
+    pub(crate) fn keyed_empty<const MODE: u8>(&self) -> bool {
+        if MODE == KEYED {
+            self.head as usize == self.keyed.len()
+        } else {
+            self.keyed.is_empty()
         }
     }
 
     /// Takes the next keyed entry (sorting the group first if nothing was popped from it
     /// yet). The group must not be empty.
     #[inline(always)]
-    pub(crate) fn take_keyed(&mut self) -> u128 {
+    pub(crate) fn take_keyed<const MODE: u8>(&mut self) -> u128 {
+        debug_assert!(!self.keyed_empty::<MODE>());
         if !self.sorted {
-            self.sort();
+            self.sort::<MODE>();
         }
-        self.keyed.pop_front().unwrap_or_default()
+        if MODE == KEYED {
+            let e = self
+                .keyed
+                .get(self.head as usize)
+                .copied()
+                .unwrap_or_default();
+            self.head += 1;
+            e
+        } else {
+            self.keyed.pop().unwrap_or_default()
+        }
     }
 
     #[cold]
     #[inline(never)]
-    fn sort(&mut self) {
-        self.keyed.make_contiguous().sort_unstable();
+    fn sort<const MODE: u8>(&mut self) {
+        // Unsorted: nothing popped yet (`head` is 0).
+        if MODE == KEYED {
+            self.keyed.sort_unstable();
+        } else {
+            self.keyed.sort_unstable_by(|a, b| b.cmp(a));
+        }
         self.sorted = true;
     }
 
     /// [`reset`](Self::reset) of a group of a queue in `MODE`, which holds nothing in
-    /// the other mode's array (nor a head, nor the sorted flag, unless in its mode).
+    /// the other modes' array (nor the sorted flag, unless keyed).
     #[inline(always)]
     pub(crate) fn reset_mode<const MODE: u8>(&mut self) {
-        debug_assert!(MODE == KEYED || (self.keyed.is_empty() && !self.sorted));
-        debug_assert!(MODE != KEYED || (self.cells.is_empty() && self.head == 0));
-        if MODE == KEYED {
+        debug_assert!(is_keyed(MODE) || (self.keyed.is_empty() && !self.sorted));
+        debug_assert!(!is_keyed(MODE) || self.cells.is_empty());
+        debug_assert!(MODE == FIFO || MODE == KEYED || self.head == 0);
+        if is_keyed(MODE) {
             self.keyed.clear();
             self.sorted = false;
         } else {
             self.cells.clear();
-            if MODE == FIFO {
-                self.head = 0;
-            }
+        }
+        if MODE == FIFO || MODE == KEYED {
+            self.head = 0;
         }
     }
 
@@ -190,6 +238,14 @@ impl Group {
 pub(crate) const FIFO: u8 = 0;
 pub(crate) const LIFO: u8 = 1;
 pub(crate) const KEYED: u8 = 2;
+/// Keyed too, the entries laid out for pushes that come before the others (high-g).
+pub(crate) const KEYED_BACK: u8 = 3;
+
+/// Whether `mode` orders by a tie key ([`KEYED`] or [`KEYED_BACK`]).
+#[inline(always)]
+pub(crate) const fn is_keyed(mode: u8) -> bool {
+    mode == KEYED || mode == KEYED_BACK
+}
 
 /// The parts of a [`GroupQueue`] but its mode, which the plain loop moves into a local
 /// (so that its fields stay in registers: every call out of line takes the arrays by
@@ -226,7 +282,7 @@ impl Default for GroupCore {
 
 impl GroupCore {
     /// Queues `cell` with F `f` (order bits) in floor `fl` ([`group_floor_bits`] of
-    /// `f`); `key` is the keyed entry ([`keyed_entry`]) for [`KEYED`], unused otherwise.
+    /// `f`); `key` is the keyed entry ([`keyed_entry`]) when keyed ([`is_keyed`]), unused otherwise.
     #[inline(always)]
     pub(crate) fn push<const MODE: u8>(&mut self, fl: u32, f: u64, key: u128, cell: u32) {
         debug_assert_eq!(fl, group_floor_bits(f));
@@ -279,16 +335,16 @@ impl GroupCore {
         // SAFETY: every slot index held (in a floor or the free list) is below
         // `slots.len()`: slots are made at the end of `slots`, which never shrinks.
         let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
-        if MODE == KEYED {
-            g.add_keyed(key);
+        if is_keyed(MODE) {
+            g.add_keyed::<MODE>(key);
         } else {
             g.cells.push(cell);
         }
         self.len += 1;
     }
 
-    /// Removes the entry that comes next; returns its F, the keyed entry ([`KEYED`];
-    /// 0 otherwise) and the cell.
+    /// Removes the entry that comes next; returns its F, the keyed entry (keyed
+    /// modes; 0 otherwise) and the cell.
     #[inline(always)]
     pub(crate) fn pop<const MODE: u8>(&mut self) -> Option<(u64, u128, u32)> {
         self.pop_slot::<MODE>()
@@ -318,8 +374,8 @@ impl GroupCore {
             debug_assert!((gi as usize) < self.slots.len());
             // SAFETY: as in `push`, a slot index held is below `slots.len()`.
             let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
-            let empty = if MODE == KEYED {
-                g.keyed.is_empty()
+            let empty = if is_keyed(MODE) {
+                g.keyed_empty::<MODE>()
             } else if MODE == LIFO {
                 g.cells.is_empty()
             } else {
@@ -337,8 +393,8 @@ impl GroupCore {
                 continue;
             }
             self.cursor = cur;
-            let (key, cell) = if MODE == KEYED {
-                let e = g.take_keyed();
+            let (key, cell) = if is_keyed(MODE) {
+                let e = g.take_keyed::<MODE>();
                 (e, e as u32)
             } else if MODE == LIFO {
                 (0, g.cells.pop().unwrap_or_default())
@@ -355,7 +411,7 @@ impl GroupCore {
         }
     }
 
-    /// Queues `cell` (keyed entry `key` for [`KEYED`]) into the group in slot `gi`: the
+    /// Queues `cell` (keyed entry `key` when keyed) into the group in slot `gi`: the
     /// same as [`push`](Self::push) with that group's F, for the slot returned by the
     /// last [`pop_slot`](Self::pop_slot) (with no pop since: the group is in its floor,
     /// even if empty).
@@ -365,8 +421,8 @@ impl GroupCore {
         // SAFETY: `gi` was returned by `pop_slot`, a slot index held, below `slots.len()`
         // (slots never shrink).
         let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
-        if MODE == KEYED {
-            g.add_keyed(key);
+        if is_keyed(MODE) {
+            g.add_keyed::<MODE>(key);
         } else {
             g.cells.push(cell);
         }
@@ -424,7 +480,8 @@ fn new_slot(mut slots: Vec<Group>) -> Vec<Group> {
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct GroupQueue {
-    /// [`FIFO`], [`LIFO`] or [`KEYED`]; set when the queue is made and never after:
+    /// [`FIFO`], [`LIFO`], [`KEYED`] or [`KEYED_BACK`]; set when the queue is made and
+    /// never after:
     /// `reset_mode` and the unchecked fifo read in the pop rely on a queue's groups having
     /// been filled in this one mode (a setter would have to clear the queue first).
     pub(crate) mode: u8,
@@ -444,6 +501,15 @@ impl GroupQueue {
         };
         GroupQueue {
             mode,
+            core: GroupCore::default(),
+        }
+    }
+
+    /// An empty keyed queue (as `new(false, true)`, the same pops) laid out for pushes
+    /// into the group being popped that come before its other entries, as high-g's do.
+    pub fn keyed_from_back() -> Self {
+        GroupQueue {
+            mode: KEYED_BACK,
             core: GroupCore::default(),
         }
     }
@@ -483,6 +549,9 @@ impl GroupQueue {
             KEYED => self
                 .core
                 .push::<KEYED>(fl, f, keyed_entry(tie, seq, cell), cell),
+            KEYED_BACK => self
+                .core
+                .push::<KEYED_BACK>(fl, f, keyed_entry(tie, seq, cell), cell),
             LIFO => self.core.push::<LIFO>(fl, f, 0, cell),
             _ => self.core.push::<FIFO>(fl, f, 0, cell),
         }
@@ -493,6 +562,7 @@ impl GroupQueue {
     pub fn pop(&mut self) -> Option<(u64, u64, u32)> {
         let e = match self.mode {
             KEYED => self.core.pop::<KEYED>(),
+            KEYED_BACK => self.core.pop::<KEYED_BACK>(),
             LIFO => self.core.pop::<LIFO>(),
             _ => self.core.pop::<FIFO>(),
         };
@@ -511,9 +581,20 @@ mod tests {
     /// together (many groups in a floor) or spread out.
     #[test]
     fn pops_in_heap_order() {
-        for (lifo, keyed) in [(false, false), (true, false), (false, true)] {
+        // (lifo, keyed, laid out from the back)
+        let modes = [
+            (false, false, false),
+            (true, false, false),
+            (false, true, false),
+            (false, true, true),
+        ];
+        for (lifo, keyed, back) in modes {
             for scale in [1.0 / 4096.0, 1.0, 64.0] {
-                let mut q = GroupQueue::new(lifo, keyed);
+                let mut q = if back {
+                    GroupQueue::keyed_from_back()
+                } else {
+                    GroupQueue::new(lifo, keyed)
+                };
                 let mut heap = BinaryHeap::new();
                 let mut rnd = crate::search::xorshift(4242);
                 let mut seq = 0u32;
@@ -524,7 +605,7 @@ mod tests {
                             let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
                             assert_eq!(
                                 a, b,
-                                "lifo {lifo} keyed {keyed} ×{scale}, round {round} step {i}"
+                                "lifo {lifo} keyed {keyed} back {back} ×{scale}, round {round} step {i}"
                             );
                         } else {
                             // F in [-2, 40) · scale on a grid of 1/8 (many equal), a few
@@ -598,7 +679,18 @@ mod tests {
     /// with pushes elsewhere and insertions inside a sorted group.
     #[test]
     fn keyed_sorted_groups_keep_the_order() {
-        let mut q = GroupQueue::new(false, true);
+        for back in [false, true] {
+            keyed_order_with(back);
+        }
+    }
+
+    /// [`keyed_sorted_groups_keep_the_order`] for one layout of the keyed groups.
+    fn keyed_order_with(back: bool) {
+        let mut q = if back {
+            GroupQueue::keyed_from_back()
+        } else {
+            GroupQueue::new(false, true)
+        };
         let mut heap = BinaryHeap::new();
         let mut rnd = crate::search::xorshift(99);
         let mut seq = 0u32;
@@ -607,7 +699,7 @@ mod tests {
             if rnd(2) == 0 {
                 let a = q.pop();
                 let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
-                assert_eq!(a, b, "step {step}");
+                assert_eq!(a, b, "back {back} step {step}");
                 if let Some((_, t, _)) = a {
                     tie_of_last = t;
                 }

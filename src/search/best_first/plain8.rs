@@ -3,12 +3,14 @@
 
 use super::*;
 use crate::search::group_queue::{
-    group_floor_bits, keyed_entry, linear_floor, FIFO, KEYED, LIFO, LINEAR_TOP,
+    group_floor_bits, is_keyed, keyed_entry, linear_floor, FIFO, KEYED, KEYED_BACK, LIFO,
+    LINEAR_TOP,
 };
 
 /// [`plain_loop`](super::plain::plain_loop) for an 8-connected grid with the octile
 /// heuristic, without cross term, on the [`GroupQueue`]: the same transitions as
-/// stepping. `MODE` is the queue's ([`FIFO`], [`LIFO`], [`KEYED`]) and `HIGH` the tie
+/// stepping. `MODE` is the queue's ([`FIFO`], [`LIFO`], [`KEYED`], [`KEYED_BACK`]) and
+/// `HIGH` the tie
 /// key of a keyed queue (high-g: the order bits of −G; low-g: of G), constants of each
 /// copy. The shortcuts, none of which changes a value:
 ///
@@ -113,13 +115,13 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         macro_rules! push {
             ($n:expr, $ng:expr, $f:expr) => {{
                 let (ng, f): (f64, f64) = ($ng, $f);
-                if MODE == KEYED {
+                if is_keyed(MODE) {
                     s += 1;
                 }
                 // G > 0 and F ≥ 0 (G and H are), where `order_bits` is the bits with the
                 // sign bit set (and of −G the bits negated, sign bit clear).
                 debug_assert!(ng > 0.0 && f >= 0.0);
-                let key = if MODE == KEYED {
+                let key = if is_keyed(MODE) {
                     let tie = if HIGH {
                         !ng.to_bits() & (u64::MAX >> 1)
                     } else {
@@ -261,10 +263,10 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     unsafe { touched_list.set_len(touched_before + t) };
     let opened = t as u64;
     let open = open_base.wrapping_add(opened);
-    if MODE != KEYED {
+    if !is_keyed(MODE) {
         s = seq_before + t as u32 + upd;
     }
-    debug_assert!(MODE != KEYED || s == seq_before + t as u32 + upd);
+    debug_assert!(!is_keyed(MODE) || s == seq_before + t as u32 + upd);
     let expanded = open_before + opened - open;
     // One insertion number per push: a cell opened or improved.
     let updated = (s - seq_before) as u64 - opened;
@@ -286,6 +288,8 @@ pub(super) fn plain_loop8(
     seq: &mut u32,
 ) -> Phase {
     match (queue.mode, tie) {
+        (KEYED_BACK, TieBreak::HighG) => loop8::<KEYED_BACK, true>(queue, frame, g, h, parent, seq),
+        (KEYED_BACK, _) => loop8::<KEYED_BACK, false>(queue, frame, g, h, parent, seq),
         (KEYED, TieBreak::HighG) => loop8::<KEYED, true>(queue, frame, g, h, parent, seq),
         (KEYED, _) => loop8::<KEYED, false>(queue, frame, g, h, parent, seq),
         (LIFO, _) => loop8::<LIFO, false>(queue, frame, g, h, parent, seq),
