@@ -173,12 +173,12 @@ impl Group {
     }
 
     /// Takes the next keyed entry (sorting the group first if nothing was popped from it
-    /// yet). The group must not be empty.
+    /// yet, with `scratch`'s arrays). The group must not be empty.
     #[inline(always)]
-    pub(crate) fn take_keyed<const MODE: u8>(&mut self) -> u128 {
+    pub(crate) fn take_keyed<const MODE: u8>(&mut self, scratch: &mut SortScratch) -> u128 {
         debug_assert!(!self.keyed_empty::<MODE>());
         if !self.sorted {
-            self.sort::<MODE>();
+            self.sort::<MODE>(scratch);
         }
         if MODE == KEYED {
             let e = self
@@ -193,15 +193,80 @@ impl Group {
         }
     }
 
+    /// Sorts the group's entries (nothing popped yet: `head` is 0) into its layout:
+    /// [`KEYED`] ascending, [`KEYED_BACK`] descending.
+    ///
+    /// A sort of 16-byte entries on random keys costs many comparisons and mispredicted
+    /// branches, so the entries are sorted by a `u64` instead: the tie key's top 48 bits
+    /// and the entry's position, sorted as integers (the sort of primitives, branchless
+    /// in the main), then gathered in that order. The order is the entries' own but
+    /// where two tie keys differ only in their low 16 bits (or insertion numbers do not
+    /// follow the positions): a pass over neighbours finds each such run of equal top
+    /// bits and sorts it by the whole entry.
     #[cold]
     #[inline(never)]
-    fn sort<const MODE: u8>(&mut self) {
-        // Unsorted: nothing popped yet (`head` is 0).
-        if MODE == KEYED {
-            self.keyed.sort_unstable();
+    fn sort<const MODE: u8>(&mut self, scratch: &mut SortScratch) {
+        const LOW: u64 = (1 << 16) - 1;
+        let n = self.keyed.len();
+        if n as u64 > LOW + 1 {
+            // Too many positions for the low bits: the entries' own sort.
+            if MODE == KEYED {
+                self.keyed.sort_unstable();
+            } else {
+                self.keyed.sort_unstable_by(|a, b| b.cmp(a));
+            }
         } else {
-            self.keyed.sort_unstable_by(|a, b| b.cmp(a));
+            let top = |e: u128| ((e >> 64) as u64) & !LOW;
+            let packed = &mut scratch.packed;
+            packed.clear();
+            packed.extend(
+                self.keyed
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &e)| top(e) | i as u64),
+            );
+            packed.sort_unstable();
+            let keyed = &self.keyed;
+            let at = |p: &u64| keyed[(p & LOW) as usize];
+            let out = &mut scratch.entries;
+            out.clear();
+            if MODE == KEYED {
+                out.extend(packed.iter().map(at));
+            } else {
+                out.extend(packed.iter().rev().map(at));
+            }
+            // Neighbours out of order share their top bits: sort their run.
+            let before = |a: u128, b: u128| if MODE == KEYED { a < b } else { a > b };
+            let mut i = 1;
+            while i < n {
+                if before(out[i - 1], out[i]) {
+                    i += 1;
+                    continue;
+                }
+                let t = top(out[i]);
+                let start = out[..i]
+                    .iter()
+                    .rposition(|&e| top(e) != t)
+                    .map_or(0, |j| j + 1);
+                let end = out[i..]
+                    .iter()
+                    .position(|&e| top(e) != t)
+                    .map_or(n, |j| i + j);
+                let run = &mut out[start..end];
+                if MODE == KEYED {
+                    run.sort_unstable();
+                } else {
+                    run.sort_unstable_by(|a, b| b.cmp(a));
+                }
+                i = end;
+            }
+            std::mem::swap(&mut self.keyed, out);
         }
+        debug_assert!(self.keyed.windows(2).all(|w| if MODE == KEYED {
+            w[0] < w[1]
+        } else {
+            w[0] > w[1]
+        }));
         self.sorted = true;
     }
 
@@ -265,6 +330,17 @@ pub(crate) struct GroupCore {
     pub(crate) len: usize,
     /// Groups alive (for `clear`).
     pub(crate) live: usize,
+    /// The keyed sort's arrays.
+    pub(crate) scratch: SortScratch,
+}
+
+/// The arrays [`Group::sort`] works in, kept from sort to sort for their memory.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct SortScratch {
+    /// Per entry: its tie key's top bits and its position.
+    packed: Vec<u64>,
+    /// The entries in order (swapped with the group's array).
+    entries: Vec<u128>,
 }
 
 impl Default for GroupCore {
@@ -276,6 +352,7 @@ impl Default for GroupCore {
             cursor: 0,
             len: 0,
             live: 0,
+            scratch: SortScratch::default(),
         }
     }
 }
@@ -394,7 +471,7 @@ impl GroupCore {
             }
             self.cursor = cur;
             let (key, cell) = if is_keyed(MODE) {
-                let e = g.take_keyed::<MODE>();
+                let e = g.take_keyed::<MODE>(&mut self.scratch);
                 (e, e as u32)
             } else if MODE == LIFO {
                 (0, g.cells.pop().unwrap_or_default())
@@ -686,6 +763,7 @@ mod tests {
 
     /// [`keyed_sorted_groups_keep_the_order`] for one layout of the keyed groups.
     fn keyed_order_with(back: bool) {
+        const SPREAD: u64 = 4099;
         let mut q = if back {
             GroupQueue::keyed_from_back()
         } else {
@@ -701,7 +779,7 @@ mod tests {
                 let b = heap.pop().map(|Reverse((f, t, _, c))| (f, t, c));
                 assert_eq!(a, b, "back {back} step {step}");
                 if let Some((_, t, _)) = a {
-                    tie_of_last = t;
+                    tie_of_last = t / SPREAD;
                 }
             } else {
                 let f = rnd(6) + 10;
@@ -713,6 +791,9 @@ mod tests {
                     2 => tie_of_last + 1 + rnd(3),
                     _ => rnd(1000),
                 };
+                // Spread over the bits, so that keys differ both above and below the
+                // 16 bits the keyed sort leaves out of its first pass.
+                let tie = tie * SPREAD;
                 seq += 1;
                 q.push(f, tie, seq, seq);
                 heap.push(Reverse((f, tie, seq, seq)));
