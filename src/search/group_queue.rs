@@ -239,10 +239,11 @@ impl Group {
             let before = |a: u128, b: u128| if MODE == KEYED { a < b } else { a > b };
             let mut i = 1;
             while i < n {
-                if before(out[i - 1], out[i]) {
-                    i += 1;
-                    continue;
-                }
+                // The next neighbours out of order, `out[i - 1]` and `out[i]`.
+                let Some(j) = out[i - 1..].windows(2).position(|w| !before(w[0], w[1])) else {
+                    break;
+                };
+                i += j;
                 let t = top(out[i]);
                 let start = out[..i]
                     .iter()
