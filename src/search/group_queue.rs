@@ -172,14 +172,11 @@ impl Group {
         }
     }
 
-    /// Takes the next keyed entry (sorting the group first if nothing was popped from it
-    /// yet, with `scratch`'s arrays). The group must not be empty.
+    /// Takes the next keyed entry. The group must be sorted ([`sort`](Self::sort)) and
+    /// not empty.
     #[inline(always)]
-    pub(crate) fn take_keyed<const MODE: u8>(&mut self, scratch: &mut SortScratch) -> u128 {
-        debug_assert!(!self.keyed_empty::<MODE>());
-        if !self.sorted {
-            self.sort::<MODE>(scratch);
-        }
+    pub(crate) fn take_keyed<const MODE: u8>(&mut self) -> u128 {
+        debug_assert!(self.sorted && !self.keyed_empty::<MODE>());
         if MODE == KEYED {
             let e = self
                 .keyed
@@ -194,7 +191,12 @@ impl Group {
     }
 
     /// Sorts the group's entries (nothing popped yet: `head` is 0) into its layout:
-    /// [`KEYED`] ascending, [`KEYED_BACK`] descending.
+    /// [`KEYED`] ascending, [`KEYED_BACK`] descending, after dropping those whose cell
+    /// `live` rejects; returns how many were dropped.
+    ///
+    /// (The plain loop's `live` is the cell's state being open: when a group is first
+    /// popped, an entry of a cell not open is stale for good, and one in four to one in
+    /// three of the entries sorted are, the old entries of cells improved since.)
     ///
     /// A sort of 16-byte entries on random keys costs many comparisons and mispredicted
     /// branches, so the entries are sorted by a `u64` instead: the tie key's top 48 bits
@@ -205,9 +207,21 @@ impl Group {
     /// bits and sorts it by the whole entry.
     #[cold]
     #[inline(never)]
-    fn sort<const MODE: u8>(&mut self, scratch: &mut SortScratch) {
+    fn sort<const MODE: u8, L: Fn(u32) -> bool>(
+        &mut self,
+        scratch: &mut SortScratch,
+        live: &L,
+    ) -> usize {
         const LOW: u64 = (1 << 16) - 1;
-        let n = self.keyed.len();
+        // The live entries moved to the front in order, without a branch on each.
+        let all = self.keyed.len();
+        let mut n = 0;
+        for i in 0..all {
+            let e = self.keyed[i];
+            self.keyed[n] = e;
+            n += usize::from(live(e as u32));
+        }
+        self.keyed.truncate(n);
         if n as u64 > LOW + 1 {
             // Too many positions for the low bits: the entries' own sort.
             if MODE == KEYED {
@@ -269,6 +283,7 @@ impl Group {
             w[0] > w[1]
         }));
         self.sorted = true;
+        all - n
     }
 
     /// [`reset`](Self::reset) of a group of a queue in `MODE`, which holds nothing in
@@ -331,8 +346,6 @@ pub(crate) struct GroupCore {
     pub(crate) len: usize,
     /// Groups alive (for `clear`).
     pub(crate) live: usize,
-    /// The keyed sort's arrays.
-    pub(crate) scratch: SortScratch,
 }
 
 /// The arrays [`Group::sort`] works in, kept from sort to sort for their memory.
@@ -353,7 +366,6 @@ impl Default for GroupCore {
             cursor: 0,
             len: 0,
             live: 0,
-            scratch: SortScratch::default(),
         }
     }
 }
@@ -424,8 +436,11 @@ impl GroupCore {
     /// Removes the entry that comes next; returns its F, the keyed entry (keyed
     /// modes; 0 otherwise) and the cell.
     #[inline(always)]
-    pub(crate) fn pop<const MODE: u8>(&mut self) -> Option<(u64, u128, u32)> {
-        self.pop_slot::<MODE>()
+    pub(crate) fn pop<const MODE: u8>(
+        &mut self,
+        scratch: &mut SortScratch,
+    ) -> Option<(u64, u128, u32)> {
+        self.pop_slot::<MODE, _>(scratch, |_| true)
             .map(|(f, key, cell, _)| (f, key, cell))
     }
 
@@ -433,8 +448,15 @@ impl GroupCore {
     /// its floor even when this pop empties it (it goes when a pop finds it empty), so
     /// that until the next pop a push of the same F may go straight to it
     /// ([`push_slot`](Self::push_slot)).
+    /// Keyed, a group's first pop sorts it in `scratch`, dropping the entries whose
+    /// cell `live` rejects (see [`Group::sort`]): `live` must reject only cells whose
+    /// entries every later pop would skip.
     #[inline(always)]
-    pub(crate) fn pop_slot<const MODE: u8>(&mut self) -> Option<(u64, u128, u32, u32)> {
+    pub(crate) fn pop_slot<const MODE: u8, L: Fn(u32) -> bool>(
+        &mut self,
+        scratch: &mut SortScratch,
+        live: L,
+    ) -> Option<(u64, u128, u32, u32)> {
         if self.len == 0 {
             return None;
         }
@@ -452,6 +474,9 @@ impl GroupCore {
             debug_assert!((gi as usize) < self.slots.len());
             // SAFETY: as in `push`, a slot index held is below `slots.len()`.
             let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
+            if is_keyed(MODE) && !g.sorted {
+                self.len -= g.sort::<MODE, L>(scratch, &live);
+            }
             let empty = if is_keyed(MODE) {
                 g.keyed_empty::<MODE>()
             } else if MODE == LIFO {
@@ -468,11 +493,16 @@ impl GroupCore {
                 g.next = self.free;
                 self.free = gi;
                 self.live -= 1;
+                if is_keyed(MODE) && self.len == 0 {
+                    // Its dead entries were the last ones: nothing below `cur` either.
+                    self.cursor = cur;
+                    return None;
+                }
                 continue;
             }
             self.cursor = cur;
             let (key, cell) = if is_keyed(MODE) {
-                let e = g.take_keyed::<MODE>(&mut self.scratch);
+                let e = g.take_keyed::<MODE>();
                 (e, e as u32)
             } else if MODE == LIFO {
                 (0, g.cells.pop().unwrap_or_default())
@@ -564,6 +594,9 @@ pub struct GroupQueue {
     /// been filled in this one mode (a setter would have to clear the queue first).
     pub(crate) mode: u8,
     pub(crate) core: GroupCore,
+    /// The arrays of keyed sorts (apart from the core, which the plain loop moves into
+    /// a local: a larger core cost that loop registers, in every mode).
+    pub(crate) scratch: SortScratch,
 }
 
 impl GroupQueue {
@@ -580,6 +613,7 @@ impl GroupQueue {
         GroupQueue {
             mode,
             core: GroupCore::default(),
+            scratch: SortScratch::default(),
         }
     }
 
@@ -589,6 +623,7 @@ impl GroupQueue {
         GroupQueue {
             mode: KEYED_BACK,
             core: GroupCore::default(),
+            scratch: SortScratch::default(),
         }
     }
 
@@ -639,10 +674,10 @@ impl GroupQueue {
     #[inline]
     pub fn pop(&mut self) -> Option<(u64, u64, u32)> {
         let e = match self.mode {
-            KEYED => self.core.pop::<KEYED>(),
-            KEYED_BACK => self.core.pop::<KEYED_BACK>(),
-            LIFO => self.core.pop::<LIFO>(),
-            _ => self.core.pop::<FIFO>(),
+            KEYED => self.core.pop::<KEYED>(&mut self.scratch),
+            KEYED_BACK => self.core.pop::<KEYED_BACK>(&mut self.scratch),
+            LIFO => self.core.pop::<LIFO>(&mut self.scratch),
+            _ => self.core.pop::<FIFO>(&mut self.scratch),
         };
         e.map(|(f, key, cell)| (f, (key >> 64) as u64, cell))
     }
@@ -759,6 +794,55 @@ mod tests {
     fn keyed_sorted_groups_keep_the_order() {
         for back in [false, true] {
             keyed_order_with(back);
+        }
+    }
+
+    /// A keyed group's first pop drops the entries `live` rejects: with the dead
+    /// entries still popped skipped, as the plain loop skips them, the pops are the
+    /// heap's with those entries skipped, in both layouts, down to an empty queue.
+    #[test]
+    fn keyed_pops_drop_dead_entries() {
+        for back in [false, true] {
+            let mut q = if back {
+                GroupQueue::keyed_from_back()
+            } else {
+                GroupQueue::new(false, true)
+            };
+            let mut heap = BinaryHeap::new();
+            let mut rnd = crate::search::xorshift(7);
+            // Dead for good, as a closed cell is: every third cell.
+            let live = |cell: u32| !cell.is_multiple_of(3);
+            let pop = |q: &mut GroupQueue| {
+                let (core, scratch) = (&mut q.core, &mut q.scratch);
+                let e = if back {
+                    core.pop_slot::<KEYED_BACK, _>(scratch, live)
+                } else {
+                    core.pop_slot::<KEYED, _>(scratch, live)
+                };
+                e.map(|(f, key, cell, _)| (f, (key >> 64) as u64, cell))
+            };
+            let pop = |q: &mut GroupQueue| std::iter::from_fn(|| pop(q)).find(|&(_, _, c)| live(c));
+            let mut seq = 0u32;
+            for step in 0..6000u32 {
+                if rnd(3) == 0 {
+                    let b = std::iter::from_fn(|| heap.pop())
+                        .map(|Reverse((f, t, _, c))| (f, t, c))
+                        .find(|&(_, _, c)| live(c));
+                    assert_eq!(pop(&mut q), b, "back {back} step {step}");
+                } else {
+                    seq += 1;
+                    let (f, tie) = (rnd(5) + 10, rnd(40) * 4099);
+                    q.push(f, tie, seq, seq);
+                    heap.push(Reverse((f, tie, seq, seq)));
+                }
+            }
+            while let Some(Reverse((f, t, _, c))) = heap.pop() {
+                if live(c) {
+                    assert_eq!(pop(&mut q), Some((f, t, c)));
+                }
+            }
+            assert_eq!(pop(&mut q), None);
+            assert!(q.is_empty());
         }
     }
 

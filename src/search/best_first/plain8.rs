@@ -69,6 +69,7 @@ fn loop8<const MODE: u8, const HIGH: bool>(
     let touched_before = touched_list.len();
     let opened_cells = &mut touched_list.spare_capacity_mut()[..cells];
     let mut core = std::mem::take(&mut queue.core);
+    let scratch = &mut queue.scratch;
     let mut t = 0usize;
     let seq_before = *seq;
     // The insertion numbers: one a push, which is a cell opened (`t`) or improved
@@ -86,7 +87,15 @@ fn loop8<const MODE: u8, const HIGH: bool>(
         // The first entry out whose cell is still open (see `PlainQueue` for why the
         // state alone decides).
         let q = loop {
-            match core.pop_slot::<MODE>() {
+            // Keyed, a group's first pop drops the entries of cells not open, none live
+            // (see `Group::sort`).
+            let popped = if is_keyed(MODE) {
+                let st = &*state;
+                core.pop_slot::<MODE, _>(scratch, |cell| st[cell as usize] == OPEN)
+            } else {
+                core.pop_slot::<MODE, _>(scratch, |_| true)
+            };
+            match popped {
                 Some((f, _, cell, gi)) => {
                     let i = cell as usize;
                     if state[i] == OPEN {
