@@ -222,7 +222,25 @@ impl Group {
             n += usize::from(live(e as u32));
         }
         self.keyed.truncate(n);
-        if n as u64 > LOW + 1 {
+        if n <= SHORT_GROUP {
+            // A few entries: an insertion sort, cheaper than the passes below.
+            let v = &mut self.keyed;
+            for i in 1..n {
+                let e = v[i];
+                let mut j = i;
+                while j > 0
+                    && (if MODE == KEYED {
+                        v[j - 1] > e
+                    } else {
+                        v[j - 1] < e
+                    })
+                {
+                    v[j] = v[j - 1];
+                    j -= 1;
+                }
+                v[j] = e;
+            }
+        } else if n as u64 > LOW + 1 {
             // Too many positions for the low bits: the entries' own sort.
             if MODE == KEYED {
                 self.keyed.sort_unstable();
@@ -347,6 +365,9 @@ pub(crate) struct GroupCore {
     /// Groups alive (for `clear`).
     pub(crate) live: usize,
 }
+
+/// Groups of up to this many entries are sorted by insertion (see [`Group::sort`]).
+const SHORT_GROUP: usize = 8;
 
 /// The arrays [`Group::sort`] works in, kept from sort to sort for their memory.
 #[derive(Debug, Clone, Default)]
