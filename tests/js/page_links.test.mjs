@@ -407,3 +407,85 @@ test("a drawn map travels in the link; above the size links carry, Copy link say
   await screenshot(b.page, "page-links-too-large-390.png");
   await b.context.close();
 });
+
+test("the page's own anchors and a bare # are not links: the skip link during a lesson keeps its place and its pauses", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open");
+  for (let i = 0; i < 30; i++) await page.keyboard.press("ArrowRight");
+  await settle(page);
+  const t = (await pageState(page)).t;
+  assert.ok(t > 0, `stepped to ${t}`);
+  await page.focus("a.skip-link");
+  await page.keyboard.press("Enter");
+  await page.waitForFunction(() => location.hash === "#playback");
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 200)));
+  await settle(page);
+  assert.equal((await pageState(page)).t, t, "still at the same event");
+  assert.doesNotMatch(await page.textContent("#lesson-say"), /no longer pauses/);
+  await page.evaluate(() => { location.hash = "#"; });
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 200)));
+  assert.equal((await pageState(page)).t, t, "a bare # changes nothing either");
+  assert.doesNotMatch(await page.textContent("#lesson-say"), /no longer pauses/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a reload opens the page as it was left, not as a link followed; a hash set after the tour's link is not called the tour's", async () => {
+  const server = await serveDir(WWW_DIR);
+  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(server.url + "tour.html");
+  await page.locator("a.workbench-link").first().click();
+  await page.waitForURL(/index\.html/);
+  await settle(page);
+  assert.match(await page.textContent("#lesson-say"), /^The tour's figure, opened here/);
+  // The same tab, another link: not the tour's figure.
+  await page.evaluate(() => { location.hash = "#w=30&h=20&rate=0.3&seed=11&a=bfs&b=improved"; });
+  await page.waitForFunction(() => CA.app.model.width === 30);
+  await settle(page);
+  assert.match(await page.textContent("#lesson-say"), /^This link opened a random 30 × 20 map/);
+  // Run it to its end, then reload: the page comes back where it was left.
+  await page.keyboard.press("End");
+  await settle(page);
+  const left = await pageState(page);
+  assert.ok(left.t > 0 && left.t === left.total, `at the end (${left.t} of ${left.total})`);
+  await page.reload();
+  await settle(page);
+  const back = await pageState(page);
+  assert.equal(back.mapText, left.mapText);
+  assert.equal(back.t, back.total, "a reload opens at the end, as before links opened at event 0");
+  assert.doesNotMatch(await page.textContent("#lesson-say"), /opened/);
+  assert.deepEqual(errors, []);
+  await context.close();
+  await server.close();
+});
+
+test("storage refusing: a lesson still keeps the drawn map, for this visit, and says so; a link on a phone says tap, and 'the search' for one pane", async () => {
+  const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await page.fill("#map-width", "20");
+  await page.fill("#map-height", "12");
+  await page.click("#new-map");
+  await settle(page);
+  await page.evaluate(() => CA.app.model.setWall(10, 5, true));
+  await settle(page);
+  const mine = (await pageState(page)).mapText;
+  await page.evaluate(() => { Storage.prototype.setItem = () => { throw new Error("QuotaExceededError"); }; });
+  await page.click("#lesson-gap");
+  await settle(page);
+  const ms = await messages(page);
+  assert.ok(ms.some((m) => /Your own map \(20 × 12\) is kept until you leave this page/.test(m.text)), JSON.stringify(ms));
+  await page.click("#previous-map");
+  await settle(page);
+  assert.equal((await pageState(page)).mapText, mine, "put back from memory");
+  await context.close();
+  // A phone: the link's sentence in a finger's words, one pane named as one.
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+  const p = await openPage(browser, PAGE_FILE_URL + "#w=20&h=12&rate=0.15&seed=5&s=2,8&g=16,3&a=astar&b=improved&b.f=off&b.w=64&cmp=0", { context: phone });
+  const say = await p.page.textContent("#lesson-say");
+  assert.match(say, /tap Play to watch the search/, say);
+  assert.doesNotMatch(say, /Space|both searches/, say);
+  assert.deepEqual([...errors, ...p.errors], []);
+  await phone.close();
+});

@@ -61,7 +61,12 @@ export class Editor {
     canvas.addEventListener("pointermove", (e) => this.move(e, renderer));
     canvas.addEventListener("pointerup", (e) => this.up(e, renderer));
     canvas.addEventListener("pointercancel", (e) => {
-      if (!this.drag || e.pointerId === this.drag.pointerId) this.endDrag();
+      if (this.drag && e.pointerId !== this.drag.pointerId) return;
+      // The page took the finger (a swipe scrolls): the cell it crossed is not being inspected.
+      const d = this.drag;
+      const inspecting = !!d && d.mode === "wall" && !!d.inspect;
+      this.endDrag();
+      if (inspecting) this.onHover(null);
     });
     // A finger held on the map inspects the cell: no context menu on top (a mouse's right
     // button starts no drag, so its menu stays).

@@ -18,7 +18,10 @@ import { LESSONS } from "./lessons.js";
  * @param {string} text
  */
 export function forTouch(text) {
-  return text.replace(/Press Play \(Space\)/g, "Tap Play").replace(/, or step with →/g, ", or tap Step").replace(/Press Play/g, "Tap Play");
+  return text
+    .replace(/([Pp])ress Play \(Space\)/g, (_, p) => (p === "P" ? "Tap Play" : "tap Play"))
+    .replace(/, or step with →/g, ", or tap Step")
+    .replace(/([Pp])ress Play/g, (_, p) => (p === "P" ? "Tap Play" : "tap Play"));
 }
 
 /**

@@ -76,12 +76,39 @@ export function mapOnScreen(app) {
 export function keepUsersMap(app, before, opened) {
   const m = app.model;
   if (!before || !isUsersOwn(before) || !m.grid || before.text === m.toText()) return;
-  if (!savePrevious(before)) return;
-  const size = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(before.text);
-  const mine = [before.source && before.source.kind === "file" ? before.source.name : "", size ? `${size[2]} × ${size[1]}` : ""].filter(Boolean).join(", ");
-  message(`${opened}. Your own map${mine ? ` (${mine})` : ""} is kept: “Your previous map” in the Map panel puts it back.`, "warning", "link-replaced",
+  // One map is kept aside: an older one, different, is replaced, and the message says so.
+  const older = previousMap();
+  const replaced = older && older.text !== before.text ? ` It takes the place of the map kept before (${mapSize(older.text)}).` : "";
+  // Where the browser refuses to store it (a huge map, storage off), it is kept for this visit.
+  keptInMemory = savePrevious(before) ? null : before;
+  const mine = [before.source && before.source.kind === "file" ? before.source.name : "", mapSize(before.text)].filter(Boolean).join(", ");
+  const until = keptInMemory ? " until you leave this page (the browser refused to store it: save it as a .map file to keep it)" : "";
+  message(`${opened}. Your own map${mine ? ` (${mine})` : ""} is kept${until}: “Your previous map” in the Map panel puts it back.${replaced}`, "warning", "link-replaced",
     { label: "Restore my map", run: () => restorePrevious(app) });
   showPreviousButton(app);
+}
+
+/** The map kept aside when the browser refused to store it (null otherwise). @type {SavedMap | null} */
+let keptInMemory = null;
+
+/** The map kept aside: stored, or for this visit only. */
+function previousMap() {
+  return keptInMemory || loadPrevious();
+}
+
+/** Forgets the map kept aside, wherever it is. */
+function forgetPrevious() {
+  keptInMemory = null;
+  dropPrevious();
+}
+
+/**
+ * "W × H" of a map's text ("" when its header is not the usual one).
+ * @param {string} text
+ */
+function mapSize(text) {
+  const g = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(text);
+  return g ? `${g[2]} × ${g[1]}` : "";
 }
 
 /**
@@ -91,7 +118,7 @@ export function keepUsersMap(app, before, opened) {
  */
 export function showPreviousButton(app) {
   let b = document.getElementById("previous-map");
-  const prev = loadPrevious();
+  const prev = previousMap();
   if (!prev) {
     if (b) b.hidden = true;
     return;
@@ -107,8 +134,8 @@ export function showPreviousButton(app) {
     saveButton.parentElement.append(nb);
     b = nb;
   }
-  const g = /^type .*\nheight (\d+)\nwidth (\d+)/.exec(prev.text);
-  b.textContent = "Your previous map" + (g ? ` (${g[2]} × ${g[1]})` : "");
+  const size = mapSize(prev.text);
+  b.textContent = "Your previous map" + (size ? ` (${size})` : "");
   b.hidden = false;
 }
 
@@ -117,7 +144,7 @@ export function showPreviousButton(app) {
  * @param {App} app
  */
 export function restorePrevious(app) {
-  const prev = loadPrevious();
+  const prev = previousMap();
   if (!prev) {
     message("There is no previous map to restore.", "info", "previous");
     showPreviousButton(app);
@@ -125,7 +152,7 @@ export function restorePrevious(app) {
   }
   const note = guard("Your previous map", () => putMap(app, prev), "previous");
   if (note === undefined) return;
-  dropPrevious();
+  forgetPrevious();
   app.lessonMark = null;
   app.mapPanel.fillMapForm();
   app.rebuildNow();
@@ -216,32 +243,53 @@ export function restore(app) {
   showPreviousButton(app);
   app.mapPanel.fillMapForm();
   if (!lesson) app.rebuildNow();
-  if (!lesson && replacedBy) openedAtStart(app);
+  // A link followed opens at event 0 with a sentence; a reload, or a hash that is what was
+  // saved (the page writes its state into its own address), opens as the page was left.
+  const own = navigationType() === "reload" || (!!saved && !!m.grid && saved.text === m.toText() && samePoint(saved.start, m.start) && samePoint(saved.goal, m.goal));
+  if (!lesson && replacedBy && !own) {
+    const fromTour = navigationType() === "navigate" && /(^|\/)tour\.html/.test(document.referrer.split(/[?#]/)[0]);
+    openedAtStart(app, fromTour);
+  }
 }
+
+/** How this page was reached ("navigate", "reload", "back_forward", …; "" when unknown). */
+function navigationType() {
+  const nav = /** @type {PerformanceNavigationTiming | undefined} */ (performance.getEntriesByType("navigation")[0]);
+  return nav ? nav.type : "";
+}
+
+/**
+ * @param {{ x: number, y: number } | null} a
+ * @param {{ x: number, y: number } | null} b
+ */
+const samePoint = (a, b) => !!a && !!b && a.x === b.x && a.y === b.y;
 
 /**
  * A link's map is on screen: it starts at event 0 (what the reader clicked is to be watched,
  * not its end), and the lesson bar says what it is.
  * @param {App} app
+ * @param {boolean} fromTour the link was a tour figure's (the page was opened from the tour)
  */
-function openedAtStart(app) {
+function openedAtStart(app, fromTour) {
   app.timeline.seek(0);
-  app.guide.other(linkSentence(app));
+  app.guide.other(linkSentence(app, fromTour));
 }
 
 /**
  * What a link (not a lesson) put on screen, for the lesson bar's sentence: the map, the
  * planners, and that it starts at event 0. A link from the tour says so.
  * @param {App} app
+ * @param {boolean} fromTour
  */
-function linkSentence(app) {
+function linkSentence(app, fromTour) {
   const m = app.model, src = m.source;
   const map = src && src.kind === "random"
     ? `a random ${m.width} × ${m.height} map (${Math.round(src.rate * 1000) / 10} % walls, seed ${src.seed})`
     : `a ${m.width} × ${m.height} map with ${m.grid ? m.grid.blockedCount().toLocaleString("en") : 0} walls`;
-  const panes = app.activePanes().map((p) => `${p.letter}: ${p.title.textContent.replace(/^\S+ · /, "")}`).join(", ");
-  const from = /(^|\/)tour\.html/.test(document.referrer.split(/[?#]/)[0]) ? "The tour's figure, opened here: " : "This link opened ";
-  return `${from}${map}, S (${m.start.x}, ${m.start.y}), E (${m.goal.x}, ${m.goal.y}), with ${panes}. It starts at event 0: press Play (Space) to watch both searches, or pick a lesson.`;
+  const active = app.activePanes();
+  const panes = active.map((p) => `${p.letter}: ${p.title.textContent.replace(/^\S+ · /, "")}`).join(", ");
+  const from = fromTour ? "The tour's figure, opened here: " : "This link opened ";
+  return `${from}${map}, S (${m.start.x}, ${m.start.y}), E (${m.goal.x}, ${m.goal.y}), with ${panes}. It starts at event 0: press Play (Space) to watch ${active.length > 1 ? "both searches" : "the search"}, or pick a lesson.`;
 }
 
 /**
@@ -287,9 +335,24 @@ export function followHash(app) {
   window.addEventListener("hashchange", (e) => {
     // The hash as it was set (a save may have written the page's own since: it does not win).
     const hash = new URL(e.newURL).hash;
-    if (hash === currentLink(app).hash) return;
+    if (hash === currentLink(app).hash || !carriesLink(hash)) return;
     openHash(app, hash);
   });
+}
+
+/**
+ * Whether a hash says anything a link says (a lesson, a map, planners, sections): the page's
+ * own anchors (the skip link's #playback) and a bare # do not, and leave the page alone. A
+ * hash that cannot be read does (its error is then reported).
+ * @param {string} hash
+ */
+export function carriesLink(hash) {
+  try {
+    const l = decodeHash(hash);
+    return l.lesson !== undefined || !!l.map || !!l.random || l.panes.some(Boolean) || l.compare !== undefined || !!l.panels;
+  } catch (e) {
+    return true;
+  }
 }
 
 /**
@@ -331,7 +394,7 @@ function openHash(app, hash) {
   const replacedBy = openLinkMap(app, link);
   app.mapPanel.fillMapForm();
   app.rebuildNow();
-  if (replacedBy) openedAtStart(app);
+  if (replacedBy) openedAtStart(app, false);
   if (replacedBy) keepUsersMap(app, before, `This link opened ${replacedBy}`);
   app.persistSoon();
 }
