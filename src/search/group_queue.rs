@@ -488,6 +488,8 @@ impl GroupCore {
             // not empty (no non-empty floor lies below it, and every entry is in a floor's
             // group), and the scan stops at or before the first one, below `floors.len()`
             // (an empty group found is dropped from its floor, and the floor read again).
+            // A keyed group's sort may drop entries and lower `len`: an emptied group then
+            // returns `None` at once when `len` reached 0, so `len > 0` holds at every read.
             let Some(&(f, gi)) = unsafe { self.floors.get_unchecked(cur) }.last() else {
                 cur += 1;
                 continue;
@@ -842,7 +844,14 @@ mod tests {
                 };
                 e.map(|(f, key, cell, _)| (f, (key >> 64) as u64, cell))
             };
-            let pop = |q: &mut GroupQueue| std::iter::from_fn(|| pop(q)).find(|&(_, _, c)| live(c));
+            // The dead entries the queue hands out: fewer than were pushed when a sort drops some.
+            let dead_out = std::cell::Cell::new(0u32);
+            let pop = |q: &mut GroupQueue| {
+                std::iter::from_fn(|| pop(q)).find(|&(_, _, c)| {
+                    dead_out.set(dead_out.get() + u32::from(!live(c)));
+                    live(c)
+                })
+            };
             let mut seq = 0u32;
             for step in 0..6000u32 {
                 if rnd(3) == 0 {
@@ -863,6 +872,12 @@ mod tests {
                 }
             }
             assert_eq!(pop(&mut q), None);
+            let dead_in = (1..=seq).filter(|&c| !live(c)).count() as u32;
+            assert!(
+                dead_out.get() < dead_in,
+                "back {back}: {} of {dead_in} dead entries popped, the sorts dropped too few",
+                dead_out.get()
+            );
             assert!(q.is_empty());
         }
     }
