@@ -190,9 +190,7 @@ export function restore(app) {
     // event 0, with the sentence saying what to do.
     lesson = LESSONS[0];
   }
-  app.compare = link.compare !== undefined ? link.compare : s.compare !== undefined ? s.compare : true;
   app.showCone = s.showCone !== undefined ? s.showCone : true;
-  inputById("compare").checked = app.compare;
   inputById("show-cone").checked = app.showCone;
   inputById("large-type").checked = !!s.largeType;
   setLarge(!!s.largeType);
@@ -205,13 +203,14 @@ export function restore(app) {
   const speed = s.speed !== undefined ? s.speed : sliderToSpeed(Number(speedInput.value));
   app.timeline.speed = speed;
   speedInput.value = String(speedToSlider(speed));
-  app.panes.forEach((p, i) => {
-    const saved = s.panes && s.panes[i];
-    const opts = link.panes[i] || (saved && saved.algorithm && plannerSpec(saved.algorithm) ? { ...defaultOptions(saved.algorithm), ...saved } : p.opts);
-    p.setOptions(opts);
-    app.controls[i].set(opts);
-  });
-  app.applyCompare();
+  setPlanners(
+    app,
+    link.compare !== undefined ? link.compare : s.compare !== undefined ? s.compare : true,
+    app.panes.map((p, i) => {
+      const saved = s.panes && s.panes[i];
+      return link.panes[i] || (saved && saved.algorithm && plannerSpec(saved.algorithm) ? { ...defaultOptions(saved.algorithm), ...saved } : p.opts);
+    }),
+  );
 
   app.timeline.t = Infinity; // open at the end of the search: both areas visible at once
   const m = app.model;
@@ -341,6 +340,27 @@ export function followHash(app) {
 }
 
 /**
+ * Puts planners on screen: side by side or not (`undefined` keeps it), and each pane's options
+ * where given (a pane without keeps its own), in the panes and their controls.
+ * @param {App} app
+ * @param {boolean | undefined} compare
+ * @param {(import("../planners.js").PaneOptions | null | undefined)[]} opts per pane
+ */
+function setPlanners(app, compare, opts) {
+  if (compare !== undefined) {
+    app.compare = compare;
+    inputById("compare").checked = compare;
+  }
+  app.panes.forEach((p, i) => {
+    const o = opts[i];
+    if (!o) return;
+    p.setOptions(o);
+    app.controls[i].set(o);
+  });
+  app.applyCompare();
+}
+
+/**
  * Whether a hash says anything a link says (a lesson, a map, planners, sections): the page's
  * own anchors (the skip link's #playback) and a bare # do not, and leave the page alone. A
  * hash that cannot be read does (its error is then reported).
@@ -377,17 +397,7 @@ function openHash(app, hash) {
     return;
   }
   const before = mapOnScreen(app);
-  if (link.compare !== undefined) {
-    app.compare = link.compare;
-    inputById("compare").checked = app.compare;
-  }
-  app.panes.forEach((p, i) => {
-    const opts = link.panes[i];
-    if (!opts) return;
-    p.setOptions(opts);
-    app.controls[i].set(opts);
-  });
-  app.applyCompare();
+  setPlanners(app, link.compare, link.panes);
   app.lessonMark = null;
   app.timeline.pause();
   app.timeline.t = Infinity;
