@@ -69,7 +69,6 @@ export function whyText(info, opts, isGoal) {
 }
 
 export class Inspector {
-  /** @param {HTMLElement} root */
   /**
    * @param {HTMLElement} root
    * @param {() => boolean} touchEdits whether a finger edits the map (the hint says what a tap does)

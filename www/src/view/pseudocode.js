@@ -221,7 +221,6 @@ export class Pseudocode {
       it.li.classList.toggle("unused", off);
       it.li.setAttribute("aria-current", on ? "step" : "false");
     }
-    this.keepInView();
     const a = opts ? opts.algorithm : "";
     let n = "";
     if (a === "aco") n = "ACO does not follow Algorithm 1: ants walk from S choosing neighbours by τ^α·η^β; the shortest ant path wins.";

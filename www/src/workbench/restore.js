@@ -244,9 +244,10 @@ export function restore(app) {
   if (!lesson) app.rebuildNow();
   // A link followed opens at event 0 with a sentence; a reload, or a hash that is what was
   // saved (the page writes its state into its own address), opens as the page was left.
-  const own = navigationType() === "reload" || (!!saved && !!m.grid && saved.text === m.toText() && samePoint(saved.start, m.start) && samePoint(saved.goal, m.goal));
+  const nav = navigationType();
+  const own = nav === "reload" || (!!saved && !!m.grid && saved.text === m.toText() && samePoint(saved.start, m.start) && samePoint(saved.goal, m.goal));
   if (!lesson && replacedBy && !own) {
-    const fromTour = navigationType() === "navigate" && /(^|\/)tour\.html/.test(document.referrer.split(/[?#]/)[0]);
+    const fromTour = nav === "navigate" && /(^|\/)tour\.html/.test(document.referrer.split(/[?#]/)[0]);
     openedAtStart(app, fromTour);
   }
 }
@@ -334,8 +335,16 @@ export function followHash(app) {
   window.addEventListener("hashchange", (e) => {
     // The hash as it was set (a save may have written the page's own since: it does not win).
     const hash = new URL(e.newURL).hash;
-    if (hash === currentLink(app).hash || !carriesLink(hash)) return;
-    openHash(app, hash);
+    if (hash === currentLink(app).hash) return;
+    /** @type {LinkState} */
+    let link;
+    try {
+      link = decodeHash(hash);
+    } catch (err) {
+      message(errText(err) + " — the link is ignored.", "error", "hash");
+      return;
+    }
+    if (carriesLink(link)) openLink(app, link);
   });
 }
 
@@ -361,33 +370,20 @@ function setPlanners(app, compare, opts) {
 }
 
 /**
- * Whether a hash says anything a link says (a lesson, a map, planners, sections): the page's
- * own anchors (the skip link's #playback) and a bare # do not, and leave the page alone. A
- * hash that cannot be read does (its error is then reported).
- * @param {string} hash
+ * Whether a decoded hash says anything a link says (a lesson, a map, planners, sections): the
+ * page's own anchors (the skip link's #playback) and a bare # do not, and leave the page alone.
+ * @param {LinkState} l
  */
-export function carriesLink(hash) {
-  try {
-    const l = decodeHash(hash);
-    return l.lesson !== undefined || !!l.map || !!l.random || l.panes.some(Boolean) || l.compare !== undefined || !!l.panels;
-  } catch (e) {
-    return true;
-  }
+function carriesLink(l) {
+  return l.lesson !== undefined || !!l.map || !!l.random || l.panes.some(Boolean) || l.compare !== undefined || !!l.panels;
 }
 
 /**
+ * Opens a link followed in the same tab, as a link opened fresh is.
  * @param {App} app
- * @param {string} hash
+ * @param {LinkState} link
  */
-function openHash(app, hash) {
-  /** @type {LinkState} */
-  let link;
-  try {
-    link = decodeHash(hash);
-  } catch (e) {
-    message(errText(e) + " — the link is ignored.", "error", "hash");
-    return;
-  }
+function openLink(app, link) {
   clearMessage("hash");
   if (link.panels) app.disclosure.set(link.panels);
   if (link.lesson !== undefined) {
@@ -404,8 +400,10 @@ function openHash(app, hash) {
   const replacedBy = openLinkMap(app, link);
   app.mapPanel.fillMapForm();
   app.rebuildNow();
-  if (replacedBy) openedAtStart(app, false);
-  if (replacedBy) keepUsersMap(app, before, `This link opened ${replacedBy}`);
+  if (replacedBy) {
+    openedAtStart(app, false);
+    keepUsersMap(app, before, `This link opened ${replacedBy}`);
+  }
   app.persistSoon();
 }
 
