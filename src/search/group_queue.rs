@@ -823,14 +823,19 @@ mod tests {
     /// A keyed group's first pop drops the entries `live` rejects: with the dead
     /// entries still popped skipped, as the plain loop skips them, the pops are the
     /// heap's with those entries skipped, in both layouts, down to an empty queue.
+    /// A keyed queue (high-g's order) in one of its two layouts: from the back, or forward.
+    fn keyed_queue(back: bool) -> GroupQueue {
+        if back {
+            GroupQueue::keyed_from_back()
+        } else {
+            GroupQueue::new(false, true)
+        }
+    }
+
     #[test]
     fn keyed_pops_drop_dead_entries() {
         for back in [false, true] {
-            let mut q = if back {
-                GroupQueue::keyed_from_back()
-            } else {
-                GroupQueue::new(false, true)
-            };
+            let mut q = keyed_queue(back);
             let mut heap = BinaryHeap::new();
             let mut rnd = crate::search::xorshift(7);
             // Dead for good, as a closed cell is: every third cell.
@@ -885,11 +890,7 @@ mod tests {
     /// [`keyed_sorted_groups_keep_the_order`] for one layout of the keyed groups.
     fn keyed_order_with(back: bool) {
         const SPREAD: u64 = 4099;
-        let mut q = if back {
-            GroupQueue::keyed_from_back()
-        } else {
-            GroupQueue::new(false, true)
-        };
+        let mut q = keyed_queue(back);
         let mut heap = BinaryHeap::new();
         let mut rnd = crate::search::xorshift(99);
         let mut seq = 0u32;

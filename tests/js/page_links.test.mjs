@@ -300,18 +300,27 @@ test("the page follows its address: a hash set in the same tab opens that lesson
   await context.close();
 });
 
-test("a tour figure's link opens its map and planners at event 0, and the lesson bar says what they are", async () => {
+/**
+ * The tour served over HTTP at 1440×900, its first figure's link clicked: the workbench it
+ * opened, settled, with the link's href and the page errors seen (close context and server).
+ */
+async function fromTourLink() {
   const server = await serveDir(WWW_DIR);
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
-  const tour = await context.newPage();
+  const page = await context.newPage();
   const errors = [];
-  tour.on("pageerror", (e) => errors.push(String(e)));
-  await tour.goto(server.url + "tour.html");
-  const link = tour.locator("a.workbench-link").first();
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(server.url + "tour.html");
+  const link = page.locator("a.workbench-link").first();
   const href = await link.getAttribute("href");
   await link.click();
-  await tour.waitForURL(/index\.html/);
-  await settle(tour);
+  await page.waitForURL(/index\.html/);
+  await settle(page);
+  return { server, context, page, errors, href };
+}
+
+test("a tour figure's link opens its map and planners at event 0, and the lesson bar says what they are", async () => {
+  const { server, context, page: tour, errors, href } = await fromTourLink();
   const st = await pageState(tour);
   const q = new URLSearchParams(href.split("#")[1]);
   assert.match(st.mapText, new RegExp(`height ${q.get("h")}\nwidth ${q.get("w")}`));
@@ -430,15 +439,7 @@ test("the page's own anchors and a bare # are not links: the skip link during a 
 });
 
 test("a reload opens the page as it was left, not as a link followed; a hash set after the tour's link is not called the tour's", async () => {
-  const server = await serveDir(WWW_DIR);
-  const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(String(e)));
-  await page.goto(server.url + "tour.html");
-  await page.locator("a.workbench-link").first().click();
-  await page.waitForURL(/index\.html/);
-  await settle(page);
+  const { server, context, page, errors } = await fromTourLink();
   assert.match(await page.textContent("#lesson-say"), /^The tour's figure, opened here/);
   // The same tab, another link: not the tour's figure.
   await page.evaluate(() => { location.hash = "#w=30&h=20&rate=0.3&seed=11&a=bfs&b=improved"; });

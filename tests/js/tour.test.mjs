@@ -104,6 +104,26 @@ async function clickCell(page, fig, x, y) {
   await page.mouse.click(cx, cy);
 }
 
+/** The free neighbours of E in §1's figure, from the figure's own grid: [[x, y], …]. */
+function goalNeighbours(page) {
+  return page.evaluate(() => {
+    const f = window.CA.figures.grid, { x, y } = f.spec.goal, out = [];
+    for (const [dx, dy] of [[1, 0], [0, 1], [-1, 0], [0, -1]]) {
+      const [nx, ny] = [x + dx, y + dy];
+      if (nx >= 0 && ny >= 0 && nx < f.spec.width && ny < f.spec.height && !f.grid.isBlocked(nx, ny)) out.push([nx, ny]);
+    }
+    return out;
+  });
+}
+
+/** Moves a figure's slider (data-role `role`) to `value`, as a drag does (an input event). */
+function setSlider(page, fig, role, value) {
+  return page.$eval(`figure[data-figure="${fig}"] input[data-role="${role}"]`, (input, value) => {
+    input.value = String(value);
+    input.dispatchEvent(new Event("input"));
+  }, value);
+}
+
 /** Predict mode on figure `fig`: alternately the planner's next cell (accepted) and another one (refused). */
 async function checkPredict(page, fig, order, width, steps) {
   const box = `figure[data-figure="${fig}"]`;
@@ -337,14 +357,7 @@ test("§1: walling E in says there is no path left, in words; a wall taken back 
     const caption = () => page.textContent('figure[data-figure="grid"] figcaption');
     assert.match(await caption(), /is now \d+ steps\./);
     // E's free neighbours, from the figure's own grid.
-    const around = await page.evaluate(() => {
-      const f = window.CA.figures.grid, { x, y } = f.spec.goal, out = [];
-      for (const [dx, dy] of [[1, 0], [0, 1], [-1, 0], [0, -1]]) {
-        const [nx, ny] = [x + dx, y + dy];
-        if (nx >= 0 && ny >= 0 && nx < f.spec.width && ny < f.spec.height && !f.grid.isBlocked(nx, ny)) out.push([nx, ny]);
-      }
-      return out;
-    });
+    const around = await goalNeighbours(page);
     assert.ok(around.length > 0, "E has a free neighbour");
     for (const [x, y] of around) await clickCell(page, "grid", x, y);
     const cut = await caption();
@@ -448,11 +461,7 @@ test("check yourself: the questions of §4, §5 and §7 are answered by using th
   const { page, errors } = await open(server.url + "tour.html", 1440, 900);
   try {
     const done = (id) => page.evaluate((id) => document.querySelector(`[data-question="${id}"]`).classList.contains("done"), id);
-    const slide = (fig, role, value) =>
-      page.$eval(`figure[data-figure="${fig}"] input[data-role="${role}"]`, (input, value) => {
-        input.value = String(value);
-        input.dispatchEvent(new Event("input"));
-      }, value);
+    const slide = (fig, role, value) => setSlider(page, fig, role, value);
     for (const id of ["s4-longer", "s4-more", "s5-none", "s5-fail", "s7-move"]) assert.equal(await done(id), false, `${id} starts open`);
     // §4: the largest ω (64) gives a longer path and more expansions than A* on this map.
     await slide("cosine", "omega", 8);
@@ -548,11 +557,7 @@ test("a figure's link follows what the reader changed: §4 E and ω, §5 c_min, 
   const { page, errors } = await open(server.url + "tour.html", 1440, 900);
   try {
     const href = (fig) => page.getAttribute(`figure[data-figure="${fig}"] a.workbench-link`, "href");
-    const slide = (fig, role, value) =>
-      page.$eval(`figure[data-figure="${fig}"] input[data-role="${role}"]`, (input, value) => {
-        input.value = String(value);
-        input.dispatchEvent(new Event("input"));
-      }, value);
+    const slide = (fig, role, value) => setSlider(page, fig, role, value);
     // §4: ω = 64 (the slider's last stop), then E put on another free cell with the keyboard.
     assert.match(await href("cosine"), /&b\.w=1(&|$)/);
     await slide("cosine", "omega", 8);
@@ -627,14 +632,7 @@ test("the tour's wording: the filter quote's source, no claim of the paper's pla
     assert.ok(rows.some((r) => /^5 The 60° filter: .*--filter strict/.test(r)), rows.join("\n"));
     assert.ok(rows.some((r) => /ω = 64 .*--omega 64/.test(r)), "§4's command says why ω = 64");
     // §1: wall E in (as in the test above), then the caption no longer asks.
-    const around = await page.evaluate(() => {
-      const f = window.CA.figures.grid, { x, y } = f.spec.goal, out = [];
-      for (const [dx, dy] of [[1, 0], [0, 1], [-1, 0], [0, -1]]) {
-        const [nx, ny] = [x + dx, y + dy];
-        if (nx >= 0 && ny >= 0 && nx < f.spec.width && ny < f.spec.height && !f.grid.isBlocked(nx, ny)) out.push([nx, ny]);
-      }
-      return out;
-    });
+    const around = await goalNeighbours(page);
     const caption = () => page.textContent('figure[data-figure="grid"] figcaption');
     assert.match(await caption(), /Can you cut E off\?/);
     for (const [x, y] of around) await clickCell(page, "grid", x, y);
