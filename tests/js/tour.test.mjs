@@ -293,12 +293,21 @@ test("§7: the corner figure filters 0 cells, and the small experiment never fir
     const claimText = await page.textContent('figure[data-figure="experiment"] [data-role="claims"]');
     assert.match(claimText, /deferred variant (reaches E on every map|misses some maps)/);
     assert.doesNotMatch(claimText, /reaches G\b/);
+    // The time claim puts the expansions beside the time ratio and names the real cause of
+    // the gap (A*'s whole-number F runs a faster loop), not the cosine.
+    const timeClaim = await page.textContent('figure[data-figure="experiment"] [data-claim="time"]');
+    assert.match(timeClaim, /expands \d+ cells on average to A\*'s \d+/);
+    assert.match(timeClaim, /Most of the time gap is this program, not the paper's idea/);
+    assert.doesNotMatch(timeClaim, /computes a cosine/);
     // Its command line breaks between words only, here and at a phone's width.
     for (const width of [1440, 390]) {
       await page.setViewportSize({ width, height: 900 });
       const split = await page.$$eval("code.command span", (spans) => spans.filter((s) => s.getClientRects().length > 1).map((s) => s.textContent));
       assert.deepEqual(split, [], `no word of a command line broken across lines at ${width} px`);
       assert.ok((await page.locator("code.command").count()) >= 7, "the commands of §7 and §9");
+      // Every column of the results, the time ratio last, is on screen (20×20 maps).
+      const [inner, box] = await page.$eval('figure[data-figure="experiment"] .table-scroll', (e) => [e.scrollWidth, e.clientWidth]);
+      assert.ok(inner <= box, `the results table fits at ${width} px (${inner} > ${box})`);
     }
     await page.setViewportSize({ width: 1440, height: 900 });
     assert.ok(await page.locator('figure[data-figure="experiment"] svg.chart').count() >= 4, "the charts are drawn");
@@ -463,8 +472,16 @@ test("check yourself: the questions of §4, §5 and §7 are answered by using th
     const done = (id) => page.evaluate((id) => document.querySelector(`[data-question="${id}"]`).classList.contains("done"), id);
     const slide = (fig, role, value) => setSlider(page, fig, role, value);
     for (const id of ["s4-longer", "s4-more", "s5-none", "s5-fail", "s7-move"]) assert.equal(await done(id), false, `${id} starts open`);
+    // §4's paragraph follows the slider: at ω = 1 the term is a tie-break (shift below 2,
+    // equal paths); at ω = 64 it says the path got longer, with the table's lengths.
+    const verdict = () => page.textContent('[data-live="s4-verdict"]');
+    assert.match(await page.textContent('[data-live="s4-spread"]'), /^1\.\d{4}$/, "ω = 1: the shift is below 2");
+    assert.match(await verdict(), /both paths have \d+ steps/);
+    assert.doesNotMatch(await verdict(), /outweighs/);
     // §4: the largest ω (64) gives a longer path and more expansions than A* on this map.
     await slide("cosine", "omega", 8);
+    const [aLen, bLen] = await page.$$eval('figure[data-figure="cosine"] tr[data-run] td:first-of-type', (tds) => tds.map((t) => t.textContent.replace("path ", "")));
+    assert.match(await verdict(), new RegExp(`outweighs real distance, and improved A\\* returns a path of ${bLen} steps against A\\*'s ${aLen} steps`));
     const rows = await page.$$eval('figure[data-figure="cosine"] tr[data-run]', (trs) => trs.map((t) => t.textContent));
     assert.equal(await done("s4-longer"), true, `longer path at ω = 64 (${rows})`);
     assert.equal(await done("s4-more"), true, "more expansions at ω = 64");
@@ -631,6 +648,14 @@ test("the tour's wording: the filter quote's source, no claim of the paper's pla
     const rows = await page.$$eval("#try-list li", (lis) => lis.map((li) => li.textContent));
     assert.ok(rows.some((r) => /^5 The 60° filter: .*--filter strict/.test(r)), rows.join("\n"));
     assert.ok(rows.some((r) => /ω = 64 .*--omega 64/.test(r)), "§4's command says why ω = 64");
+    // §8's link in the list opens the Exact pane, as the figure's own link does.
+    const exactHref = await page.getAttribute("#try-list li:has-text('8 The exact model') a", "href");
+    const figureHref = await page.getAttribute('figure[data-figure="milp"] a.workbench-link', "href");
+    assert.match(exactHref, /show=exact/);
+    assert.equal(exactHref, figureHref);
+    // The figure text says which figures have links (§1's and the experiment have none).
+    for (const fig of ["grid", "experiment"]) assert.equal(await page.locator(`figure[data-figure="${fig}"] a.workbench-link`).count(), 0, fig);
+    assert.match(text, /Every figure but §1's and the experiment has a link/);
     // §1: wall E in (as in the test above), then the caption no longer asks.
     const around = await goalNeighbours(page);
     const caption = () => page.textContent('figure[data-figure="grid"] figcaption');

@@ -39,7 +39,11 @@ const FIGURES = {
   milp: MilpSection,
 };
 
-/** §9: each figure's map in the workbench and on the command line. @type {[string, string, string, Partial<import("../planners.js").PaneOptions>[]][]} */
+/**
+ * §9: each figure's map in the workbench (with the views its own link shows) and on the
+ * command line.
+ * @type {[string, string, string, Partial<import("../planners.js").PaneOptions>[], string[]?][]}
+ */
 const TRY = [
   ["2 Searching", "search", "astar", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
   ["3 Ties", "ties", "astar --tie high-g", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "astar", tie: "high-g" }]],
@@ -48,15 +52,16 @@ const TRY = [
   ["5 The 60° filter", "ties", "improved --filter strict", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]],
   ["6 When the filter fails", "fail", "improved --filter strict", [{ algorithm: "bfs" }, { algorithm: "improved", filter: "strict" }]],
   ["7 Corner to corner", "corner", "improved", [{ algorithm: "astar", tie: "fifo" }, { algorithm: "improved", filter: "strict" }]],
-  ["8 The exact model", "milp", "milp", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }]],
+  ["8 The exact model", "milp", "milp", [{ algorithm: "bfs" }, { algorithm: "astar", tie: "fifo" }], ["exact"]],
 ];
 
 function fillTry() {
   const list = document.getElementById("try-list");
   if (!list) return;
-  for (const [name, map, algo, panes] of TRY) {
+  for (const [name, map, algo, panes, show] of TRY) {
     const spec = MAPS[map];
-    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, { text: "in the workbench" }), command(cliCommand(spec, algo))]));
+    const text = show ? "in the workbench (Exact pane)" : "in the workbench";
+    list.append(el("li", {}, [el("b", { text: name + ": " }), workbenchLink(spec, panes, show ? { text, show } : { text }), command(cliCommand(spec, algo))]));
   }
 }
 

@@ -16,15 +16,33 @@ import { MAPS, makeGrid } from "../maps.js";
 export const OMEGAS = [0, 0.5, 1, 2, 4, 8, 16, 32, 64];
 
 /**
- * A colour for cos θ, in bands of 30° so the 60° cone shows: the workbench's OPEN blue,
- * lighter as θ grows, and its filtered purple beyond 90°.
+ * The bands of cos θ the figure paints, 30° wide so the 60° cone shows: blue, lighter as θ
+ * grows, and a neutral grey beyond 90° (not the filtered pink: the filter is off here). The
+ * figure has a legend of its own, since these blues are not OPEN's.
+ */
+export const COS_BANDS = [
+  { min: Math.cos(Math.PI / 6), color: "rgba(0,114,178,0.62)", label: "θ ≤ 30°" },
+  { min: 0.5, color: "rgba(0,114,178,0.36)", label: "30° to 60° (inside the cone)" },
+  { min: 0, color: "rgba(0,114,178,0.12)", label: "60° to 90°" },
+  { min: -Infinity, color: "rgba(128,128,128,0.32)", label: "beyond 90° (behind E)" },
+];
+
+/**
+ * The colour of cos θ: that of its band in [`COS_BANDS`].
  * @param {number} c
  */
 export function cosColor(c) {
-  if (c >= Math.cos(Math.PI / 6) - 1e-9) return "rgba(0,114,178,0.62)"; // θ ≤ 30°
-  if (c >= 0.5 - 1e-9) return "rgba(0,114,178,0.36)"; // 30° < θ ≤ 60°: still kept by the filter
-  if (c >= -1e-9) return "rgba(0,114,178,0.12)"; // 60° < θ ≤ 90°
-  return "rgba(204,121,167,0.45)"; // θ > 90°: behind E
+  const band = COS_BANDS.find((b) => c >= b.min - 1e-9) || COS_BANDS[COS_BANDS.length - 1];
+  return band.color;
+}
+
+/** The legend of [`COS_BANDS`]. */
+function cosLegend() {
+  return el("p", { class: "fig-legend", "data-role": "cos-legend" }, COS_BANDS.map((b) => {
+    const sw = el("span", { class: "swatch", "aria-hidden": "true" });
+    sw.style.setProperty("--c", b.color);
+    return el("span", { class: "legend-item" }, [sw, b.label]);
+  }));
 }
 
 /**
@@ -85,7 +103,7 @@ export class CosineSection extends Figure {
     this.detail = el("p", { class: "cos-detail", "aria-live": "polite" });
     this.result = el("table", { class: "omega-table" });
     this.parity = el("p", { class: "parity" });
-    this.side.append(this.detail, this.result, this.parity);
+    this.side.append(cosLegend(), this.detail, this.result, this.parity);
     this.onHover = (/** @type {import("../maps.js").XY | null} */ cell) => {
       if (cell) this.hover = cell;
       this.explain();
@@ -153,10 +171,18 @@ export class CosineSection extends Figure {
     this.parity.textContent = `A* computed ${fs.length} different F values here: ${fs.sort((p, q) => p - q).join(", ")} — ` +
       (same ? `all ${even ? "even" : "odd"}, so two different F differ by at least 2.` : "not all of one parity.");
     this.parity.dataset.sameParity = String(same);
-    live("s4-astar-expanded", a.expanded);
-    live("s4-improved-expanded", b.expanded);
-    // As the slider writes it (0.5, not 0.50).
-    live("s4-omega", String(this.omega));
+    // The least cos θ of a free cell, E aside (its angle is undefined), from the probe.
+    let minCos = 1;
+    for (let y = 0; y < this.mapH; y++) for (let x = 0; x < this.mapW; x++) {
+      if (x === goal.x && y === goal.y) continue;
+      const i = this.probe.inspect(x, y);
+      if (i.state !== "blocked") minCos = Math.min(minCos, i.cos);
+    }
+    const spread = this.omega * (1 - minCos);
+    live("s4-min-cos", fmt(minCos, 4));
+    live("s4-spread", fmt(spread, 4));
+    live("s4-verdict", verdict(this.omega, spread, a, b));
+    this.result.dataset.spread = String(spread);
     if (this.touched && a.found && b.found && b.length !== null && a.length !== null) {
       this.qLonger.check(b.length > a.length);
       this.qMore.check(b.expanded > a.expanded);
@@ -234,4 +260,27 @@ export class CosineSection extends Figure {
     endpoint(r, this.start, colors().start, "S");
     endpoint(r, this.goal, colors().goal, "E");
   }
+}
+
+/**
+ * What the run at this ω shows, for the paragraph under the figure: a tie-break (the shift is
+ * below 2 and the paths are equal) or ω outweighing real distance.
+ * @param {number} omega
+ * @param {number} spread ω·(1 − least cos θ)
+ * @param {{ found: boolean, length: number | null, expanded: number }} a A*'s run
+ * @param {{ found: boolean, length: number | null, expanded: number }} b improved A*'s run
+ */
+function verdict(omega, spread, a, b) {
+  // As the slider writes it (0.5, not 0.50).
+  const w = `ω = ${omega}`;
+  const counts = `A* expands ${a.expanded} cells and improved A* with ${w} expands ${b.expanded}`;
+  if (!a.found || !b.found || a.length === null || b.length === null) return `Here ${counts}.`;
+  const steps = (/** @type {number} */ n) => `${fmt(n, 0)} step${n === 1 ? "" : "s"}`;
+  if (b.length > a.length) {
+    return `Here, with ${w}, the shift reaches ${fmt(spread, 4)}: cos θ outweighs real distance, and improved A* returns a path of ${steps(b.length)} against A*'s ${steps(a.length)} (${counts}).`;
+  }
+  const shortest = `both paths have ${steps(a.length)}`;
+  return spread < 2
+    ? `Here ${counts}; ${shortest}.`
+    : `Here, with ${w}, the shift reaches ${fmt(spread, 4)}, so nothing promises a shortest path, but on this map ${shortest} (${counts}). A larger ω may return a longer one.`;
 }

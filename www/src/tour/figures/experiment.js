@@ -104,7 +104,7 @@ export class ExperimentSection {
       const i = rep.rows.findIndex((r) => r.algorithm === alg && Math.abs(r.rate - rate) < 1e-9);
       return { row: rep.rows[i], detail: rep.details[i] };
     };
-    const head = el("tr", {}, ["rate", "filter fired (corners)", "filter fired (random)", "strict success (random)", "A* / improved expanded (corners)", "improved / A* time (corners)"].map((t) => el("th", { text: t })));
+    const head = el("tr", {}, ["rate", "filter fired, corners", "filter fired, random", "strict success, random", "expanded A* / improved, corners", "time improved / A*, corners"].map((t) => el("th", { text: t })));
     const body = RATES.map((rate) => {
       const sc = row("corners", "improved-strict", rate), sr = row("random", "improved-strict", rate), ac = row("corners", "astar", rate);
       return el("tr", { "data-rate": String(rate) }, [
@@ -131,6 +131,7 @@ export class ExperimentSection {
     ]);
     // The claims.
     const r35 = row("corners", "improved-strict", 0.35).row;
+    const a35 = row("corners", "astar", 0.35).row;
     const d20 = row("corners", "improved-strict", 0.2).row;
     const firedCorners = RATES.reduce((s, r) => s + row("corners", "improved-strict", r).detail.filterFiredMaps, 0);
     const worstSuccess = Math.min(...RATES.map((r) => row("random", "improved-strict", r).row.success_rate));
@@ -149,7 +150,7 @@ export class ExperimentSection {
     live("s7-worst-success", pct(worstSuccess, 0));
     const claims = el("ul", { class: "claims", "data-role": "claims" }, [
       claim("77 % less time than A* at 35 % obstacles", ratio !== null && ratio <= 0.3,
-        `Here improved A* takes ${fmt(ratio, 2)}× the time of A* at 35 % (corners). With corners the filter never fires (${firedCorners} maps of ${RATES.length * maps}), so there is nothing to save but a different tie-break, and each expansion also computes a cosine. Times of a few microseconds depend on the machine and the timer; the expansions do not.`, "time"),
+        `Here improved A* takes ${fmt(ratio, 2)}× the time of A* at 35 % (corners), and expands ${fmt(r35.mean_expanded, 0)} cells on average to A*'s ${fmt(a35.mean_expanded, 0)}. With corners the filter never fires (${firedCorners} maps of ${RATES.length * maps}), so there is nothing to save but a different tie-break. Most of the time gap is this program, not the paper's idea: A*'s F is a whole number, so it runs in a loop made for that, on a queue of one list per F; H₁ makes F fractional, so improved A* runs the general step-by-step search on a queue of small heaps, which costs many times more an expansion. Compare the expansions: they depend neither on the program nor on the machine; times of a few microseconds depend on both, and on the timer.`, "time"),
       claim("Deviation from the shortest path only 0.0012 % at 20 %", d20.mean_deviation !== null && Math.abs(d20.mean_deviation - 0.000012) < 0.000006,
         `Here improved A* deviates by ${pct(d20.mean_deviation, 4)} at 20 % (corners). On a 4-connected grid a detour costs at least 2 steps. The shortest corner-to-corner path on an 80×80 map at 20 % (seed 1) has ${l80} steps, so one map off by the least possible, among 100, gives a mean of 2/${l80}/100 = ${pct(least, 4)} — ${fmt(least / 0.000012, 0)} times 0.0012 %. 100 maps cannot produce 0.0012 %.`, "deviation"),
       claim("A higher success rate than plain A*", worstSuccess >= 1,
