@@ -124,13 +124,33 @@ pub fn parse_map(text: &str) -> Result<Grid> {
     let mut grid = Grid::new(width, height)?;
     let mut blocked = Vec::with_capacity(grid.len());
     let mut rows = 0;
-    let wall = |b: u8| (b == b'@') | (b == b'O') | (b == b'T') | (b == b'W');
-    // Two passes of comparisons without branches, which the compiler turns into vector
-    // instructions (many bytes an instruction).
-    let known = |row: &[u8]| {
-        row.iter().fold(true, |k, &b| {
-            k & (wall(b) | (b == b'.') | (b == b'G') | (b == b'S'))
-        })
+    // Appends a row's walls and says whether every byte was known terrain (if not,
+    // appends nothing): one pass of comparisons without branches, which the compiler
+    // turns into vector instructions (many bytes an instruction; a pass to check and a
+    // pass to convert cost twice as much).
+    // A row of `.` and `@` only (most maps) first, two comparisons a byte, then any
+    // known terrain.
+    let push_known = |blocked: &mut Vec<bool>, row: &[u8]| {
+        let start = blocked.len();
+        blocked.resize(start + row.len(), false);
+        let mut unknown = 0u8;
+        for (d, &b) in blocked[start..].iter_mut().zip(row) {
+            let wall = b == b'@';
+            *d = wall;
+            unknown |= u8::from(!(wall | (b == b'.')));
+        }
+        if unknown != 0 {
+            unknown = 0;
+            for (d, &b) in blocked[start..].iter_mut().zip(row) {
+                let wall = (b == b'@') | (b == b'O') | (b == b'T') | (b == b'W');
+                *d = wall;
+                unknown |= u8::from(!(wall | (b == b'.') | (b == b'G') | (b == b'S')));
+            }
+        }
+        if unknown != 0 {
+            blocked.truncate(start);
+        }
+        unknown == 0
     };
     let w = width as usize;
     let mut rest = &text[offset..];
@@ -147,8 +167,7 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                 b'\r' if b.get(w + 1) == Some(&b'\n') => Some(w + 2),
                 _ => None,
             };
-            if let Some(end) = end.filter(|_| known(&b[..w])) {
-                blocked.extend(b[..w].iter().map(|&b| wall(b)));
+            if let Some(end) = end.filter(|_| push_known(&mut blocked, &b[..w])) {
                 rows += 1;
                 rest = &rest[end..];
                 continue;
@@ -170,8 +189,7 @@ pub fn parse_map(text: &str) -> Result<Grid> {
                 message: format!("the map has more than the {height} rows its header gives"),
             });
         }
-        if line.len() == w && known(line.as_bytes()) {
-            blocked.extend(line.bytes().map(wall));
+        if line.len() == w && push_known(&mut blocked, line.as_bytes()) {
             rows += 1;
             continue;
         }

@@ -429,7 +429,7 @@ impl GroupCore {
                     self.free = self.slots[gi as usize].next;
                     gi
                 } else {
-                    self.slots = new_slot(std::mem::take(&mut self.slots));
+                    self.slots = new_slot::<MODE>(std::mem::take(&mut self.slots));
                     (self.slots.len() - 1) as u32
                 };
                 // SAFETY: as for `groups` above.
@@ -588,13 +588,25 @@ fn grow_floors(mut floors: Vec<Vec<(u64, u32)>>, fl: usize) -> Vec<Vec<(u64, u32
     floors
 }
 
-/// The slab with one slot more (out of line, by value: see [`GroupCore`]).
+/// The slab with one slot more (out of line, by value: see [`GroupCore`]), its array of
+/// `MODE` made with room for [`SLOT_ROOM`] entries: a slot keeps its array from group to
+/// group, so a group of a search's usual size never grows it (growing from empty cost
+/// the 512² scenario about 5 instructions an expanded cell in `realloc`).
 #[cold]
 #[inline(never)]
-fn new_slot(mut slots: Vec<Group>) -> Vec<Group> {
-    slots.push(Group::default());
+fn new_slot<const MODE: u8>(mut slots: Vec<Group>) -> Vec<Group> {
+    let mut g = Group::default();
+    if is_keyed(MODE) {
+        g.keyed.reserve_exact(SLOT_ROOM);
+    } else {
+        g.cells.reserve_exact(SLOT_ROOM);
+    }
+    slots.push(g);
     slots
 }
+
+/// Entries a new slot's array has room for (see [`new_slot`]).
+const SLOT_ROOM: usize = 32;
 
 /// A queue of cells keyed by an F that repeats exactly, ties by a tie key and the
 /// insertion number, or by insertion order (see the module).
