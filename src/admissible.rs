@@ -198,6 +198,14 @@ fn below(spread: f64, gap: f64) -> bool {
     spread < gap * (1.0 - 1e-9) - 1e-12
 }
 
+/// Whether [`admissibility`] reads the endpoints under `options` (CP-A\*'s cross term
+/// and improved A\*'s cosine both depend on them); when not, its verdict is the same
+/// for every pair of endpoints on grids of one size, and a caller running many problems
+/// (`cosine-astar scen`) may keep it instead of writing its reason again each time.
+pub fn reads_endpoints(options: &PlannerOptions) -> bool {
+    matches!(options.algorithm, Algorithm::CpAstar | Algorithm::Improved)
+}
+
 /// Whether `options` is guaranteed to return a shortest path from `start` to `goal` on
 /// `grid` (see the module documentation for the argument). Costs O(height of the grid).
 /// It reads only the grid's width and height, never its cells: the wasm `Search` keeps its
@@ -356,6 +364,62 @@ pub fn admissibility(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Under options that `reads_endpoints` says are blind to the endpoints, the verdict
+    /// is one for every pair (what `scen` relies on to keep it); the two that read them
+    /// do change with the pair.
+    #[test]
+    fn verdicts_blind_to_the_endpoints_hold_for_every_pair() {
+        let grid = Grid::new(30, 20).unwrap();
+        let pairs = [
+            (Point::new(0, 0), Point::new(29, 19)),
+            (Point::new(5, 17), Point::new(6, 2)),
+            (Point::new(28, 1), Point::new(3, 3)),
+            (Point::new(14, 10), Point::new(15, 10)),
+        ];
+        let algorithms = [
+            Algorithm::Bfs,
+            Algorithm::Dijkstra,
+            Algorithm::Astar,
+            Algorithm::CpAstar,
+            Algorithm::Improved,
+            Algorithm::Aco,
+            Algorithm::Milp,
+        ];
+        for algorithm in algorithms {
+            for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
+                for heuristic in [None, Some(Heuristic::Manhattan), Some(Heuristic::Zero)] {
+                    let options = PlannerOptions {
+                        neighborhood,
+                        heuristic,
+                        ..PlannerOptions::new(algorithm)
+                    };
+                    let verdicts: Vec<Admissibility> = pairs
+                        .iter()
+                        .map(|&(s, g)| admissibility(&grid, s, g, &options))
+                        .collect();
+                    let one = verdicts.windows(2).all(|w| w[0] == w[1]);
+                    assert!(
+                        one || reads_endpoints(&options),
+                        "{options:?}: {verdicts:?}"
+                    );
+                }
+            }
+            if reads_endpoints(&PlannerOptions::new(algorithm)) {
+                let options = PlannerOptions {
+                    neighborhood: Neighborhood::Eight,
+                    ..PlannerOptions::new(algorithm)
+                };
+                let first = admissibility(&grid, pairs[0].0, pairs[0].1, &options);
+                assert!(
+                    pairs
+                        .iter()
+                        .any(|&(s, g)| admissibility(&grid, s, g, &options) != first),
+                    "{algorithm:?}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn weights_are_written_in_plain_decimals_unless_tiny() {

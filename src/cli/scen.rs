@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use clap::{Args, ValueEnum};
-use cosine_astar::admissible::admissibility;
+use cosine_astar::admissible::{admissibility, reads_endpoints, Admissibility};
 use cosine_astar::grid::Neighborhood;
 use cosine_astar::movingai::{parse_scen, MAX_SCEN_BYTES};
 use cosine_astar::planner::{plan_shared, Planned, PlannerOptions};
@@ -127,6 +127,8 @@ pub fn run(args: ScenArgs) -> Result<()> {
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     // One line's text, reused from problem to problem.
     let mut line = Vec::new();
+    // The last verdict and its options, kept while they do not depend on the endpoints.
+    let mut kept: Option<(PlannerOptions, Admissibility)> = None;
     for (index, problem) in problems.iter().enumerate() {
         problem
             .check_map(&grid)
@@ -156,10 +158,16 @@ pub fn run(args: ScenArgs) -> Result<()> {
         if length.is_some_and(|l| (l - problem.optimal).abs() <= 1e-4 * problem.optimal.max(1.0)) {
             matched += 1;
         }
-        let verdict = admissibility(&grid, problem.start, problem.goal, &options);
+        let verdict = match &kept {
+            Some((o, verdict)) if *o == options && !reads_endpoints(&options) => verdict,
+            _ => {
+                let verdict = admissibility(&grid, problem.start, problem.goal, &options);
+                &kept.insert((options, verdict)).1
+            }
+        };
         if !verdict.admissible {
             unsure += 1;
-            first_reason.get_or_insert(verdict.reason);
+            first_reason.get_or_insert_with(|| verdict.reason.clone());
         }
         let line = match args.format {
             Format::Jsonl => {
