@@ -208,6 +208,11 @@ pub fn run(args: ScenArgs) -> Result<()> {
     finish(&mut out, "stdout")?;
     drop(out);
     let n = problems.len();
+    // The search (its queue's hundreds of arrays) and the problems live to the end of
+    // the process, which returns their memory at once: freed one by one they cost the
+    // 512² scenario's first 300 problems 1.5 instructions an expanded cell.
+    std::mem::forget(planned);
+    std::mem::forget(problems);
     let mut summary = format!(
         "{n} problems on {}: {found} found, {matched} equal to the reference length, mean {:.1} expanded, mean {:.1} µs; planner {}",
         map_path.display(),

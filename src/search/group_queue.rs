@@ -589,24 +589,28 @@ fn grow_floors(mut floors: Vec<Vec<(u64, u32)>>, fl: usize) -> Vec<Vec<(u64, u32
 }
 
 /// The slab with one slot more (out of line, by value: see [`GroupCore`]), its array of
-/// `MODE` made with room for [`SLOT_ROOM`] entries: a slot keeps its array from group to
-/// group, so a group of a search's usual size never grows it (growing from empty cost
-/// the 512² scenario about 5 instructions an expanded cell in `realloc`).
+/// `MODE` made with room for [`SLOT_ROOM`] bytes: a slot keeps its array from group to
+/// group and search to search, so a group of a search's usual size never grows it
+/// (growing from empty cost the 512² scenario's first 300 problems about 5 instructions
+/// an expanded cell in `realloc`; 128 bytes, about 4).
 #[cold]
 #[inline(never)]
 fn new_slot<const MODE: u8>(mut slots: Vec<Group>) -> Vec<Group> {
     let mut g = Group::default();
     if is_keyed(MODE) {
-        g.keyed.reserve_exact(SLOT_ROOM);
+        g.keyed
+            .reserve_exact(SLOT_ROOM / std::mem::size_of::<u128>());
     } else {
-        g.cells.reserve_exact(SLOT_ROOM);
+        g.cells
+            .reserve_exact(SLOT_ROOM / std::mem::size_of::<u32>());
     }
     slots.push(g);
     slots
 }
 
-/// Entries a new slot's array has room for (see [`new_slot`]).
-const SLOT_ROOM: usize = 32;
+/// Bytes a new slot's array has room for (see [`new_slot`]): 1 kB a slot, and a search
+/// has a few hundred slots at most alive at once (the groups of its frontier).
+const SLOT_ROOM: usize = 1024;
 
 /// A queue of cells keyed by an F that repeats exactly, ties by a tie key and the
 /// insertion number, or by insertion order (see the module).
