@@ -34,6 +34,10 @@ pub struct Frame {
     path: Vec<u32>,
     /// Its cost.
     length: Option<f64>,
+    /// Whether the grid was edited since the last (re)start: only then may a cell in
+    /// `touched` be blocked (it was free when touched), so that a restart reads the
+    /// grid's flags instead of writing [`CellState::Free`].
+    edited: bool,
 }
 
 impl Frame {
@@ -58,6 +62,7 @@ impl Frame {
             counters: Counters::default(),
             path: Vec::new(),
             length: None,
+            edited: false,
         })
     }
 
@@ -74,6 +79,18 @@ impl Frame {
             // Many cells touched: a copy of the whole grid (a `memcpy`) costs less than
             // a read, a look-up and a store per cell.
             self.state.copy_from_slice(blocked);
+            self.touched.clear();
+        } else if !self.edited {
+            // Every touched cell was free when touched and the grid is unchanged: free
+            // again, without reading the grid (a load a cell less).
+            let n = self.state.len();
+            let state = &mut self.state[..n];
+            for &c in &self.touched {
+                let c = c as usize;
+                debug_assert!(c < n && !self.grid.cells()[c]);
+                // SAFETY: `c < n`, the length of `state` (see the loop below).
+                unsafe { *state.get_unchecked_mut(c) = CellState::Free as u8 };
+            }
             self.touched.clear();
         } else {
             // An indexed loop over both arrays cut to one length, without bound checks
@@ -94,6 +111,7 @@ impl Frame {
         self.counters = Counters::default();
         self.path.clear();
         self.length = None;
+        self.edited = false;
         Ok(())
     }
 
@@ -114,6 +132,7 @@ impl Frame {
         self.counters = Counters::default();
         self.path.clear();
         self.length = None;
+        self.edited = false;
         Ok(())
     }
 
@@ -185,6 +204,7 @@ impl Frame {
         }
         // Unread, so its state is still the grid's flag (free 0, blocked 1).
         Arc::make_mut(&mut self.grid).set_blocked(p, blocked)?;
+        self.edited = true;
         self.state[id as usize] = blocked as u8;
         Ok(true)
     }
@@ -197,6 +217,7 @@ impl Frame {
         if !self.set_blocked_unread(p, blocked)? {
             let id = self.grid.id(p);
             Arc::make_mut(&mut self.grid).set_blocked(p, blocked)?;
+            self.edited = true;
             // A cell the search never set keeps the grid's flag; the others are reset by
             // the restart.
             if self.state[id as usize] <= CellState::Blocked as u8 {
