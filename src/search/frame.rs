@@ -300,3 +300,43 @@ fn trace_path(parent: &[u32], goal: u32, out: &mut Vec<u32>) {
     }
     out.reverse();
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::Neighborhood;
+    use crate::search::{BestFirst, BestFirstConfig, StepSearch};
+
+    /// A restart after a wall put on a cell the search read and touched gives the states
+    /// and the search of a new one on the edited grid, and so does a restart without an
+    /// edit: a short search on a large grid, so that the restart sets the touched cells
+    /// back one by one (not by a copy of the grid), by both of its paths.
+    #[test]
+    fn a_restart_sets_the_touched_cells_back_after_an_edit_or_none() {
+        let grid = Grid::new(64, 64).unwrap();
+        let (s, g) = (Point::new(10, 10), Point::new(14, 10));
+        let cfg = BestFirstConfig::astar(Neighborhood::Four);
+        for edit in [false, true] {
+            let mut search = BestFirst::new(&grid, s, g, cfg).unwrap();
+            search.run_to_end();
+            let mut edited = grid.clone();
+            let frame = search.frame_mut().unwrap();
+            assert!(frame.touched.len() < frame.state.len() / 16);
+            if edit {
+                // A cell of the path: read and touched.
+                let wall = Point::new(12, 10);
+                assert!(frame.has_read(grid.id(wall)));
+                frame.set_blocked_for_restart(wall, true).unwrap();
+                edited.set_blocked(wall, true).unwrap();
+            }
+            search.restart(s, g).unwrap();
+            let mut fresh = BestFirst::new(&edited, s, g, cfg).unwrap();
+            assert_eq!(
+                search.frame().states(),
+                fresh.frame().states(),
+                "edit {edit}"
+            );
+            assert_eq!(search.run_to_end(), fresh.run_to_end(), "edit {edit}");
+        }
+    }
+}

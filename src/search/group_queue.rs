@@ -396,6 +396,15 @@ impl GroupCore {
     /// `f`); `key` is the keyed entry ([`keyed_entry`]) when keyed ([`is_keyed`]), unused otherwise.
     #[inline(always)]
     pub(crate) fn push<const MODE: u8>(&mut self, fl: u32, f: u64, key: u128, cell: u32) {
+        let gi = self.group_of::<MODE>(fl, f);
+        self.push_slot::<MODE>(gi, key, cell);
+    }
+
+    /// The slot of the group of F `f` (order bits) in floor `fl` ([`group_floor_bits`]
+    /// of `f`), made (empty) if there is none: where [`push`](Self::push) queues, the
+    /// entry then added by [`push_slot`](Self::push_slot).
+    #[inline(always)]
+    pub(crate) fn group_of<const MODE: u8>(&mut self, fl: u32, f: u64) -> u32 {
         debug_assert_eq!(fl, group_floor_bits(f));
         let fl = fl as usize;
         if fl >= self.floors.len() {
@@ -420,7 +429,7 @@ impl GroupCore {
             }
             i += 1;
         };
-        let gi = match found {
+        match found {
             Some(gi) => gi,
             None => {
                 // A new group at `i`, in the first free slot (or a new one).
@@ -441,17 +450,7 @@ impl GroupCore {
                 }
                 gi
             }
-        };
-        debug_assert!((gi as usize) < self.slots.len());
-        // SAFETY: every slot index held (in a floor or the free list) is below
-        // `slots.len()`: slots are made at the end of `slots`, which never shrinks.
-        let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
-        if is_keyed(MODE) {
-            g.add_keyed::<MODE>(key);
-        } else {
-            g.cells.push(cell);
         }
-        self.len += 1;
     }
 
     /// Removes the entry that comes next; returns its F, the keyed entry (keyed
@@ -545,12 +544,13 @@ impl GroupCore {
     /// Queues `cell` (keyed entry `key` when keyed) into the group in slot `gi`: the
     /// same as [`push`](Self::push) with that group's F, for the slot returned by the
     /// last [`pop_slot`](Self::pop_slot) (with no pop since: the group is in its floor,
-    /// even if empty).
+    /// even if empty) or by [`group_of`](Self::group_of) (with no pop since).
     #[inline(always)]
     pub(crate) fn push_slot<const MODE: u8>(&mut self, gi: u32, key: u128, cell: u32) {
         debug_assert!((gi as usize) < self.slots.len());
-        // SAFETY: `gi` was returned by `pop_slot`, a slot index held, below `slots.len()`
-        // (slots never shrink).
+        // SAFETY: `gi` was returned by `pop_slot` or `group_of`, a slot index held (in a
+        // floor or the free list), below `slots.len()`: slots are made at the end of
+        // `slots`, which never shrinks.
         let g = unsafe { self.slots.get_unchecked_mut(gi as usize) };
         if is_keyed(MODE) {
             g.add_keyed::<MODE>(key);

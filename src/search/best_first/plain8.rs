@@ -143,17 +143,30 @@ fn loop8<const MODE: u8, const HIGH: bool>(
                 };
                 let bits = f.to_bits() | (1 << 63);
                 debug_assert_eq!(bits, order_bits(f));
-                if bits == fq {
-                    // The F of the cell expanded: its group, still in its floor.
-                    core.push_slot::<MODE>(gq_slot, key, $n);
-                } else {
-                    // Below 65,536 the floor straight from F.
-                    let fl = if f < LINEAR_TOP {
+                // Below 65,536 the floor straight from F.
+                let floor = || {
+                    if f < LINEAR_TOP {
                         linear_floor(f)
                     } else {
                         group_floor_bits(bits)
+                    }
+                };
+                if is_keyed(MODE) {
+                    // The group (for the F of the cell expanded, its group, still in
+                    // its floor), then one keyed insertion after either: one copy of its
+                    // code a visit (measured: 453 → 443 instructions an expanded cell
+                    // with high-g on the 512² scenario; fifo lost 9 so).
+                    let gi = if bits == fq {
+                        gq_slot
+                    } else {
+                        core.group_of::<MODE>(floor(), bits)
                     };
-                    core.push::<MODE>(fl, bits, key, $n);
+                    core.push_slot::<MODE>(gi, key, $n);
+                } else if bits == fq {
+                    // The F of the cell expanded: its group, still in its floor.
+                    core.push_slot::<MODE>(gq_slot, key, $n);
+                } else {
+                    core.push::<MODE>(floor(), bits, key, $n);
                 }
             }};
         }
