@@ -442,6 +442,16 @@ pub(super) fn plain_buckets<const HIGH: bool, const MANHATTAN: bool>(
     phase
 }
 
+/// What one step of [`PairQueue::pop_step`] gives.
+enum Pop {
+    /// An open cell, and its H when the queue knows it (else 0).
+    Cell(u32, u32),
+    /// Nothing yet (a stale entry taken, or F drained and F + `step` next): pop again.
+    Again,
+    /// OPEN is empty.
+    Empty,
+}
+
 /// OPEN reduced to the two values of F that can hold cells, for [`pair_loop`]: with
 /// integer F on a 4-connected grid, a cell expanded at F pushes its neighbours at F (a
 /// step towards the goal, Manhattan heuristic) or at F + `step` (a step away: 2 with the
@@ -454,8 +464,21 @@ pub(super) fn plain_buckets<const HIGH: bool, const MANHATTAN: bool>(
 trait PairQueue {
     /// Whether [`pop`](Self::pop) gives the cell's H (the sub-bucket queues).
     const KNOWS_H: bool;
+    /// Whether the search's loop takes [`pop_step`](Self::pop_step)s (else
+    /// [`pop`](Self::pop)s): see [`pair_loop`].
+    const STEPS: bool = false;
     /// The first entry out whose cell is open, and its H if known (else 0).
     fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)>;
+    /// One step of [`pop`](Self::pop): the cell it gives, or [`Pop::Again`] when the step
+    /// took a stale entry or moved to the next level (nothing queued or changed
+    /// otherwise: the caller calls again), or [`Pop::Empty`]. By default the whole pop.
+    #[inline(always)]
+    fn pop_step(&mut self, state: &[u8]) -> Pop {
+        match self.pop(state) {
+            Some((q, h)) => Pop::Cell(q, h),
+            None => Pop::Empty,
+        }
+    }
     /// The F of the cells at the front (that of the last pop).
     fn f(&self) -> usize;
     /// Queues `cell`, whose H is `h`, at F (`closer`: one step towards the goal from the
@@ -559,6 +582,10 @@ impl<const LIFO: bool> PairLevels<LIFO> {
 
 impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
     const KNOWS_H: bool = false;
+    // In wasm with fifo: there one loop of pop steps and expansions took 0.90–0.93x the
+    // time of a loop of pops (80×80 corner to corner, Node); with lifo 1.01–1.06x, and
+    // natively more instructions (callgrind, 80×80 scenario: 70.7 M against 68.7 M).
+    const STEPS: bool = cfg!(target_arch = "wasm32") && !LIFO;
     #[inline(always)]
     fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)> {
         loop {
@@ -575,6 +602,26 @@ impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
                 Some(_) => {}
                 None if self.next.is_empty() => return None,
                 None => self.advance(),
+            }
+        }
+    }
+    #[inline(always)]
+    fn pop_step(&mut self, state: &[u8]) -> Pop {
+        let cell = if LIFO {
+            self.cur.pop()
+        } else if self.head < self.cur.len() {
+            self.head += 1;
+            Some(self.cur[self.head - 1])
+        } else {
+            None
+        };
+        match cell {
+            Some(q) if state[q as usize] == OPEN => Pop::Cell(q, 0),
+            Some(_) => Pop::Again,
+            None if self.next.is_empty() => Pop::Empty,
+            None => {
+                self.advance();
+                Pop::Again
             }
         }
     }
@@ -867,11 +914,29 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     let open_before = c.open_size;
     let (mut open, mut max_open) = (open_before, c.max_open);
     let (mut updated, mut exhausted) = (0u64, false);
-    let phase = loop {
+    // OPEN's size before each pop counts towards its maximum. With pop steps
+    // (`P::STEPS`) it is taken here for the first pop and at the end of each expansion
+    // for the next (a step that gives no cell changes no count), so that the loop's head
+    // is the pop step and every way back goes there: one loop, where a pop's own loop
+    // made two, and V8 checks the stack at each loop's head.
+    let steps = takes_steps::<P>();
+    if steps {
         max_open = max_open.max(open);
+    }
+    let phase = loop {
         // The pop reads the cell's state checked: `q < cells` is what makes the
         // neighbours' reads safe.
-        let Some((q, hq_int)) = queue.pop(state) else {
+        let popped = if steps {
+            match queue.pop_step(state) {
+                Pop::Cell(q, h) => Some((q, h)),
+                Pop::Again => continue,
+                Pop::Empty => None,
+            }
+        } else {
+            max_open = max_open.max(open);
+            queue.pop(state)
+        };
+        let Some((q, hq_int)) = popped else {
             exhausted = true;
             break Phase::Done;
         };
@@ -969,6 +1034,9 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
         if q >= w {
             visit!(q - w, q >= row_below);
         }
+        if steps {
+            max_open = max_open.max(open);
+        }
     };
     // SAFETY: `out` is `start` moved forward within `opened_cells` (or to one past its
     // end).
@@ -980,6 +1048,25 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     *counters = c;
     *seq += (opened + updated) as u32;
     phase
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Whether [`pair_loop`] takes pop steps whatever the queue's
+    /// [`STEPS`](PairQueue::STEPS) says (`None`: as it says), for the tests to check both
+    /// shapes of the loop on every queue natively.
+    pub(super) static PAIR_STEPS: std::cell::Cell<Option<bool>> = const { std::cell::Cell::new(None) };
+}
+
+/// Whether [`pair_loop`] takes [`PairQueue::pop_step`]s on `P`: `P::STEPS` (in the tests,
+/// unless [`PAIR_STEPS`] says otherwise).
+#[inline(always)]
+fn takes_steps<P: PairQueue>() -> bool {
+    #[cfg(test)]
+    if let Some(steps) = PAIR_STEPS.with(std::cell::Cell::get) {
+        return steps;
+    }
+    P::STEPS
 }
 
 /// [`pair_loop`] on the level queue, out of line; `None` (nothing done) when the cells

@@ -237,9 +237,18 @@ fn bucket_open_survives_restarts() {
 /// stepping, on the edge cases: walls along the border and next to the endpoints, the
 /// start on the goal, endpoints in corners and on the border, a goal walled in (the
 /// search is exhausted), for every tie-break, the Manhattan and zero heuristics, from
-/// the start and mid-search: same outcome, counters, states, cell information and OPEN.
+/// the start and mid-search, with the loop taking whole pops and pop steps (the shape
+/// wasm takes with fifo): same outcome, counters, states, cell information and OPEN.
 #[test]
 fn pair_loops_end_where_stepping_ends() {
+    for steps in [false, true] {
+        plain4::PAIR_STEPS.with(|c| c.set(Some(steps)));
+        pair_loops_end_where_stepping_ends_with();
+    }
+    plain4::PAIR_STEPS.with(|c| c.set(None));
+}
+
+fn pair_loops_end_where_stepping_ends_with() {
     let mut served = 0;
     let (w, h) = (17, 13);
     let bordered = |rate: f64, seed: u64, keep: &[Point]| {
