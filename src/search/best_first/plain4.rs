@@ -913,7 +913,7 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     let mut c = *counters;
     let open_before = c.open_size;
     let (mut open, mut max_open) = (open_before, c.max_open);
-    let (mut updated, mut exhausted) = (0u64, false);
+    let (mut updated_count, mut exhausted) = (0u64, false);
     // OPEN's size before each pop counts towards its maximum. With pop steps
     // (`P::STEPS`) it is taken here for the first pop and at the end of each expansion
     // for the next (a step that gives no cell changes no count), so that the loop's head
@@ -923,6 +923,13 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     if steps {
         max_open = max_open.max(open);
     }
+    // With pop steps (wasm) the count of updates, rare, is kept in memory: one value
+    // fewer for the loop's registers, which V8 otherwise spills and reloads on most paths.
+    let updated: &mut u64 = if steps {
+        std::hint::black_box(&mut updated_count)
+    } else {
+        &mut updated_count
+    };
     let phase = loop {
         // The pop reads the cell's state checked: `q < cells` is what makes the
         // neighbours' reads safe.
@@ -988,7 +995,7 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
                     open += 1;
                 } else {
                     debug_assert_eq!(hn, h[i]);
-                    updated += 1;
+                    *updated += 1;
                 }
                 queue.push($closer, $hi, n);
             }};
@@ -1044,6 +1051,7 @@ fn pair_loop<P: PairQueue, const MANHATTAN: bool>(
     touched_list.extend_from_slice(&opened_cells[..t]);
     let opened = t as u64;
     let expanded = open_before + opened - open;
+    let updated = *updated;
     add_run(&mut c, opened, expanded, updated, open, max_open, exhausted);
     *counters = c;
     *seq += (opened + updated) as u32;
