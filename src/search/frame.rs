@@ -51,8 +51,8 @@ impl Frame {
     pub fn shared(grid: Arc<Grid>, start: Point, goal: Point) -> Result<Frame> {
         grid.check_endpoint(start, "start")?;
         grid.check_endpoint(goal, "goal")?;
-        // Blocked is 1 and Free 0, so the flags are the initial states.
-        let state = grid.cells().iter().map(|&b| b as u8).collect();
+        // Blocked is 1 and Free 0, so the flags are the initial states (one copy).
+        let state = grid.cell_bytes().to_vec();
         Ok(Frame {
             grid,
             start,
@@ -126,8 +126,11 @@ impl Frame {
         self.grid = Arc::clone(grid);
         self.start = start;
         self.goal = goal;
+        // The flags are the initial states, as in `shared`: one `memcpy` (in wasm one
+        // `memory.copy`, where the loop turning flags into bytes took about 5
+        // instructions a cell: 33 K an 80×80 search on another map).
         self.state.clear();
-        self.state.extend(grid.cells().iter().map(|&b| b as u8));
+        self.state.extend_from_slice(grid.cell_bytes());
         self.touched.clear();
         self.counters = Counters::default();
         self.path.clear();
