@@ -5,7 +5,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
-import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd, cellPoint } from "./page_helpers.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd, cellPoint, loadMapText, mapText, setEndpoints, wasmInNode } from "./page_helpers.mjs";
 import { comparePercent, count } from "../../www/src/core/format.js";
 
 let browser;
@@ -129,6 +129,31 @@ test("lesson 1 with c_min = 0.9 in pane B: no walls, many cells expanded: the no
   const note = await page.textContent("#pane-1 .callout-text");
   assert.match(note, new RegExp(`The strict filter dropped ${c.filtered} neighbours and with them every way to E: the paper's filter makes A\\* incomplete`), note);
   assert.doesNotMatch(note, /wall/, note);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// The goal is E (G is the cost from S), in every sentence the page says (2026-12-24).
+test("a path improved A* finds longer than the optimum: the note calls the goal E, not G", async () => {
+  // Found with the wasm in Node: improved A* (filter off, ω 3) is 2 longer than Dijkstra here.
+  const { Grid, Search } = wasmInNode();
+  const g = Grid.random(20, 20, 0.2, 203, 0, 0, 10, 10);
+  const rows = [];
+  for (let y = 0; y < 20; y++) rows.push(Array.from({ length: 20 }, (_, x) => (g.isBlocked(x, y) ? "@" : ".")).join(""));
+  const opts = { algorithm: "improved", filter: "off", omega: 3 };
+  assert.ok(new Search(g, 0, 0, 10, 10, opts).run().length > new Search(g, 0, 0, 10, 10, { algorithm: "dijkstra" }).run().length);
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  await loadMapText(page, mapText(rows), "longer.map");
+  await setEndpoints(page, { x: 0, y: 0 }, { x: 10, y: 10 });
+  await page.selectOption("#p1-filter", "off");
+  await page.fill("#p1-omega", "3");
+  await page.press("#p1-omega", "Tab");
+  await settle(page);
+  await toEnd(page);
+  const note = await page.textContent("#pane-1 .callout-text");
+  assert.match(note, /longer than the optimum/, note);
+  assert.match(note, /the first path to reach E need not be the shortest/, note);
+  assert.doesNotMatch(note, /reach G\b/, note);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -1,8 +1,8 @@
 // Editing the map with mouse, pen or touch (pointer events): drag on free cells to draw
-// walls, on walls to erase (or a fixed tool), drag S and G to move them. A fast drag is
+// walls, on walls to erase (or a fixed tool), drag S and E to move them. A fast drag is
 // filled in with a line so it leaves no gaps. Hover reports the cell for the inspector.
 // With the keyboard, on a focused map: arrows move a cursor cell (Shift: 5 cells), Enter
-// toggles a wall there, S and G move the start or the goal to it.
+// toggles a wall there, S and E (or G) move the start or the goal to it.
 // A finger edits only while the map is being edited (the Map & walls panel shown): otherwise
 // a tap inspects the cell, and a swipe scrolls the page (css: body:not(.show-map) canvas.map).
 import { errText } from "../core/format.js";
@@ -96,7 +96,7 @@ export class Editor {
     } else if (key === "Enter") {
       this.cursor = at;
       if (m.isStart(at.x, at.y) || m.isGoal(at.x, at.y)) {
-        message("Start and goal cells cannot become walls; press S or G on another cell to move them.", "warning", "endpoint");
+        message("Start and goal cells cannot become walls; press S or E on another cell to move them.", "warning", "endpoint");
       } else m.setWall(at.x, at.y, !m.g.isBlocked(at.x, at.y));
     } else if (key === "s" || key === "e" || key === "g") {
       this.cursor = at;

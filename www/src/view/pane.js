@@ -551,7 +551,7 @@ export class Pane {
     } else if (dev !== null && dev >= 1e-12) {
       say("warn", `<strong>The path is ${(dev * 100).toFixed(2)} % longer than the optimum</strong> (${fmt(this.finalLength, 2)} vs ${fmt(ref && ref.length, 2)}). ` +
         (this.opts.algorithm === "aco" ? "ACO keeps the best path its ants walked; nothing guarantees it is the shortest." : "") +
-        (this.opts.algorithm === "improved" ? "H₁ = H − ω·cos θ is not consistent, so the first path to reach G need not be the shortest; how often depends on ω and the tie-break." : ""));
+        (this.opts.algorithm === "improved" ? "H₁ = H − ω·cos θ is not consistent, so the first path to reach E need not be the shortest; how often depends on ω and the tie-break." : ""));
     } else if (this.opts.algorithm === "improved" && this.opts.filter !== "off" && c.filtered === 0) {
       say("info", "The filter never fired: every cell reached lies inside the cone. (With S and E at opposite corners the whole map is inside the 60° cone.)");
     } else if (this.opts.algorithm === "improved" && this.opts.filter === "deferred" && c.released > 0) {

@@ -150,7 +150,7 @@ export class Renderer {
 
   /**
    * Draws a wasm Search's cells as the base layer, the pixels made in Rust
-   * (`search.paint(imageData)`, the legend's palette; S and G are painted too, under their
+   * (`search.paint(imageData)`, the legend's palette; S and E are painted too, under their
    * markers). Returns the time taken in ms (paint + putImageData + scaled drawImage).
    * @param {wasm_bindgen.Search} search
    */
