@@ -5,7 +5,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
-import { openPage, settle, PAGE_FILE_URL, requirePkg, cellPoint } from "./page_helpers.mjs";
+import { openPage, settle, PAGE_FILE_URL, requirePkg, cellPoint, loadMapText, mapText } from "./page_helpers.mjs";
 
 let browser;
 before(async () => {
@@ -108,6 +108,44 @@ test("a refused ω or c_min: '(got nothing)' for an empty field, plain words for
   assert.match(m, /c_min must be a number between −1 and 1 \(got something that is not a number it can hold: too large, or not a number\)/);
   assert.equal(await page.inputValue("#p1-minCos"), String(kept.minCos));
   assert.deepEqual(await page.evaluate(() => ({ omega: CA.app.panes[1].opts.omega, minCos: CA.app.panes[1].opts.minCos })), kept);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a stale error goes once what it was about changed: a refused Start by a new map, a refused width by a loaded map, a failed load by a new random map", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  const good = mapText(["....", "....", "...."]);
+  await page.fill("#start-xy", "abc");
+  await page.press("#start-xy", "Enter");
+  assert.match(await messages(page), /Start: write the cell as “x, y”/);
+  await loadMapText(page, good, "good.map");
+  let m = await messages(page);
+  assert.match(m, /Loaded good\.map/, m);
+  assert.doesNotMatch(m, /Start:/, m);
+  assert.equal(await page.getAttribute("#start-xy", "aria-invalid"), null);
+  // A refused width, then a map loaded: the width error and its mark go.
+  await page.fill("#map-width", "5000");
+  await page.click("#new-map");
+  assert.match(await messages(page), /Width must be/);
+  await loadMapText(page, mapText(["...", "..."]), "good2.map");
+  m = await messages(page);
+  assert.doesNotMatch(m, /Width must be/, m);
+  assert.equal(await page.getAttribute("#map-width", "aria-invalid"), null);
+  // A failed load, then a new random map: the load error goes.
+  await page.setInputFiles("#load-map", { name: "bad.map", mimeType: "text/plain", buffer: Buffer.from("type octile\nheight x\n") });
+  await page.waitForFunction(() => /Could not load bad\.map/.test(document.getElementById("messages").textContent));
+  await page.fill("#map-width", "30");
+  await page.click("#new-map");
+  await settle(page);
+  assert.doesNotMatch(await messages(page), /Could not load/);
+  // A refused goal, then E moved by its field: gone too (as before).
+  await page.fill("#goal-xy", "999, 999");
+  await page.press("#goal-xy", "Enter");
+  assert.match(await messages(page), /Goal|E/);
+  await page.fill("#goal-xy", "5, 5");
+  await page.press("#goal-xy", "Enter");
+  await settle(page);
+  assert.doesNotMatch(await messages(page), /999/);
   assert.deepEqual(errors, []);
   await context.close();
 });

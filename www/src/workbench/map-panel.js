@@ -42,7 +42,15 @@ export class MapPanel {
   mapChanged(kind) {
     this.fillEndpointFields();
     this.showMapInfo();
-    if (kind === "grid") this.fillMapForm();
+    // An error about what has now changed is stale: a refused start or goal once S or E moved
+    // (or a new map came), a refused random-map field or a failed load once a map came.
+    if (kind !== "walls") clearMessage("endpoint");
+    if (kind === "grid") {
+      clearMessage("random");
+      clearMessage("load");
+      for (const id of ["map-width", "map-height", "map-rate", "map-seed"]) inputById(id).removeAttribute("aria-invalid");
+      this.fillMapForm();
+    }
   }
 
   fillMapForm() {
