@@ -338,8 +338,13 @@ pub fn admissibility(
             }
             // The filter cannot fire here (or is off): −ω·cos θ spreads over ω·(1 − min cos θ).
             if below(spread_off, gap) {
+                let filter_text = if filter == FilterMode::Off {
+                    "the filter is off"
+                } else {
+                    "the filter never fires on this grid"
+                };
                 return Admissibility::yes(format!(
-                    "the filter never fires on this grid and ω·cos θ spreads over {spread_off:.4} at most, while {grid_kind} {gap_text}"
+                    "{filter_text} and ω·cos θ spreads over {spread_off:.4} at most, while {grid_kind} {gap_text}"
                 ));
             }
             Admissibility::no(

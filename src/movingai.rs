@@ -65,6 +65,15 @@ fn strip_bom(text: &str) -> &str {
 /// ```
 pub fn parse_map(text: &str) -> Result<Grid> {
     let text = strip_bom(text);
+    // A NUL byte (or bytes that are no UTF-8, decoded as U+FFFD) never is in a text map:
+    // saying so beats echoing the bytes as escapes.
+    if text.contains(['\0', '\u{fffd}']) {
+        return Err(Error::Parse {
+            line: 1,
+            message: "this is a binary file, not a text .map file (Moving AI maps are plain text)"
+                .into(),
+        });
+    }
     // Lines with their ends, so that the rows can be read from the byte after the header.
     let mut lines = text.split_inclusive('\n').enumerate();
     let mut offset = 0;

@@ -255,3 +255,20 @@ fn both_verdicts_occur_and_some_unguaranteed_answers_are_longer() {
         "{yes} guaranteed, {no} not, {longer} longer"
     );
 }
+
+#[test]
+fn with_the_filter_off_the_reason_says_it_is_off_not_that_it_never_fires() {
+    // A goal in the middle: the filter would fire, but it is off (and ω 0.5 spreads
+    // −ω·cos θ over 1 < 2).
+    let (s, mid) = (Point::new(0, 0), Point::new(40, 40));
+    let grid = Grid::new(80, 80).unwrap();
+    let off = PlannerOptions {
+        filter: FilterMode::Off,
+        omega: 0.5,
+        ..PlannerOptions::new(Algorithm::Improved)
+    };
+    let v = admissibility(&grid, s, mid, &off);
+    assert!(v.admissible, "{v:?}");
+    assert!(v.reason.starts_with("the filter is off and"), "{v:?}");
+    assert!(!v.reason.contains("never fires"), "{v:?}");
+}

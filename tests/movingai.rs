@@ -129,3 +129,20 @@ fn malformed_scenarios_name_the_line() {
         }
     }
 }
+
+#[test]
+fn a_binary_file_is_called_one_and_its_bytes_are_not_echoed() {
+    // NUL bytes, and bytes that are no UTF-8 (read as U+FFFD), as a browser's File.text() gives them.
+    for text in [
+        "\0\u{1}\u{2}\u{3}\u{fffd}\u{fffd}\0\n\r",
+        "type octile\nheight 1\nwidth 1\nmap\n\0\n",
+    ] {
+        let (line, message) = parse_error(text);
+        assert_eq!(line, 1, "{message}");
+        assert!(
+            message.contains("binary file, not a text .map"),
+            "{message}"
+        );
+        assert!(!message.contains("\\u{"), "{message}");
+    }
+}

@@ -6,7 +6,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launchBrowser } from "./helpers/browser.mjs";
 import { openPage, settle, PAGE_FILE_URL, requirePkg, toEnd, cellPoint, loadMapText, mapText, setEndpoints, wasmInNode } from "./page_helpers.mjs";
-import { comparePercent, count } from "../../www/src/core/format.js";
+import { comparePercent, count, optionsInWords } from "../../www/src/core/format.js";
 
 let browser;
 before(async () => {
@@ -133,7 +133,21 @@ test("lesson 1 with c_min = 0.9 in pane B: no walls, many cells expanded: the no
   await context.close();
 });
 
-// The goal is E (G is the cost from S), in every sentence the page says (2026-12-24).
+// The tester's report of 2026-12-24: the goal is E (G is the cost from S), counts agree with
+// their nouns, the lesson button and its title use one name, the optimality note says what to
+// do in words before the CLI's options, the filter that is off is said to be off, a dropped
+// letter is quoted, and a binary file is called one.
+
+test("optionsInWords: the wasm's CLI options in words, each clause's options as one fragment", () => {
+  assert.deepEqual(optionsInWords("--filter off with --omega 0.5 or less keeps improved A* optimal on this grid; --algo astar is optimal"), {
+    words: "filter “off” with ω at most 0.5 keeps improved A* optimal on this grid; plain A* is optimal.",
+    flags: ["--filter off --omega 0.5", "--algo astar"],
+  });
+  assert.deepEqual(optionsInWords("--algo dijkstra (or astar) is optimal there"), { words: "Dijkstra (or plain A*) is optimal there.", flags: ["--algo dijkstra"] });
+  assert.deepEqual(optionsInWords("--omega 2 or less keeps it optimal on this grid; --algo astar is optimal").flags, ["--omega 2", "--algo astar"]);
+  assert.doesNotMatch(optionsInWords("--cross-weight auto (3.2 on this grid) keeps the cross product a pure tie-breaker (CP-A* as a tie-breaker); --algo astar is optimal").words, /--/);
+});
+
 test("a path improved A* finds longer than the optimum: the note calls the goal E, not G", async () => {
   // Found with the wasm in Node: improved A* (filter off, ω 3) is 2 longer than Dijkstra here.
   const { Grid, Search } = wasmInNode();
@@ -154,6 +168,69 @@ test("a path improved A* finds longer than the optimum: the note calls the goal 
   assert.match(note, /longer than the optimum/, note);
   assert.match(note, /the first path to reach E need not be the shortest/, note);
   assert.doesNotMatch(note, /reach G\b/, note);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("1 wall, 1 dropped neighbour: singular nouns in the map line and the strict failure's note", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  // The only way from S (0, 1) to E (3, 1) passes (3, 2), below E: cos θ = 0 < 0.5, dropped.
+  await loadMapText(page, mapText(["@@@@@", "..@.@", "@...@"]), "one.map");
+  await setEndpoints(page, { x: 0, y: 1 }, { x: 3, y: 1 });
+  await page.selectOption("#p1-filter", "strict");
+  await settle(page);
+  await toEnd(page);
+  assert.equal(await page.evaluate(() => CA.app.panes[1].search.counters().filtered), 1);
+  const note = await page.textContent("#pane-1 .callout-text");
+  assert.match(note, /The strict filter dropped 1 neighbour and with it every way around the walls/, note);
+  await loadMapText(page, mapText(["@...", "....", "...."]), "wall.map");
+  assert.match(await page.textContent("#map-info"), /^4 × 3 · 1 wall \(8\.3 %\)/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("lesson 4 is 'Tie-breaking' on its button and in its title; the optimality note says it in words, the options as code", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=gap", { viewport: { width: 1440, height: 900 } });
+  assert.match(await page.textContent("#lesson-tie"), /Tie-breaking$/);
+  const p = "#pane-1 .pane-optimality";
+  const text = await page.textContent(p);
+  assert.match(text, /Instead: filter “off” with ω at most 0\.5 keeps improved A\* optimal on this grid; plain A\* is optimal\. \(CLI: --filter off --omega 0\.5, --algo astar\)$/, text);
+  assert.deepEqual(await page.$$eval(`${p} code`, (cs) => cs.map((c) => c.textContent)), ["--filter off --omega 0.5", "--algo astar"]);
+  await page.click("#lesson-tie");
+  await settle(page);
+  assert.match(await page.textContent("#lesson-say"), /./);
+  assert.equal(await page.$eval("#lesson-tie", (b) => b.getAttribute("aria-label")), "4 · Tie-breaking decides");
+  // The filter off (ω 0.5 keeps improved A* optimal here): said to be off, not "never fires".
+  await page.click("#lesson-gap");
+  await settle(page);
+  await page.selectOption("#p1-filter", "off");
+  await page.fill("#p1-omega", "0.5");
+  await page.press("#p1-omega", "Tab");
+  await settle(page);
+  const off = await page.textContent(p);
+  assert.match(off, /^Shortest path guaranteed: the filter is off and/, off);
+  assert.doesNotMatch(off, /never fires/, off);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("width “abc” (dropped by the number field) is quoted; a binary .map file is called one, with no escape codes", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  await page.fill("#map-width", "");
+  await page.locator("#map-width").pressSequentially("abc");
+  assert.equal(await page.inputValue("#map-width"), "", "the browser keeps no letter in a number field");
+  await page.click("#new-map");
+  const m = await page.textContent("#messages");
+  assert.match(m, /Width must be a whole number from 2 to 1024 \(got “abc”, which is no number/, m);
+  assert.doesNotMatch(m, /got nothing/, m);
+  await page.fill("#map-width", "");
+  await page.click("#new-map");
+  assert.match(await page.textContent("#messages"), /\(got nothing\)/, "an empty field is still 'nothing'");
+  await page.setInputFiles("#load-map", { name: "binary.map", mimeType: "application/octet-stream", buffer: Buffer.from([0, 1, 2, 3, 0xff, 0xfe, 0, 10, 13]) });
+  await page.waitForFunction(() => /binary\.map/.test(document.getElementById("messages").textContent));
+  const b = await page.textContent("#messages");
+  assert.match(b, /binary file, not a text \.map file/, b);
+  assert.doesNotMatch(b, /\\u\{|\\0/, b);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -77,7 +77,57 @@ export const UNREADABLE = "something that is not a number it can hold: too large
 
 /**
  * A number field's text as a refusal quotes it: "nothing" when empty, {@link UNREADABLE} when
- * the browser could not read it (its value is "" then too), else the text typed.
+ * the browser could not read it (its value is "" then too), else the text typed. A number
+ * field drops letters as they are typed ("abc" leaves it empty): what {@link trackTyped}
+ * saw typed is quoted then.
  * @param {HTMLInputElement} input
  */
-export const fieldText = (input) => (input.value.trim() !== "" ? input.value.trim() : input.validity.badInput ? UNREADABLE : "nothing");
+export const fieldText = (input) => {
+  if (input.value.trim() !== "") return input.value.trim();
+  if (input.validity.badInput) return UNREADABLE;
+  const typed = (input.dataset.typed || "").trim();
+  return typed ? `“${typed}”, which is no number (the field keeps none of it)` : "nothing";
+};
+
+/**
+ * Keeps in `data-typed` what was typed into a number field, the characters the browser
+ * dropped included (see {@link fieldText}); it follows the value on every input.
+ * @param {HTMLInputElement} input
+ */
+export function trackTyped(input) {
+  input.addEventListener("keydown", (e) => {
+    if (e.key.length === 1 && !e.ctrlKey && !e.metaKey && !e.altKey) input.dataset.typed = (input.dataset.typed || "") + e.key;
+  });
+  input.addEventListener("input", () => {
+    input.dataset.typed = input.value;
+  });
+}
+
+/** The CLI options an optimality note names, in the page's words (see {@link optionsInWords}). */
+const OPTION_WORDS = /** @type {[RegExp, string][]} */ ([
+  [/--filter off\b/g, "filter “off”"],
+  [/--omega (\S+) or less\b/g, "ω at most $1"],
+  [/--omega (\S+)/g, "ω = $1"],
+  [/--algo dijkstra \(or astar\)/g, "Dijkstra (or plain A*)"],
+  [/--algo astar\b/g, "plain A*"],
+  [/--algo dijkstra\b/g, "Dijkstra"],
+  [/--heuristic octile\b/g, "the octile heuristic"],
+  [/--cross-weight auto\b/g, "cross weight “auto”"],
+]);
+
+/**
+ * An alternative the wasm states as CLI options ("--filter off with --omega 0.5 or less
+ * keeps …; --algo astar is optimal"), for a student: the sentence in words, and each
+ * clause's options as one command-line fragment ("--filter off --omega 0.5", "--algo astar").
+ * @param {string} alt
+ * @returns {{ words: string, flags: string[] }}
+ */
+export function optionsInWords(alt) {
+  let words = alt;
+  for (const [re, to] of OPTION_WORDS) words = words.replace(re, to);
+  const flags = alt
+    .split(";")
+    .map((clause) => (clause.match(/--[a-z-]+ [^\s;,()]+/g) || []).join(" "))
+    .filter((f) => f !== "");
+  return { words: words.replace(/\.?$/, "."), flags };
+}

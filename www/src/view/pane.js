@@ -2,7 +2,7 @@
 // and a plain-language verdict when it ends. Panes are moved along the shared timeline by
 // event index; step back is Search.seek (reset + replay in wasm), so it is exact.
 import { el } from "../core/dom.js";
-import { count, degrees, errText, fmt, int } from "../core/format.js";
+import { count, degrees, errText, fmt, int, optionsInWords } from "../core/format.js";
 import { wasm } from "../core/wasm.js";
 import { colors } from "../palette.js";
 import { checkOptions, defaultOptions, describe, filters, knownPlanner, tieName, toWasmOptions } from "../planners.js";
@@ -167,8 +167,20 @@ export class Pane {
     p.replaceChildren(
       el("b", { text: a.admissible ? "Shortest path guaranteed: " : "Not guaranteed to be shortest: " }),
       a.reason.replace(/\.?$/, "."),
-      a.alternative ? el("span", { class: "alt", text: " Instead (as CLI options): " + a.alternative.replace(/\.?$/, ".") }) : "",
+      a.alternative ? this.alternative(a.alternative) : "",
     );
+  }
+
+  /**
+   * What would be optimal instead: in the page's words first, then as the CLI's options.
+   * @param {string} alt the wasm's alternative, in CLI options
+   */
+  alternative(alt) {
+    const { words, flags } = optionsInWords(alt);
+    /** @type {(Node | string)[]} */
+    const cli = [];
+    flags.forEach((f, i) => cli.push(i ? ", " : "", el("code", { text: f })));
+    return el("span", { class: "alt" }, [" Instead: " + words, ...(flags.length ? [" (CLI: ", ...cli, ")"] : [])]);
   }
 
   /** Frees the wasm search. */
@@ -515,8 +527,8 @@ export class Pane {
   strictFailure(c) {
     const n = count(c.filtered, "neighbour");
     if (c.expanded <= 1) return `The strict filter dropped every neighbour of S (${n}), so OPEN ran empty after S`;
-    if (this.model && this.model.g.blockedCount() === 0) return `The strict filter dropped ${n} and with them every way to E`;
-    return `The strict filter dropped ${n}, every way around the walls among them`;
+    if (this.model && this.model.g.blockedCount() === 0) return `The strict filter dropped ${n} and with ${c.filtered === 1 ? "it" : "them"} every way to E`;
+    return `The strict filter dropped ${n} and with ${c.filtered === 1 ? "it" : "them"} every way around the walls`;
   }
 
   /**

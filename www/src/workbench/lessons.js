@@ -127,7 +127,7 @@ export const LESSONS = [
   },
   {
     id: "tie",
-    short: "Tie-break",
+    short: "Tie-breaking",
     title: "4 · Tie-breaking decides",
     explain: "Same open field, both with “high G first”. Plain A* now walks almost straight to E and expands far fewer cells than improved A*.",
     random: { width: 48, height: 48, rate: 0, seed: 1 },

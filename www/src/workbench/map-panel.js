@@ -2,7 +2,7 @@
 // clear, load and save Moving AI .map files, and the line saying what the map is. It works on
 // the map model alone; the panes follow the model's change events.
 import { byId, download, inputById, touchFirst } from "../core/dom.js";
-import { errText, fieldText, int, parseXY } from "../core/format.js";
+import { count, errText, fieldText, parseXY, trackTyped } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { catalog } from "../catalog.js";
 import { MAX_PAGE_SIDE, MIN_SIDE } from "../map/model.js";
@@ -80,7 +80,7 @@ export class MapPanel {
     const walls = g.blockedCount();
     const src = m.source;
     const from = src && src.kind === "random" ? `random, seed ${src.seed}` : src && src.kind === "file" ? `from ${src.name}` : "edited";
-    byId("map-info").textContent = `${m.width} × ${m.height} · ${int(walls)} walls (${((100 * walls) / (m.width * m.height)).toFixed(1)} %) · ${from}`;
+    byId("map-info").textContent = `${m.width} × ${m.height} · ${count(walls, "wall")} (${((100 * walls) / (m.width * m.height)).toFixed(1)} %) · ${from}`;
   }
 
   /** A new random map from the form; a bad field is marked and reported, the map kept. */
@@ -116,6 +116,7 @@ export class MapPanel {
   }
 
   wire() {
+    for (const id of ["map-width", "map-height", "map-rate", "map-seed"]) trackTyped(inputById(id));
     byId("random-form").addEventListener("submit", (e) => {
       e.preventDefault();
       this.newMap();

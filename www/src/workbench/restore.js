@@ -3,7 +3,7 @@
 // hash. The storage and hash formats live in persist.js. What was saved is checked field by
 // field; a link that replaces the user's own map keeps that map retrievable.
 import { byId, inputById, selectById } from "../core/dom.js";
-import { errText } from "../core/format.js";
+import { count, errText } from "../core/format.js";
 import { clearMessage, guard, message } from "../core/messages.js";
 import { defaultOptions, plannerSpec } from "../planners.js";
 import { sliderToSpeed, speedToSlider } from "../view/timeline.js";
@@ -285,7 +285,7 @@ function linkSentence(app, fromTour) {
   const m = app.model, src = m.source;
   const map = src && src.kind === "random"
     ? `a random ${m.width} × ${m.height} map (${Math.round(src.rate * 1000) / 10} % walls, seed ${src.seed})`
-    : `a ${m.width} × ${m.height} map with ${m.grid ? m.grid.blockedCount().toLocaleString("en") : 0} walls`;
+    : `a ${m.width} × ${m.height} map with ${count(m.grid ? m.grid.blockedCount() : 0, "wall")}`;
   const active = app.activePanes();
   const panes = active.map((p) => `${p.letter}: ${p.title.textContent.replace(/^\S+ · /, "")}`).join(", ");
   const from = fromTour ? "The tour's figure, opened here: " : "This link opened ";
