@@ -336,6 +336,27 @@ test("a tour figure's link opens its map and planners at event 0, and the lesson
   await server.close();
 });
 
+test("a tour figure's link, then played or stepped: the lesson bar no longer says 'It starts at event 0: press Play'", async () => {
+  const { server, context, page, errors } = await fromTourLink();
+  const say = () => page.textContent("#lesson-say");
+  assert.match(await say(), /It starts at event 0: press Play/);
+  await page.evaluate(() => document.activeElement && document.activeElement.blur());
+  await page.keyboard.press("ArrowRight");
+  await settle(page);
+  let s = await say();
+  assert.match(s, /^The tour's figure, opened here: .*\. Press Play \(Space\) to go on, or pick a lesson\.$/, s);
+  await toEnd(page);
+  s = await say();
+  assert.doesNotMatch(s, /It starts at event 0|press Play/i, s);
+  assert.match(s, /Both searches have finished: the note under each map says how\./, s);
+  await page.keyboard.press("Home");
+  await settle(page);
+  assert.match(await say(), /It starts at event 0: press Play/);
+  assert.deepEqual(errors, []);
+  await context.close();
+  await server.close();
+});
+
 test("a lesson link opens the lesson in a fresh browser; Copy link in a changed lesson carries its map", async () => {
   const { Grid } = wasmInNode();
   // By number and by name.

@@ -375,7 +375,7 @@ export class App {
       this.timeline.t = 0;
       this.rebuildNow();
       this.timeline.toEnd();
-      this.guide.other(`Experiment map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % obstacles: pane B (${f.algorithm}) found no path where A* found one. Press Play to watch both searches from the start, or pick a lesson.`);
+      this.guide.other(`Experiment map ${f.mapIndex} at ${Math.round(f.rate * 1000) / 10} % obstacles: pane B (${f.algorithm}) found no path where A* found one.`, "Press Play to watch both searches from the start, or pick a lesson.");
       this.mapPanel.fillMapForm();
       this.persistSoon();
       return true;

@@ -69,6 +69,9 @@ export class Guide {
     /** The stop playing paused at (its t), until the time moves. @type {number | null} */
     this.pausedAt = null;
     this.shown = "";
+    /** What other() put on screen, and what to do there at event 0. */
+    this.otherText = "";
+    this.otherTodo = "";
     /** The sentence: under the playback, right above the maps. */
     this.say = byId("lesson-say");
     this.buttons = LESSONS.map((l, i) => el("button", {
@@ -118,13 +121,17 @@ export class Guide {
 
   /**
    * Something else than a lesson was put on screen (an Experiment map): no lesson, and the
-   * sentence says what it is.
+   * sentence says what it is, and (at event 0 only) what to do: once the user played or
+   * stepped, that is replaced by where the search stands.
    * @param {string} text
+   * @param {string} [todo] what to do at event 0 ("Press Play (Space) to watch …")
    */
-  other(text) {
+  other(text, todo = "") {
     this.leave();
     this.lesson = null;
-    this.render(text);
+    this.otherText = text;
+    this.otherTodo = todo;
+    this.render(todo ? `${text} ${todo}` : text);
   }
 
   /** The panes changed (options, map): the lesson's stops no longer apply. */
@@ -162,7 +169,10 @@ export class Guide {
   update(t, panes, atEnd) {
     if (this.pausedAt !== null && this.pausedAt !== t) this.pausedAt = null;
     const l = this.lesson;
-    if (!l) return;
+    if (!l) {
+      if (this.otherText) this.render(`${this.otherText} ${this.otherNow(t, panes.length, atEnd)}`);
+      return;
+    }
     if (!this.intact) {
       this.render(`You changed “${l.title}”: it no longer pauses by itself. Click the lesson again to start it over.`);
       return;
@@ -179,6 +189,18 @@ export class Guide {
     // A stop that already says what Play does next ("Press Play to let A finish") is not told it twice.
     const more = (k < this.stops.length - 1 || !atEnd) && !/Press Play/.test(text) ? " Press Play to go on." : "";
     this.render(text + (this.pausedAt === s.t ? more : ""), s.t !== t ? "after" : atEnd ? "end" : "stop", s.id);
+  }
+
+  /**
+   * What other()'s sentence ends with at event t: what to do at 0, then where the search stands.
+   * @param {number} t
+   * @param {number} panes
+   * @param {boolean} atEnd
+   */
+  otherNow(t, panes, atEnd) {
+    if (t === 0) return this.otherTodo;
+    const both = panes > 1 ? "Both searches have" : "The search has";
+    return atEnd ? `${both} finished: the note under each map says how. Home goes back to event 0, or pick a lesson.` : "Press Play (Space) to go on, or pick a lesson.";
   }
 
   /**

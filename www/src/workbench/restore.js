@@ -272,12 +272,13 @@ const samePoint = (a, b) => !!a && !!b && a.x === b.x && a.y === b.y;
  */
 function openedAtStart(app, fromTour) {
   app.timeline.seek(0);
-  app.guide.other(linkSentence(app, fromTour));
+  const active = app.activePanes().length;
+  app.guide.other(linkSentence(app, fromTour), `It starts at event 0: press Play (Space) to watch ${active > 1 ? "both searches" : "the search"}, or pick a lesson.`);
 }
 
 /**
- * What a link (not a lesson) put on screen, for the lesson bar's sentence: the map, the
- * planners, and that it starts at event 0. A link from the tour says so.
+ * What a link (not a lesson) put on screen, for the lesson bar's sentence: the map and the
+ * planners (openedAtStart adds that it starts at event 0). A link from the tour says so.
  * @param {App} app
  * @param {boolean} fromTour
  */
@@ -289,7 +290,7 @@ function linkSentence(app, fromTour) {
   const active = app.activePanes();
   const panes = active.map((p) => `${p.letter}: ${p.title.textContent.replace(/^\S+ · /, "")}`).join(", ");
   const from = fromTour ? "The tour's figure, opened here: " : "This link opened ";
-  return `${from}${map}, S (${m.start.x}, ${m.start.y}), E (${m.goal.x}, ${m.goal.y}), with ${panes}. It starts at event 0: press Play (Space) to watch ${active.length > 1 ? "both searches" : "the search"}, or pick a lesson.`;
+  return `${from}${map}, S (${m.start.x}, ${m.start.y}), E (${m.goal.x}, ${m.goal.y}), with ${panes}.`;
 }
 
 /**
