@@ -230,3 +230,29 @@ test("390×844: pane B's OPEN table fits its pane with the tie column in view; H
   await phone.close();
   await desk.close();
 });
+
+test("390×844, lesson 2 with Map & walls shown: the first wall tapped does not move the map (the lesson bar's sentence keeps its room)", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context });
+  await page.click("#lesson-gap");
+  await settle(page);
+  if ((await page.getAttribute("#show-map", "aria-expanded")) !== "true") await page.click("#show-map");
+  await settle(page);
+  await page.$eval("#pane-0 canvas", (c) => c.scrollIntoView({ block: "center" }));
+  const top = () => page.$eval("#pane-0 canvas", (c) => c.getBoundingClientRect().top + scrollY);
+  const before = await top();
+  for (const [x, y] of [[4, 6], [5, 6]]) {
+    const p = await cellPoint(page, 0, x, y);
+    await page.touchscreen.tap(p.x, p.y);
+    await settle(page);
+    assert.equal(await page.evaluate(([x, y]) => CA.app.model.grid.isBlocked(x, y), [x, y]), true, `a tap drew (${x}, ${y})`);
+    assert.equal(await top(), before, `the map stays put after the tap on (${x}, ${y})`);
+  }
+  assert.match(await page.textContent("#lesson-say"), /no longer pauses by itself; tap it to start over/);
+  // A lesson put on screen again gives the sentence its own height back.
+  await page.click("#lesson-gap");
+  await settle(page);
+  assert.equal(await page.$eval("#lesson-say", (e) => e.style.minHeight), "");
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -21,7 +21,8 @@ export function forTouch(text) {
   return text
     .replace(/([Pp])ress Play \(Space\)/g, (_, p) => (p === "P" ? "Tap Play" : "tap Play"))
     .replace(/, or step with →/g, ", or tap Step")
-    .replace(/([Pp])ress Play/g, (_, p) => (p === "P" ? "Tap Play" : "tap Play"));
+    .replace(/([Pp])ress Play/g, (_, p) => (p === "P" ? "Tap Play" : "tap Play"))
+    .replace(/\bclick it to start over/g, "tap it to start over");
 }
 
 /**
@@ -117,6 +118,7 @@ export class Guide {
       }, []);
     this.buttons.forEach((b, i) => b.setAttribute("aria-pressed", LESSONS[i] === l ? "true" : "false"));
     this.root.dataset.lesson = l.id;
+    this.say.style.minHeight = "";
   }
 
   /**
@@ -131,6 +133,7 @@ export class Guide {
     this.lesson = null;
     this.otherText = text;
     this.otherTodo = todo;
+    this.say.style.minHeight = "";
     this.render(todo ? `${text} ${todo}` : text);
   }
 
@@ -174,7 +177,10 @@ export class Guide {
       return;
     }
     if (!this.intact) {
-      this.render(`You changed “${l.title}”: it no longer pauses by itself. Click the lesson again to start it over.`);
+      // Short, and in no more room than the sentence it replaces had: the maps under it stay
+      // where they are while the user edits them (a line more moved the map under the finger).
+      if (!this.say.style.minHeight) this.say.style.minHeight = `${this.say.getBoundingClientRect().height}px`;
+      this.render(`Changed: lesson ${LESSONS.indexOf(l) + 1} no longer pauses by itself; click it to start over.`, "changed");
       return;
     }
     let k = -1;
@@ -205,7 +211,8 @@ export class Guide {
 
   /**
    * @param {string} text
-   * @param {string} [kind] "intro", "stop" (exactly at a stop), "end" (at the last event), "after"
+   * @param {string} [kind] "intro", "stop" (exactly at a stop), "end" (at the last event), "after",
+   *   "changed" (the lesson was changed)
    * @param {string} [stop] the stop's id
    */
   render(text, kind = "", stop = "") {
