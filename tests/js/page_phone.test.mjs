@@ -140,7 +140,8 @@ test("390×844: while pane B's map is in view, Play and Step stay on screen (a c
   await page.waitForTimeout(100);
   for (const id of ["pb-play", "pb-step", "pb-back", "pb-scrub"]) assert.ok(await reachable(id), `${id} on screen with pane B's map`);
   const bar = await box(page, "#playback"), map = await box(page, "#pane-1 canvas");
-  assert.ok(bar.bottom - bar.top <= 130, `the bar is ${bar.bottom - bar.top} px tall`);
+  // Stuck, the bar shows its buttons and timeline; step unit, speed and position scroll away above.
+  assert.ok(bar.bottom - Math.max(0, bar.top) <= 70, `the bar takes ${bar.bottom - Math.max(0, bar.top)} px of the screen`);
   assert.ok(map.top >= bar.bottom - 1, "the whole map is below the bar");
   await screenshot(page, "phone-playback-with-pane-b.png");
   await page.tap("#pb-step");
@@ -253,6 +254,65 @@ test("390×844, lesson 2 with Map & walls shown: the first wall tapped does not 
   await page.click("#lesson-gap");
   await settle(page);
   assert.equal(await page.$eval("#lesson-say", (e) => e.style.minHeight), "");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** The controls a finger works that are under `min` px either way (a checkbox by its label). */
+const smallTargets = (page, min) => page.evaluate((min) => {
+  const out = [];
+  for (const e of document.querySelectorAll("a, button, input, select, label.button, summary, [role=button]")) {
+    const r = e.getBoundingClientRect();
+    if (!r.width && !r.height) continue;
+    if (e.type === "file" || e.classList.contains("visually-hidden") || e.classList.contains("skip-link")) continue;
+    let { width: w, height: h } = r;
+    if ((e.type === "checkbox" || e.type === "radio") && e.closest("label")) ({ width: w, height: h } = e.closest("label").getBoundingClientRect());
+    if (w < min || h < min) out.push(`${e.tagName.toLowerCase()}${e.id ? "#" + e.id : ""} "${(e.textContent || e.getAttribute("aria-label") || "").trim().slice(0, 24)}" ${Math.round(w)}×${Math.round(h)}`);
+  }
+  return out;
+}, min);
+
+test("390×844 (touch): every control a finger works is at least 44 px either way; at 1440×900 with a mouse the bar keeps its size", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context, firstVisit: true });
+  assert.deepEqual(await smallTargets(page, 44), [], "first visit: lessons, Show, playback, the banner's ×");
+  for (const id of ["planners", "map", "views"]) {
+    if ((await page.getAttribute(`#show-${id}`, "aria-expanded")) !== "true") await page.click(`#show-${id}`);
+  }
+  await settle(page);
+  assert.deepEqual(await smallTargets(page, 44), [], "with the planners, the map and the overlays shown");
+  const [sw, iw] = await page.evaluate(() => [document.documentElement.scrollWidth, innerWidth]);
+  assert.ok(sw <= iw, `page is ${sw} px wide in a ${iw} px window`);
+  assert.deepEqual(errors, []);
+  await context.close();
+  const desk = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 }, firstVisit: true });
+  const h = await desk.page.$eval("#lesson-open", (b) => b.getBoundingClientRect().height);
+  assert.ok(h < 36, `a lesson button is ${h} px tall at 1440×900`);
+  assert.ok((await box(desk.page, "#playback")).bottom - (await box(desk.page, "#playback")).top < 60, "the desktop bar is one row");
+  await desk.context.close();
+});
+
+test("390×844, lesson 2 playing: what is scrolled into view (pane B's map, by script or by focus) lands below the stuck bar, and the bar is one row of buttons and timeline", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, `${PAGE_FILE_URL}#lesson=2`, { context, firstVisit: true });
+  await page.tap("#pb-play");
+  await page.waitForFunction(() => CA.app.timeline.t > 5);
+  const under = async (what) => {
+    await page.waitForTimeout(100);
+    const bar = await box(page, "#playback"), map = await box(page, "#pane-1 canvas");
+    assert.ok(bar.top < 0, `${what}: the bar is stuck (its top row scrolled away)`);
+    assert.ok(bar.bottom <= 64, `${what}: the bar reaches ${bar.bottom} px down the screen`);
+    assert.ok(map.top >= bar.bottom, `${what}: pane B's map starts at ${map.top}, under the bar ending at ${bar.bottom}`);
+  };
+  await page.$eval("#pane-1 canvas", (c) => c.scrollIntoView({ block: "start" }));
+  await under("scrollIntoView");
+  await page.evaluate(() => scrollTo(0, document.getElementById("pane-1").getBoundingClientRect().bottom + scrollY));
+  await page.$eval("#pane-1 canvas", (c) => c.focus());
+  await under("focused");
+  await page.$eval("#pane-1 .pane-head", (c) => c.scrollIntoView({ block: "start" }));
+  const head = await box(page, "#pane-1 .pane-head"), bar = await box(page, "#playback");
+  assert.ok(head.top >= bar.bottom, "pane B's title lands below the bar");
+  assert.ok(await page.evaluate(() => CA.app.timeline.playing), "still playing");
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -10,12 +10,42 @@ import { sliderToSpeed } from "../view/timeline.js";
 const PLAY_ICON = "M4 2v12l10-6z";
 const PAUSE_ICON = "M3 2h4v12H3z M9 2h4v12H9z";
 
+/**
+ * On a phone the playback sticks at the top with its step unit and speed (its first row there)
+ * scrolled away above it: keeps --pb-hidden (that row's height) and --pb-stuck (what stays in
+ * view) on the root, so that the bar sticks by its buttons and what the page or the browser
+ * scrolls into view lands below it (css: scroll-padding-top). Both are 0 where the bar does
+ * not stick.
+ */
+function reservePlaybackRoom() {
+  const bar = byId("playback"), buttons = bar.querySelector(".pb-buttons");
+  const root = document.documentElement.style;
+  let last = "";
+  const update = () => {
+    let hidden = 0, stuck = 0;
+    if (buttons instanceof HTMLElement && getComputedStyle(bar).position === "sticky") {
+      // The rows above the buttons, less a sliver of the bar's own top edge.
+      hidden = Math.max(0, buttons.offsetTop - 4);
+      stuck = Math.ceil(bar.offsetHeight - hidden);
+    }
+    const key = hidden + "|" + stuck;
+    if (key === last) return;
+    last = key;
+    root.setProperty("--pb-hidden", `${hidden}px`);
+    root.setProperty("--pb-stuck", `${stuck}px`);
+  };
+  new ResizeObserver(update).observe(bar);
+  window.addEventListener("resize", update);
+  update();
+}
+
 export class Playback {
   /** @param {App} app */
   constructor(app) {
     this.app = app;
     this.wireButtons();
     this.wireKeyboard();
+    reservePlaybackRoom();
   }
 
   /** Step unit: "event" (all panes one event) or "expand" (to the followed pane's next expansion). */
