@@ -511,3 +511,49 @@ test("storage refusing: a lesson still keeps the drawn map, for this visit, and 
   assert.deepEqual([...errors, ...p.errors], []);
   await phone.close();
 });
+
+test("Back and Forward: a lesson picked is a history entry of its own (back to the previous lesson, then to the link); a hash without show= puts the default views back", async () => {
+  const link = "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved";
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + link, { viewport: { width: 1440, height: 900 } });
+  const at = async (hash) => {
+    await page.waitForFunction((h) => location.hash === h, hash);
+    await settle(page);
+  };
+  const lessonOn = () => page.$eval("#lesson-bar", (b) => b.dataset.lesson || "");
+  const entries = await page.evaluate(() => history.length);
+  await page.click("#lesson-gap");
+  await at("#lesson=gap");
+  await page.click("#lesson-tie");
+  await at("#lesson=tie");
+  assert.equal(await page.evaluate(() => history.length), entries + 2, "one entry per lesson picked");
+  await page.evaluate(() => history.back());
+  await at("#lesson=gap");
+  assert.equal(await lessonOn(), "gap", "Back: the previous lesson");
+  assert.match((await pageState(page)).mapText, /height 31\nwidth 31/);
+  await page.evaluate(() => history.back());
+  // The link's entry as the page wrote it back (its own encoding of the same map).
+  await page.waitForFunction(() => /^#w=30&h=20&rate=0\.3&seed=11&/.test(location.hash));
+  await settle(page);
+  assert.equal(await lessonOn(), "", "Back again: the link's map, no lesson");
+  assert.match((await pageState(page)).mapText, /height 20\nwidth 30/);
+  await page.evaluate(() => history.forward());
+  await at("#lesson=gap");
+  assert.equal(await lessonOn(), "gap", "Forward: the lesson again");
+  // The page's own replaceState still follows what is on screen (an edit): no new entry.
+  const n = await page.evaluate(() => history.length);
+  await page.selectOption("#p1-filter", "deferred");
+  await page.waitForFunction(() => !location.hash.startsWith("#lesson="));
+  assert.equal(await page.evaluate(() => history.length), n);
+  // show= as the link says: Exact opened by one link, closed by the next that does not name it.
+  await page.evaluate((h) => { location.hash = h; }, link + "&show=exact");
+  await settle(page);
+  assert.equal(await page.getAttribute("#show-exact", "aria-expanded"), "true");
+  const next = "#w=30&h=20&rate=0.3&seed=12&a=astar&b=improved";
+  await page.evaluate((h) => { location.hash = h; }, next);
+  await settle(page);
+  assert.equal(await page.getAttribute("#show-exact", "aria-expanded"), "false", "no show= in the link: the default views");
+  await page.waitForTimeout(400); // the save that rewrites the hash
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /show=/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

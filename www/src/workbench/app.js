@@ -23,7 +23,7 @@ import { Guide } from "./guide.js";
 import { MapPanel } from "./map-panel.js";
 import { Playback } from "./playback.js";
 import { ViewsPanel } from "./views.js";
-import { currentTool, followHash, keepUsersMap, mapOnScreen, markLesson, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
+import { currentTool, followHash, keepUsersMap, mapOnScreen, markLesson, newHistoryEntry, persist, restore, setLarge, updateHash, wireShareLink } from "./restore.js";
 
 /** @typedef {import("../planners.js").PaneOptions} PaneOptions */
 /** @typedef {import("../view/pane.js").Reference} Reference */
@@ -302,10 +302,12 @@ export class App {
    * Puts a lesson on screen: its map, its planners, side by side, at event 0. The user's own
    * map it replaces is kept retrievable, as a link does.
    * @param {Lesson} l
-   * @param {"button" | "link"} [by] what opened it, for the message
+   * @param {"button" | "link" | "start"} [by] what opened it, for the message and the history
+   *   (a lesson picked by its button is a history entry of its own)
    */
   applyLesson(l, by = "button") {
     const before = mapOnScreen(this);
+    if (by === "button") newHistoryEntry(this, l);
     const ok = guard(`Lesson “${l.title}”`, () => {
       this.compare = true;
       inputById("compare").checked = true;

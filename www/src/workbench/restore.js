@@ -220,7 +220,7 @@ export function restore(app) {
   let replacedBy = "";
   if (lesson) {
     const l = lesson;
-    app.applyLesson(l);
+    app.applyLesson(l, "start");
     app.timeline.seek(0); // the first build found an empty timeline "at its end"
     done = !!m.grid;
     replacedBy = `the lesson “${l.title}”`;
@@ -333,9 +333,8 @@ function openLinkMap(app, link) {
  * @param {App} app
  */
 export function followHash(app) {
-  window.addEventListener("hashchange", (e) => {
-    // The hash as it was set (a save may have written the page's own since: it does not win).
-    const hash = new URL(e.newURL).hash;
+  /** @param {string} hash */
+  const follow = (hash) => {
     if (hash === currentLink(app).hash) return;
     /** @type {LinkState} */
     let link;
@@ -346,7 +345,12 @@ export function followHash(app) {
       return;
     }
     if (carriesLink(link)) openLink(app, link);
-  });
+  };
+  // The hash as it was set (a save may have written the page's own since: it does not win).
+  window.addEventListener("hashchange", (e) => follow(new URL(e.newURL).hash));
+  // Back and Forward between the entries a lesson pushed (hashchange comes too where the hash
+  // differs; the second call finds the page already there).
+  window.addEventListener("popstate", () => follow(location.hash));
 }
 
 /**
@@ -386,7 +390,9 @@ function carriesLink(l) {
  */
 function openLink(app, link) {
   clearMessage("hash");
-  if (link.panels) app.disclosure.set(link.panels);
+  // A link's sections are as it says, none named being the default view; a lesson's link
+  // names none (it is the lesson's name alone), so it leaves them as they are.
+  if (link.panels || link.lesson === undefined) app.disclosure.set(link.panels || []);
   if (link.lesson !== undefined) {
     const l = lessonByName(link.lesson);
     if (l) app.applyLesson(l, "link");
@@ -456,6 +462,19 @@ export function markLesson(app, l) {
   const full = encodeHash(app.model, app.activePanes().map((p) => p.opts), app.compare);
   app.lessonMark = { id: l.id, title: l.title, hash: full.hash };
   updateHash(app);
+}
+
+/**
+ * A lesson the user picks is a history entry of its own, so Back returns to what was on
+ * screen before: that entry is brought up to date (the saved hash lags a moment) and a copy of
+ * it pushed, which the lesson's set-up then rewrites (replaceState) to its own link. The
+ * lesson already on screen, picked again, pushes nothing.
+ * @param {App} app
+ * @param {Lesson} l
+ */
+export function newHistoryEntry(app, l) {
+  const here = updateHash(app);
+  if (here.hash !== "#lesson=" + l.id) history.pushState(null, "", here.hash);
 }
 
 /**
