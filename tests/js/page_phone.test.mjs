@@ -316,3 +316,29 @@ test("390×844, lesson 2 playing: what is scrolled into view (pane B's map, by s
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("Large type: no sideways scroll on a phone; on a laptop the switch leaves the header in view, the pane titles grow and the maps stay level", async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const { page, errors } = await openPage(browser, PAGE_FILE_URL, { context, firstVisit: true });
+  await page.tap("#large-type");
+  await settle(page);
+  const sw = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(sw <= 390, `the page is ${sw} px wide on a 390 px phone`);
+  assert.deepEqual(errors, []);
+  await context.close();
+  for (const viewport of [{ width: 1440, height: 900 }, { width: 1024, height: 768 }]) {
+    const desk = await openPage(browser, PAGE_FILE_URL, { viewport, firstVisit: true });
+    const normal = await desk.page.$eval(".pane-title", (e) => parseFloat(getComputedStyle(e).fontSize));
+    await desk.page.check("#large-type");
+    await settle(desk.page);
+    await desk.page.waitForTimeout(100);
+    const at = `${viewport.width}×${viewport.height}`;
+    assert.equal(await desk.page.evaluate(() => scrollY), 0, `${at}: the switch does not scroll the header away`);
+    const large = await desk.page.$eval(".pane-title", (e) => parseFloat(getComputedStyle(e).fontSize));
+    assert.ok(large >= normal * 1.25, `${at}: a pane title is ${large} px in Large type, ${normal} px without`);
+    const [a, b] = await desk.page.evaluate(() => [0, 1].map((i) => document.querySelector(`#pane-${i} canvas`).getBoundingClientRect().top));
+    assert.ok(Math.abs(a - b) < 1, `${at}: map A at ${a}, map B at ${b}`);
+    assert.deepEqual(desk.errors, []);
+    await desk.context.close();
+  }
+});

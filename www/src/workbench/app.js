@@ -665,8 +665,9 @@ export class App {
     byId("pseudo-pane").addEventListener("change", () => this.requestDraw());
     inputById("large-type").addEventListener("change", () => {
       setLarge(inputById("large-type").checked);
+      // The page stays where it is (the header in view): a lesson put on screen scrolls to
+      // the playback bar, the switch does not.
       this.layoutSoon();
-      requestAnimationFrame(() => this.scrollToPlayback());
       this.persistSoon();
     });
     byId("bench-draw").addEventListener("click", () => {
