@@ -287,6 +287,10 @@ test("the page follows its address: a hash set in the same tab opens that lesson
   const ms = await messages(page);
   assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map \(31 × 31\) is kept/.test(m.text)), JSON.stringify(ms));
   assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text), mine);
+  // The link names no sections: the default views (the planners' settings hidden).
+  assert.equal(await page.getAttribute("#show-planners", "aria-expanded"), "false");
+  await page.click("#show-planners");
+  await settle(page);
   // The page's own writes (replaceState) and a hash naming what is on screen change nothing.
   const hash = new URL(page.url()).hash;
   await page.selectOption("#p0-algorithm", "astar");
