@@ -43,7 +43,8 @@ test("the optimality notes write weights in plain decimals and the CP-A* note as
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#lesson=open");
   // Strict improved A* on lesson 1's open field: the weight offered is 1, not 1e0.
   const b = await notice(page, 1);
-  assert.match(b.text, /--filter off with --omega 1 or less keeps improved A\* optimal on this grid/, b.text);
+  // In words first, then the CLI's options (the wording of 286d77e).
+  assert.match(b.text, /Instead: filter “off” with ω at most 1 keeps improved A\* optimal on this grid; plain A\* is optimal\. \(CLI: --filter off --omega 1, --algo astar\)$/, b.text);
   assert.doesNotMatch(b.text, /\de-?\d/, b.text);
   // CP-A* on a 20×20 open field: the term's reach, then the gap it stays under.
   await page.fill("#map-width", "20");
