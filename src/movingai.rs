@@ -66,24 +66,24 @@ fn strip_bom(text: &str) -> &str {
 pub fn parse_map(text: &str) -> Result<Grid> {
     let text = strip_bom(text);
     // A NUL byte (or bytes that are no UTF-8, decoded as U+FFFD) never is in a text map:
-    // a map refused that holds one is said to be binary, which beats echoing its bytes as
-    // escapes. Looked for only once the map is refused: on a 512² map the search costs
-    // 2.6 M instructions, more than the parse.
-    parse_map_text(text).map_err(|e| {
-        if text.contains(['\0', '\u{fffd}']) {
-            Error::Parse {
-                line: 1,
-                message:
-                    "this is a binary file, not a text .map file (Moving AI maps are plain text)"
-                        .into(),
-            }
-        } else {
-            e
-        }
-    })
+    // saying so beats echoing the bytes as escapes. One vectorised pass for a NUL or
+    // U+FFFD's first byte (0xEF, which a few other chars share; then the chars are looked
+    // for): `str::contains` with both chars decodes every char and cost a 512² map 2.6 M
+    // instructions, more than its parse.
+    let bytes = text.as_bytes();
+    if memchr::memchr2(0, 0xEF, bytes).is_some()
+        && (memchr::memchr(0, bytes).is_some() || text.contains('\u{fffd}'))
+    {
+        return Err(Error::Parse {
+            line: 1,
+            message: "this is a binary file, not a text .map file (Moving AI maps are plain text)"
+                .into(),
+        });
+    }
+    parse_map_text(text)
 }
 
-/// [`parse_map`] after the byte-order mark, without the look for binary bytes.
+/// [`parse_map`] after the byte-order mark and the look for binary bytes.
 fn parse_map_text(text: &str) -> Result<Grid> {
     // Lines with their ends, so that the rows can be read from the byte after the header.
     let mut lines = text.split_inclusive('\n').enumerate();

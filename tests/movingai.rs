@@ -136,6 +136,9 @@ fn a_binary_file_is_called_one_and_its_bytes_are_not_echoed() {
     for text in [
         "\0\u{1}\u{2}\u{3}\u{fffd}\u{fffd}\0\n\r",
         "type octile\nheight 1\nwidth 1\nmap\n\0\n",
+        // Where the rest of the file would parse: in the `type` word, which takes any word.
+        "type oc\0tile\nheight 1\nwidth 1\nmap\n.\n",
+        "type oc\u{fffd}tile\nheight 1\nwidth 1\nmap\n.\n",
     ] {
         let (line, message) = parse_error(text);
         assert_eq!(line, 1, "{message}");
@@ -145,4 +148,6 @@ fn a_binary_file_is_called_one_and_its_bytes_are_not_echoed() {
         );
         assert!(!message.contains("\\u{"), "{message}");
     }
+    // Other chars whose UTF-8 starts with U+FFFD's first byte (0xEF) are text.
+    assert!(parse_map("type oc\u{f000}tile\nheight 1\nwidth 1\nmap\n.\n").is_ok());
 }
