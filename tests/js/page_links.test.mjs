@@ -561,3 +561,63 @@ test("Back and Forward: a lesson picked is a history entry of its own (back to t
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("Back into a changed lesson: its map is the lesson's, not the user's, so the user's kept map stays; each hash followed opens once", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  // The user's own map: a drawn one.
+  await page.fill("#map-width", "20");
+  await page.fill("#map-height", "12");
+  await page.fill("#map-seed", "9");
+  await page.click("#new-map");
+  await settle(page);
+  for (let y = 2; y < 10; y++) await page.evaluate((y) => CA.app.model.setWall(10, y, true), y);
+  await settle(page);
+  const mine = await pageState(page);
+  const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text);
+  await page.click("#lesson-gap");
+  await settle(page);
+  assert.equal(await kept(), mine.mapText, "the drawn map is kept");
+  // The lesson changed (pane B's filter), so the entry left behind carries its map by name.
+  await page.selectOption("#p1-filter", "deferred");
+  await page.waitForFunction(() => !location.hash.startsWith("#lesson="));
+  await page.waitForTimeout(400);
+  // Count the rebuilds a hash followed does.
+  await page.evaluate(() => {
+    const app = CA.app, rebuild = app.rebuildNow.bind(app);
+    window.rebuilds = 0;
+    app.rebuildNow = () => { window.rebuilds++; rebuild(); };
+  });
+  await page.click("#lesson-tie");
+  await page.waitForFunction(() => location.hash === "#lesson=tie");
+  await settle(page);
+  await page.evaluate(() => { window.rebuilds = 0; });
+  await page.evaluate(() => history.back());
+  await page.waitForFunction(() => /map=/.test(location.hash) && /name=lesson-/.test(location.hash));
+  await settle(page);
+  await page.waitForTimeout(300);
+  assert.equal(await page.evaluate(() => window.rebuilds), 1, "Back into the changed lesson opens its entry once (popstate and hashchange both came)");
+  assert.match((await pageState(page)).mapText, /height 31\nwidth 31/);
+  assert.match(await page.textContent("#map-info"), /lesson-/, "the map keeps its lesson name");
+  await page.click("#lesson-tie");
+  await settle(page);
+  assert.equal(await kept(), mine.mapText, "the user's map is still the one kept, not the lesson's");
+  const ms = await messages(page);
+  assert.ok(!ms.some((m) => /Your own map \(31 × 31\)/.test(m.text)), JSON.stringify(ms));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("a link's sentence goes once the map on screen is another: a new map puts the lesson prompt back", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL + "#w=30&h=20&rate=0.3&seed=11&a=astar&b=improved", { viewport: { width: 1440, height: 900 } });
+  await settle(page);
+  const bar = () => page.textContent("#lesson-say");
+  assert.match(await bar(), /This link opened a random 30 × 20 map/);
+  await page.fill("#map-width", "12");
+  await page.fill("#map-height", "9");
+  await page.click("#new-map");
+  await settle(page);
+  assert.doesNotMatch(await bar(), /This link opened/, "the link's sentence no longer describes the 12 × 9 map");
+  assert.match(await bar(), /Pick a lesson/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

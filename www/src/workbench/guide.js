@@ -8,6 +8,9 @@ import { byId, el, touchFirst } from "../core/dom.js";
 import { wasm } from "../core/wasm.js";
 import { LESSONS } from "./lessons.js";
 
+/** The bar's sentence when neither a lesson nor a link says what is on screen. */
+const PICK_A_LESSON = "Pick a lesson: each puts a map and two planners on screen at event 0.";
+
 /** @typedef {import("./lessons.js").Lesson} Lesson */
 /** @typedef {import("./lessons.js").PaneScan} PaneScan */
 /** @typedef {import("../view/pane.js").Pane} Pane */
@@ -89,7 +92,7 @@ export class Guide {
       ]),
     );
 
-    this.render("Pick a lesson: each puts a map and two planners on screen at event 0.");
+    this.render(PICK_A_LESSON);
   }
 
   /**
@@ -137,8 +140,17 @@ export class Guide {
     this.render(todo ? `${text} ${todo}` : text);
   }
 
-  /** The panes changed (options, map): the lesson's stops no longer apply. */
+  /**
+   * The panes changed (options, map): the lesson's stops no longer apply, and a link's (or an
+   * Experiment map's) sentence no longer says what is on screen.
+   */
   leave() {
+    if (!this.lesson && this.otherText) {
+      this.otherText = "";
+      this.otherTodo = "";
+      this.render(PICK_A_LESSON);
+      return;
+    }
     if (!this.lesson || !this.intact) return;
     this.intact = false;
     this.stops = [];

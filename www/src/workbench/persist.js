@@ -30,7 +30,7 @@ import { PANEL_IDS } from "./disclosure.js";
  * What a link holds.
  * @typedef {object} LinkState
  * @property {{ width: number, height: number, rate: number, seed: number, start: XY | null, goal: XY | null, keep: { start: XY, goal: XY } | null }} [random]
- * @property {{ text: string, width: number, height: number, start: XY | null, goal: XY | null }} [map] a drawn or loaded map
+ * @property {{ text: string, width: number, height: number, start: XY | null, goal: XY | null, name?: string }} [map] a drawn or loaded map (`name`: the file it came from)
  * @property {string} [lesson] a lesson's id or number, as written
  * @property {(PaneOptions | null)[]} panes
  * @property {boolean} [compare]
@@ -535,7 +535,10 @@ export function decodeHash(hash) {
   const start = q.has("s") ? point("s") : null;
   const goal = q.has("g") ? point("g") : null;
   if (q.has("map")) {
-    out.map = { ...unpackMap(q.get("map") || ""), start, goal };
+    // The file name the page wrote (a lesson's map keeps its name, so it is not taken for the
+    // user's own when a Back or a link brings it again).
+    const name = q.get("name") || "";
+    out.map = { ...unpackMap(q.get("map") || ""), start, goal, ...(name && name.length <= 255 ? { name } : {}) };
   } else if (q.has("w") || q.has("seed")) {
     const keep = q.has("ks") ? { start: point("ks"), goal: point("kg") } : start && goal ? { start, goal } : null;
     out.random = { width: num("w", true), height: num("h", true), rate: num("rate"), seed: num("seed", true), start, goal, keep };

@@ -304,9 +304,9 @@ function openLinkMap(app, link) {
   if (link.map) {
     const lm = link.map;
     const ok = guard("Link", () => {
-      m.loadText(lm.text, "link");
+      m.loadText(lm.text, lm.name || "link");
       const note = m.placeEndpoints(lm.start, lm.goal);
-      m.source = { kind: "edited" };
+      m.source = lm.name ? { kind: "file", name: lm.name } : { kind: "edited" };
       if (note) message(`Link: ${note}.`, "warning", "link-endpoints");
       return true;
     }, "hash");
@@ -347,10 +347,10 @@ export function followHash(app) {
     if (carriesLink(link)) openLink(app, link);
   };
   // The hash as it was set (a save may have written the page's own since: it does not win).
+  // Back and Forward between the entries a lesson pushed fire it too: those entries always
+  // differ in their hash (the page pushes none that does not), so popstate is not listened to,
+  // which would open each such hash twice.
   window.addEventListener("hashchange", (e) => follow(new URL(e.newURL).hash));
-  // Back and Forward between the entries a lesson pushed (hashchange comes too where the hash
-  // differs; the second call finds the page already there).
-  window.addEventListener("popstate", () => follow(location.hash));
 }
 
 /**
