@@ -223,6 +223,11 @@ test("width “abc” (dropped by the number field) is quoted; a binary .map fil
   const m = await page.textContent("#messages");
   assert.match(m, /Width must be a whole number from 2 to 1024 \(got “abc”, which is no number/, m);
   assert.doesNotMatch(m, /got nothing/, m);
+  // Letters typed and deleted again (no input event in an empty number field) are not quoted.
+  await page.locator("#map-width").pressSequentially("xyz");
+  for (let i = 0; i < 3; i++) await page.press("#map-width", "Backspace");
+  await page.click("#new-map");
+  assert.match(await page.textContent("#messages"), /\(got nothing\)/, "typed and deleted: nothing");
   await page.fill("#map-width", "");
   await page.click("#new-map");
   assert.match(await page.textContent("#messages"), /\(got nothing\)/, "an empty field is still 'nothing'");

@@ -86,7 +86,7 @@ export const fieldText = (input) => {
   if (input.value.trim() !== "") return input.value.trim();
   if (input.validity.badInput) return UNREADABLE;
   const typed = (input.dataset.typed || "").trim();
-  return typed ? `“${typed}”, which is no number (the field keeps none of it)` : "nothing";
+  return typed ? `“${typed}”, which is no number: the field keeps none of it` : "nothing";
 };
 
 /**
@@ -97,6 +97,9 @@ export const fieldText = (input) => {
 export function trackTyped(input) {
   input.addEventListener("keydown", (e) => {
     if (e.key.length === 1 && !e.ctrlKey && !e.metaKey && !e.altKey) input.dataset.typed = (input.dataset.typed || "") + e.key;
+    // An empty field fires no input event for these: what was typed goes as it would.
+    else if (e.key === "Backspace" && input.value === "") input.dataset.typed = (input.dataset.typed || "").slice(0, -1);
+    else if (e.key === "Delete" && input.value === "") input.dataset.typed = "";
   });
   input.addEventListener("input", () => {
     input.dataset.typed = input.value;
