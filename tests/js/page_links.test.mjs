@@ -621,3 +621,26 @@ test("a link's sentence goes once the map on screen is another: a new map puts t
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test("a lesson whose set-up fails leaves no history entry of its own, and the map on screen stays", async () => {
+  const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
+  await settle(page);
+  const before = await pageState(page);
+  const index = () => page.evaluate(() => navigation.currentEntry.index);
+  const at = await index();
+  // The lesson's map cannot be read once (as a broken build or a refused allocation would).
+  await page.evaluate(() => {
+    const m = CA.app.model, load = m.loadText.bind(m);
+    m.loadText = () => { m.loadText = load; throw new Error("out of memory (test)"); };
+  });
+  await page.click("#lesson-gap");
+  await page.waitForFunction(() => /out of memory \(test\)/.test(document.getElementById("messages").textContent));
+  await page.waitForTimeout(300);
+  assert.equal(await index(), at, "back on the entry the click was made on (the one pushed is left)");
+  assert.equal((await pageState(page)).mapText, before.mapText, "the map on screen stays");
+  // Back from here leaves the page's entries (no entry repeats the current one).
+  const hash = await page.evaluate(() => location.hash);
+  assert.doesNotMatch(hash, /lesson=gap/);
+  assert.deepEqual(errors.filter((e) => !/out of memory \(test\)/.test(e)), []);
+  await context.close();
+});

@@ -307,7 +307,7 @@ export class App {
    */
   applyLesson(l, by = "button") {
     const before = mapOnScreen(this);
-    if (by === "button") newHistoryEntry(this, l);
+    const pushed = by === "button" && newHistoryEntry(this, l);
     const ok = guard(`Lesson “${l.title}”`, () => {
       this.compare = true;
       inputById("compare").checked = true;
@@ -335,6 +335,9 @@ export class App {
       this.persistSoon();
       return true;
     }, "lesson");
+    // A lesson that could not be put on screen leaves no entry of its own: Back would do
+    // nothing (the entry pushed holds what is still on screen).
+    if (!ok && pushed) history.back();
     if (ok) {
       keepUsersMap(this, before, by === "link" ? `This link opened the lesson “${l.title}”` : `The lesson “${l.title}” replaced your map`);
       this.guide.update(0, this.activePanes(), false);

@@ -471,10 +471,13 @@ export function markLesson(app, l) {
  * lesson already on screen, picked again, pushes nothing.
  * @param {App} app
  * @param {Lesson} l
+ * @returns {boolean} whether an entry was pushed
  */
 export function newHistoryEntry(app, l) {
   const here = updateHash(app);
-  if (here.hash !== "#lesson=" + l.id) history.pushState(null, "", here.hash);
+  if (here.hash === "#lesson=" + l.id) return false;
+  history.pushState(null, "", here.hash);
+  return true;
 }
 
 /**
