@@ -16,8 +16,11 @@ use crate::grid::{Grid, Point};
 /// state left [`CellState::Free`] is remembered, and only those are set back.
 #[derive(Debug, Clone)]
 pub struct Frame {
-    /// The grid searched.
-    pub grid: Arc<Grid>,
+    /// The grid searched. Not public: an edit must go through the frame's own
+    /// `set_blocked*` methods, which note it for [`restart`](Self::restart) (it sets the
+    /// touched cells back to Free without reading the grid unless one was made); see
+    /// [`grid`](Self::grid) to read it.
+    pub(crate) grid: Arc<Grid>,
     /// The start cell.
     pub start: Point,
     /// The goal cell.
@@ -41,6 +44,11 @@ pub struct Frame {
 }
 
 impl Frame {
+    /// The grid searched (shared, never copied).
+    pub fn grid(&self) -> &Arc<Grid> {
+        &self.grid
+    }
+
     /// A frame for a search from `start` to `goal`, both free cells of `grid` (copied
     /// once into a shared grid).
     pub fn new(grid: &Grid, start: Point, goal: Point) -> Result<Frame> {

@@ -723,7 +723,7 @@ mod tests {
                     // And a run to the end from a pooled planner.
                     drop(session);
                     let mut session = Session::shared(&shared, *s, *g, opts).unwrap();
-                    assert!(Arc::ptr_eq(&session.search().frame().grid, &shared));
+                    assert!(Arc::ptr_eq(session.search().frame().grid(), &shared));
                     assert_eq!(
                         session.search().states(),
                         plan_shared(Arc::clone(&shared), *s, *g, &opts)
