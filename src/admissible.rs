@@ -382,16 +382,7 @@ mod tests {
             (Point::new(28, 1), Point::new(3, 3)),
             (Point::new(14, 10), Point::new(15, 10)),
         ];
-        let algorithms = [
-            Algorithm::Bfs,
-            Algorithm::Dijkstra,
-            Algorithm::Astar,
-            Algorithm::CpAstar,
-            Algorithm::Improved,
-            Algorithm::Aco,
-            Algorithm::Milp,
-        ];
-        for algorithm in algorithms {
+        for &algorithm in Algorithm::ALL {
             for neighborhood in [Neighborhood::Four, Neighborhood::Eight] {
                 for heuristic in [None, Some(Heuristic::Manhattan), Some(Heuristic::Zero)] {
                     let options = PlannerOptions {

@@ -18,6 +18,22 @@ after(async () => {
 });
 
 /** The page is alive: a map, both panes searched, something drawn. */
+/** The user's own map, drawn: a random 20 × 12 map (20 %, seed 9) with a wall put in by hand. */
+async function drawOwnMap(page) {
+  await page.fill("#map-width", "20");
+  await page.fill("#map-height", "12");
+  await page.fill("#map-rate", "0.2");
+  await page.fill("#map-seed", "9");
+  await page.click("#new-map");
+  await settle(page);
+  for (let y = 2; y < 10; y++) await page.evaluate((y) => CA.app.model.setWall(10, y, true), y);
+  await settle(page);
+  return pageState(page);
+}
+
+/** The text of the map kept as “Your previous map” in storage (undefined when none). */
+const keptMapText = (page) => page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text);
+
 async function assertAlive(page, what) {
   const st = await page.evaluate(() => ({
     grid: !!CA.app.model.grid,
@@ -229,15 +245,7 @@ test("a shared link does not silently replace the user's own map: it is kept and
 
 test("a lesson button keeps a drawn map as a link does: message, “Your previous map”, kept in storage, put back", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL);
-  await page.fill("#map-width", "20");
-  await page.fill("#map-height", "12");
-  await page.fill("#map-rate", "0.2");
-  await page.fill("#map-seed", "9");
-  await page.click("#new-map");
-  await settle(page);
-  for (let y = 2; y < 10; y++) await page.evaluate((y) => CA.app.model.setWall(10, y, true), y);
-  await settle(page);
-  const mine = await pageState(page);
+  const mine = await drawOwnMap(page);
   assert.match(await page.textContent("#map-info"), /edited/);
   await page.click("#lesson-gap");
   await settle(page);
@@ -248,7 +256,7 @@ test("a lesson button keeps a drawn map as a link does: message, “Your previou
   assert.match(await page.textContent("#previous-map"), /Your previous map \(20 × 12\)/);
   // Kept for the next visit where the link test above finds it after a reload (reloads of
   // file:// pages sometimes start with empty storage in headless Chromium: read it here).
-  assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text), mine.mapText);
+  assert.equal(await keptMapText(page), mine.mapText);
   await page.click("#previous-map");
   await settle(page);
   const back = await pageState(page);
@@ -286,7 +294,7 @@ test("the page follows its address: a hash set in the same tab opens that lesson
   assert.deepEqual(st.panes.map((p) => p.opts.algorithm), ["bfs", "improved"]);
   const ms = await messages(page);
   assert.ok(ms.some((m) => m.kind === "warning" && /This link opened a random map\. Your own map \(31 × 31\) is kept/.test(m.text)), JSON.stringify(ms));
-  assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text), mine);
+  assert.equal(await keptMapText(page), mine);
   // The link names no sections: the default views (the planners' settings hidden).
   assert.equal(await page.getAttribute("#show-planners", "aria-expanded"), "false");
   await page.click("#show-planners");
@@ -564,16 +572,8 @@ test("Back and Forward: a lesson picked is a history entry of its own (back to t
 
 test("Back into a changed lesson: its map is the lesson's, not the user's, so the user's kept map stays; each hash followed opens once", async () => {
   const { page, context, errors } = await openPage(browser, PAGE_FILE_URL, { viewport: { width: 1440, height: 900 } });
-  // The user's own map: a drawn one.
-  await page.fill("#map-width", "20");
-  await page.fill("#map-height", "12");
-  await page.fill("#map-seed", "9");
-  await page.click("#new-map");
-  await settle(page);
-  for (let y = 2; y < 10; y++) await page.evaluate((y) => CA.app.model.setWall(10, y, true), y);
-  await settle(page);
-  const mine = await pageState(page);
-  const kept = () => page.evaluate(() => JSON.parse(localStorage.getItem("cosine-astar.page.previous.v1") || "{}").text);
+  const mine = await drawOwnMap(page);
+  const kept = () => keptMapText(page);
   await page.click("#lesson-gap");
   await settle(page);
   assert.equal(await kept(), mine.mapText, "the drawn map is kept");

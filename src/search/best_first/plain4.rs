@@ -589,19 +589,10 @@ impl<const LIFO: bool> PairQueue for PairLevels<LIFO> {
     #[inline(always)]
     fn pop(&mut self, state: &[u8]) -> Option<(u32, u32)> {
         loop {
-            let cell = if LIFO {
-                self.cur.pop()
-            } else if self.head < self.cur.len() {
-                self.head += 1;
-                Some(self.cur[self.head - 1])
-            } else {
-                None
-            };
-            match cell {
-                Some(q) if state[q as usize] == OPEN => return Some((q, 0)),
-                Some(_) => {}
-                None if self.next.is_empty() => return None,
-                None => self.advance(),
+            match self.pop_step(state) {
+                Pop::Cell(q, h) => return Some((q, h)),
+                Pop::Again => {}
+                Pop::Empty => return None,
             }
         }
     }

@@ -30,13 +30,20 @@ export function live(key, value, digits) {
  * @param {{ shade?: string }} [opts]
  */
 export function legend(items, opts = {}) {
-  const entries = items.map(([key, label]) => {
-    const sw = el("span", { class: "swatch", "aria-hidden": "true" });
-    sw.style.setProperty("--c", colors()[key]);
-    return el("span", { class: "legend-item" }, [sw, label]);
-  });
+  const entries = items.map(([key, label]) => legendItem(colors()[key], label));
   if (opts.shade) entries.push(el("span", { class: "legend-item" }, [el("span", { class: "swatch swatch-cone", "aria-hidden": "true" }), opts.shade]));
   return el("p", { class: "fig-legend" }, entries);
+}
+
+/**
+ * One entry of a figure's legend: a swatch of `color` and its label.
+ * @param {string} color
+ * @param {string} label
+ */
+export function legendItem(color, label) {
+  const sw = el("span", { class: "swatch", "aria-hidden": "true" });
+  sw.style.setProperty("--c", color);
+  return el("span", { class: "legend-item" }, [sw, label]);
 }
 
 /**

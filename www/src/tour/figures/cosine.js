@@ -7,7 +7,7 @@ import { degrees, fmt } from "../../core/format.js";
 import { wasm } from "../../core/wasm.js";
 import { colors } from "../../palette.js";
 import { endpoint, path as pathLine, vector } from "../../view/overlay.js";
-import { live, question, workbenchLink } from "../common.js";
+import { legendItem, live, question, workbenchLink } from "../common.js";
 import { Figure } from "../figure.js";
 import { MAPS, makeGrid } from "../maps.js";
 
@@ -38,11 +38,7 @@ export function cosColor(c) {
 
 /** The legend of [`COS_BANDS`]. */
 function cosLegend() {
-  return el("p", { class: "fig-legend", "data-role": "cos-legend" }, COS_BANDS.map((b) => {
-    const sw = el("span", { class: "swatch", "aria-hidden": "true" });
-    sw.style.setProperty("--c", b.color);
-    return el("span", { class: "legend-item" }, [sw, b.label]);
-  }));
+  return el("p", { class: "fig-legend", "data-role": "cos-legend" }, COS_BANDS.map((b) => legendItem(b.color, b.label)));
 }
 
 /**
@@ -182,7 +178,6 @@ export class CosineSection extends Figure {
     live("s4-min-cos", fmt(minCos, 4));
     live("s4-spread", fmt(spread, 4));
     live("s4-verdict", verdict(this.omega, spread, a, b));
-    this.result.dataset.spread = String(spread);
     if (this.touched && a.found && b.found && b.length !== null && a.length !== null) {
       this.qLonger.check(b.length > a.length);
       this.qMore.check(b.expanded > a.expanded);
